@@ -1,0 +1,201 @@
+// AC kinds of paper section 3.2 and their normalisation. Each vertex reads only its own
+// one-ring (and its neighbours' rings for the circle kinds), so the loops run in parallel.
+#include "core/fields/approximate_curvature.h"
+
+#include "core/mesh/parallel_for.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshwire::core {
+namespace {
+
+// Eq. 1: 1 - min over consecutive face pairs of f_i . f_{i+1}. Non-orientable parts use the
+// absolute product, since a face flipped against its neighbour would read as a fold.
+double normalCurvature(const Mesh& mesh, VertexId v) {
+  const auto faces = mesh.ringFaces(v);
+  const auto& normals = mesh.faceNormals();
+  const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
+  double minDot = 2.0;
+  const int k = static_cast<int>(faces.size());
+  for (int i = 0; i < k; ++i) {
+    if (!mesh.ringFaceLinked(v, i) || k < 2) continue;
+    const Vec3& a = normals[faces[i]];
+    const Vec3& b = normals[faces[(i + 1) % k]];
+    if (a.isZero() || b.isZero()) continue;  // a degenerate face has no direction to compare
+    double d = a.dot(b);
+    if (!orientable) d = std::abs(d);
+    minDot = std::min(minDot, d);
+  }
+  return minDot > 1.5 ? 0.0 : 1.0 - minDot;
+}
+
+// Eq. 2 read as the circle through v and its neighbour that is tangent to the surface at
+// the circle's end: r = |e|^2 / (2 |n . e|). Exact on a sphere with exact normals.
+double circleCurvature(const Mesh& mesh, VertexId v) {
+  const int k = mesh.valence(v);
+  if (k == 0) return 0.0;
+  const auto& normals = mesh.vertexNormals();
+  double sum = 0.0;
+  for (VertexId u : mesh.neighbors(v)) {
+    const Vec3 e = mesh.point(u) - mesh.point(v);
+    const double len2 = e.squaredNorm();
+    if (len2 <= 0.0) continue;
+    const double atV = 2.0 * std::abs(normals[v].dot(e)) / len2;
+    const double atU = 2.0 * std::abs(normals[u].dot(e)) / len2;
+    sum += 0.5 * (atV + atU);
+  }
+  return sum / k;
+}
+
+// 1 / circumradius of three points (0 when collinear or coincident).
+double inverseCircumradius(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double ab = (b - a).norm(), bc = (c - b).norm(), ca = (a - c).norm();
+  const double twiceArea = (b - a).cross(c - a).norm();
+  const double denominator = ab * bc * ca;
+  return denominator > 0.0 ? 2.0 * twiceArea / denominator : 0.0;
+}
+
+// Inverse radius of the circle through the midpoints of the spokes before, at and after
+// position i of w's one-ring (open fans clamp at their ends).
+double spokeMidpointCurvature(const Mesh& mesh, VertexId w, int i) {
+  const auto ring = mesh.neighbors(w);
+  const int k = static_cast<int>(ring.size());
+  if (k < 3) return 0.0;
+  const bool closed = !mesh.isBoundaryVertex(w) && !mesh.isNonManifoldVertex(w);
+  int prev = i - 1, next = i + 1;
+  if (closed) {
+    prev = (prev + k) % k;
+    next = next % k;
+  } else if (prev < 0 || next >= k) {
+    return 0.0;  // no circle through three spokes at an open fan's end
+  }
+  const Vec3& p = mesh.point(w);
+  auto mid = [&](int j) -> Vec3 { return 0.5 * (p + mesh.point(ring[j])); };
+  return inverseCircumradius(mid(prev), mid(i), mid(next));
+}
+
+// Eq. 2 as printed: circles through spoke midpoints, at v and at the neighbour's end.
+double circlePaperCurvature(const Mesh& mesh, VertexId v) {
+  const int k = mesh.valence(v);
+  if (k == 0) return 0.0;
+  double sum = 0.0;
+  for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
+    const EdgeId back = mesh.reverseEdge(e);
+    const VertexId u = mesh.edgeTarget(e);
+    const double atV = spokeMidpointCurvature(mesh, v, e - mesh.edgeBegin(v));
+    const double atU = back >= 0 ? spokeMidpointCurvature(mesh, u, back - mesh.edgeBegin(u)) : 0.0;
+    sum += 0.5 * (atV + atU);
+  }
+  return sum / k;
+}
+
+// vtkCurvatures' Gauss curvature: 3 (2 pi - sum of angles) / sum of incident areas.
+double gaussCurvature(const Mesh& mesh, VertexId v) {
+  double angles = 0.0, area = 0.0;
+  for (int f : mesh.ringFaces(v)) {
+    const Triangle& t = mesh.triangle(f);
+    const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+    const Vec3 a = mesh.point(t[(c + 1) % 3]) - mesh.point(v);
+    const Vec3 b = mesh.point(t[(c + 2) % 3]) - mesh.point(v);
+    const double na = a.norm(), nb = b.norm();
+    if (na > 0.0 && nb > 0.0) angles += std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0));
+    area += mesh.faceArea(f);
+  }
+  return area > 0.0 ? 3.0 * (2.0 * M_PI - angles) / area : 0.0;
+}
+
+// vtkCurvatures' mean curvature: over manifold edges, H(e) = 3 |e| angle / (A_f + A_n),
+// averaged over v's edges and halved. The angle is signed by the orientation.
+double meanCurvature(const Mesh& mesh, VertexId v) {
+  double sum = 0.0;
+  int count = 0;
+  const auto& normals = mesh.faceNormals();
+  for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
+    if (mesh.edgeFaceCount(e) != 2) continue;
+    const VertexId u = mesh.edgeTarget(e);
+    // The face holding v -> u in its orientation, and the one holding u -> v.
+    int fWith = -1, fAgainst = -1;
+    for (int f : mesh.ringFaces(v)) {
+      const Triangle& t = mesh.triangle(f);
+      for (int c = 0; c < 3; ++c) {
+        if (t[c] == v && t[(c + 1) % 3] == u) fWith = f;
+        if (t[c] == u && t[(c + 1) % 3] == v) fAgainst = f;
+      }
+    }
+    if (fWith < 0 || fAgainst < 0) continue;
+    const Vec3 edge = mesh.point(u) - mesh.point(v);
+    const double length = edge.norm();
+    if (length <= 0.0) continue;
+    const double cs = normals[fWith].dot(normals[fAgainst]);
+    const double sn = normals[fWith].cross(normals[fAgainst]).dot(edge / length);
+    const double angle = (sn != 0.0 || cs != 0.0) ? std::atan2(sn, cs) : 0.0;
+    const double area = mesh.faceArea(fWith) + mesh.faceArea(fAgainst);
+    sum += area > 0.0 ? 3.0 * length * angle / area : length * angle;
+    ++count;
+  }
+  return count > 0 ? 0.5 * sum / count : 0.0;
+}
+
+}  // namespace
+
+std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind) {
+  std::vector<double> values(mesh.vertexCount(), 0.0);
+  auto compute = [&](auto&& perVertex) {
+    parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+      for (int v = begin; v < end; ++v) values[v] = perVertex(mesh, v);
+    });
+  };
+  switch (kind) {
+    case CurvatureKind::Normal: compute(normalCurvature); break;
+    case CurvatureKind::Circle: compute(circleCurvature); break;
+    case CurvatureKind::CirclePaper: compute(circlePaperCurvature); break;
+    case CurvatureKind::Mean: compute(meanCurvature); break;
+    case CurvatureKind::Gauss: compute(gaussCurvature); break;
+  }
+  return values;
+}
+
+std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind) {
+  const std::vector<double> raw = rawCurvature(mesh, kind);
+  double maxAbs = 0.0;
+  for (double x : raw) maxAbs = std::max(maxAbs, std::abs(x));
+  std::vector<float> ac(raw.size(), 0.0f);
+  if (maxAbs > 0.0)
+    for (size_t v = 0; v < raw.size(); ++v) ac[v] = static_cast<float>(std::abs(raw[v]) / maxAbs);
+  return ac;
+}
+
+std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
+  std::vector<float> term(mesh.directedEdgeCount(), 0.0f);
+  const auto& normals = mesh.faceNormals();
+  parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+    std::vector<int> shared;
+    for (VertexId v = begin; v < end; ++v) {
+      const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
+      for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
+        const VertexId u = mesh.edgeTarget(e);
+        shared.clear();
+        for (int f : mesh.ringFaces(v)) {
+          const Triangle& t = mesh.triangle(f);
+          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(f);
+        }
+        double worst = 0.0;
+        for (size_t i = 0; i < shared.size(); ++i) {
+          for (size_t j = i + 1; j < shared.size(); ++j) {
+            const Vec3& a = normals[shared[i]];
+            const Vec3& b = normals[shared[j]];
+            if (a.isZero() || b.isZero()) continue;
+            double d = a.dot(b);
+            if (!orientable) d = std::abs(d);
+            worst = std::max(worst, 1.0 - d);
+          }
+        }
+        term[e] = static_cast<float>(worst);
+      }
+    }
+  });
+  return term;
+}
+
+}  // namespace meshwire::core

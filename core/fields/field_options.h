@@ -1,0 +1,50 @@
+// Options for the measured values of paper sections 3.2-3.3 (AC, BAC, costs), with the
+// defaults fixed in ALGORITHMS.md sections 1-3. Parsed by the CLI, edited by the GUI panels.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace meshwire::core {
+
+enum class CurvatureKind { Normal, Circle, CirclePaper, Mean, Gauss };
+enum class BlurMode { Normalized, Paper, None };
+enum class CostMode { Default, Paper, Length };
+
+struct CurvatureOptions {
+  CurvatureKind kind = CurvatureKind::Normal;
+};
+
+struct BlurOptions {
+  BlurMode mode = BlurMode::Normalized;
+  int rings = 1;
+  // Overrides Table 1 (units of L in `normalized`, model units in `paper`).
+  std::optional<double> sigma;
+};
+
+struct CostOptions {
+  CostMode mode = CostMode::Default;
+  double wz = 0.43, wd = 0.43, wg = 0.14;  // eq. 5
+  double threshold = 0.75;                 // fz: BAC > threshold
+  // Additive edge-length term lambda * |uv| / L; nullopt = the mode's own default.
+  std::optional<double> lengthWeight;
+};
+
+struct FieldOptions {
+  CurvatureOptions curvature;
+  BlurOptions blur;
+  CostOptions cost;
+};
+
+// Names as the CLI and the export spell them ("normal", "circle-paper", ...).
+std::string toString(CurvatureKind kind);
+std::string toString(BlurMode mode);
+std::string toString(CostMode mode);
+// Throw InvalidArgument naming the accepted values.
+CurvatureKind parseCurvatureKind(const std::string& name);
+BlurMode parseBlurMode(const std::string& name);
+CostMode parseCostMode(const std::string& name);
+// The length weight actually used by a cost mode when none is given.
+double effectiveLengthWeight(const CostOptions& options);
+
+}  // namespace meshwire::core

@@ -1,0 +1,65 @@
+// Change-tracked field pipeline: AC -> BAC -> costs, each stage redone only when an option
+// it reads changed (a weight change re-costs without touching curvature).
+#include "core/fields/mesh_fields.h"
+
+#include "core/fields/approximate_curvature.h"
+#include "core/fields/curvature_blur.h"
+#include "core/fields/edge_costs.h"
+
+namespace meshwire::core {
+
+float FieldSet::potential(VertexId v) const {
+  return static_cast<float>(wz * featureMask[v] + wg * bac[v]);
+}
+
+MeshFields::MeshFields(const Mesh& mesh, FieldOptions options)
+    : mesh_(mesh), options_(std::move(options)) {}
+
+void MeshFields::setOptions(const FieldOptions& next) {
+  if (next.curvature.kind != options_.curvature.kind) curvatureValid_ = false;
+  const BlurOptions &a = next.blur, &b = options_.blur;
+  if (a.mode != b.mode || a.rings != b.rings || a.sigma != b.sigma) blurValid_ = false;
+  const CostOptions &c = next.cost, &d = options_.cost;
+  if (c.mode != d.mode || c.wz != d.wz || c.wd != d.wd || c.wg != d.wg ||
+      c.threshold != d.threshold || c.lengthWeight != d.lengthWeight)
+    costValid_ = false;
+  options_ = next;
+}
+
+const FieldSet& MeshFields::update(const ProgressCallback& progress) {
+  auto report = [&](double fraction) {
+    if (progress && !progress(fraction)) throw Cancelled();
+  };
+  report(0.0);
+  if (!curvatureValid_) {
+    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind);
+    ++curvatureRuns_;
+    curvatureValid_ = true;
+    blurValid_ = false;
+  }
+  report(0.4);
+  if (!blurValid_) {
+    fields_.bac = blurCurvature(mesh_, fields_.ac, options_.blur);
+    ++blurRuns_;
+    blurValid_ = true;
+    costValid_ = false;
+  }
+  report(0.6);
+  if (!costValid_) {
+    if (options_.cost.mode == CostMode::Default && edgeTerm_.empty())
+      edgeTerm_ = edgeDihedralTerm(mesh_);
+    EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, edgeTerm_, options_.cost);
+    fields_.featureMask = std::move(costs.featureMask);
+    fields_.cost = std::move(costs.cost);
+    fields_.weight = std::move(costs.weight);
+    fields_.maxCost = costs.maxCost;
+    fields_.wz = options_.cost.wz;
+    fields_.wg = options_.cost.wg;
+    ++costRuns_;
+    costValid_ = true;
+  }
+  report(1.0);
+  return fields_;
+}
+
+}  // namespace meshwire::core

@@ -1,0 +1,59 @@
+// The per-mesh fields of paper sections 3.2-3.3 with change tracking: AC -> BAC -> costs.
+// Changing a weight recomputes the costs only; changing the curvature kind recomputes all.
+#pragma once
+
+#include "core/fields/field_options.h"
+#include "core/mesh/mesh.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace meshwire::core {
+
+// Everything wrapping and snapping read. Arrays are indexed by VertexId or EdgeId (CSR).
+struct FieldSet {
+  std::vector<float> ac;           // normalised approximate curvature, [0, 1]
+  std::vector<float> bac;          // blurred AC ([0, 1] except in paper blur mode)
+  std::vector<uint8_t> featureMask;  // fz: BAC > threshold
+  std::vector<float> cost;         // eq. 5 cost(u, v) per directed edge (paper reading)
+  std::vector<float> weight;       // wrapping weight W per directed edge (the chosen --cost)
+  float maxCost = 0.0f;
+  // Snapping potential F(v) = wz fz(v) + wg fg(v) (ALGORITHMS.md section 4).
+  float potential(VertexId v) const;
+  double wz = 0.43, wg = 0.14;
+};
+
+// Progress in [0, 1]; return false to cancel (the computation then throws Cancelled).
+using ProgressCallback = std::function<bool(double)>;
+
+struct Cancelled : std::exception {
+  const char* what() const noexcept override { return "computation cancelled"; }
+};
+
+// Recomputes only what an option change invalidates. Not thread-safe; one per mesh.
+class MeshFields {
+ public:
+  explicit MeshFields(const Mesh& mesh, FieldOptions options = {});
+
+  void setOptions(const FieldOptions& options);
+  const FieldOptions& options() const { return options_; }
+  // Brings every field up to date and returns them.
+  const FieldSet& update(const ProgressCallback& progress = {});
+  const Mesh& mesh() const { return mesh_; }
+
+  // How often each stage ran (tests check that a weight change does not redo curvature).
+  int curvatureRuns() const { return curvatureRuns_; }
+  int blurRuns() const { return blurRuns_; }
+  int costRuns() const { return costRuns_; }
+
+ private:
+  const Mesh& mesh_;
+  FieldOptions options_;
+  FieldSet fields_;
+  std::vector<float> edgeTerm_;  // geometry only: computed once per mesh, when first needed
+  bool curvatureValid_ = false, blurValid_ = false, costValid_ = false;
+  int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0;
+};
+
+}  // namespace meshwire::core

@@ -1,0 +1,119 @@
+// Indexed triangle mesh with the topology every algorithm needs (paper section 3: the
+// half-edge role): consistently oriented faces, CSR directed edges, CCW one-rings, components.
+#pragma once
+
+#include "core/mesh/mesh_types.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace meshwire::core {
+
+// Built once from raw geometry; immutable afterwards, so every field computed on it stays valid.
+//
+// Directed edges are stored in CSR order: the edges leaving vertex v are the ids
+// [edgeBegin(v), edgeEnd(v)), edgeTarget(e) is the head. For a manifold interior vertex they
+// follow the one-ring counter-clockwise; an open fan starts at its boundary; a vertex with
+// several fans (non-manifold) lists fan after fan. Every field that lives on directed edges
+// (wrapping weights W) is a std::vector indexed by EdgeId.
+class Mesh {
+ public:
+  Mesh() = default;
+  // Takes the geometry as given (no merging); faces are re-oriented consistently per component.
+  // Throws InvalidMesh on an index out of range, a repeated index in a face, or a non-finite point.
+  explicit Mesh(MeshGeometry geometry);
+
+  int vertexCount() const { return static_cast<int>(points_.size()); }
+  int triangleCount() const { return static_cast<int>(triangles_.size()); }
+  int directedEdgeCount() const { return static_cast<int>(edgeTargets_.size()); }
+  int undirectedEdgeCount() const { return directedEdgeCount() / 2; }
+
+  const std::vector<Vec3>& points() const { return points_; }
+  const Vec3& point(VertexId v) const { return points_[v]; }
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  const Triangle& triangle(int f) const { return triangles_[f]; }
+
+  // Directed edges (CSR).
+  EdgeId edgeBegin(VertexId v) const { return edgeOffsets_[v]; }
+  EdgeId edgeEnd(VertexId v) const { return edgeOffsets_[v + 1]; }
+  VertexId edgeTarget(EdgeId e) const { return edgeTargets_[e]; }
+  VertexId edgeSource(EdgeId e) const { return edgeSources_[e]; }
+  EdgeId reverseEdge(EdgeId e) const { return edgeReverse_[e]; }
+  // Number of triangles on the undirected edge: 1 boundary, 2 manifold, >2 non-manifold.
+  int edgeFaceCount(EdgeId e) const { return edgeFaceCounts_[e]; }
+  std::span<const VertexId> neighbors(VertexId v) const {
+    return {edgeTargets_.data() + edgeOffsets_[v], edgeTargets_.data() + edgeOffsets_[v + 1]};
+  }
+  int valence(VertexId v) const { return edgeOffsets_[v + 1] - edgeOffsets_[v]; }
+  // The directed edge u -> v, or -1 if they are not adjacent.
+  EdgeId findEdge(VertexId u, VertexId v) const;
+  const std::vector<int>& edgeOffsets() const { return edgeOffsets_; }
+  const std::vector<VertexId>& edgeTargets() const { return edgeTargets_; }
+
+  // Faces around a vertex in CCW order (fan after fan). ringFaceLinked(v, i) tells whether
+  // ring face i and the next one (cyclically) share an edge at v, i.e. are consecutive in a fan.
+  std::span<const int> ringFaces(VertexId v) const {
+    return {ringFaces_.data() + ringOffsets_[v], ringFaces_.data() + ringOffsets_[v + 1]};
+  }
+  bool ringFaceLinked(VertexId v, int i) const { return ringLinked_[ringOffsets_[v] + i] != 0; }
+
+  bool isBoundaryVertex(VertexId v) const { return vertexFlags_[v] & kBoundary; }
+  bool isNonManifoldVertex(VertexId v) const { return vertexFlags_[v] & kNonManifold; }
+  bool isIsolatedVertex(VertexId v) const { return valence(v) == 0; }
+
+  // Connected components over edges; isolated vertices get their own component id too,
+  // componentCount() counts only components with at least one triangle.
+  int componentOf(VertexId v) const { return component_[v]; }
+  int componentCount() const { return componentCount_; }
+  // False where orientation could not be made consistent (Moebius-like or non-manifold parts).
+  bool isComponentOrientable(int c) const { return componentOrientable_[c] != 0; }
+
+  const std::vector<Vec3>& faceNormals() const { return faceNormals_; }    // unit, 0 if degenerate
+  const std::vector<Vec3>& vertexNormals() const { return vertexNormals_; }  // area-weighted, unit
+  double faceArea(int f) const { return faceAreas_[f]; }
+
+  double meanEdgeLength() const { return meanEdgeLength_; }
+  const BoundingBox& bbox() const { return bbox_; }
+  int boundaryEdgeCount() const { return boundaryEdges_; }
+  int nonManifoldEdgeCount() const { return nonManifoldEdges_; }
+  int isolatedVertexCount() const { return isolatedVertices_; }
+  int flippedFaceCount() const { return flippedFaces_; }
+
+ private:
+  enum : uint8_t { kBoundary = 1, kNonManifold = 2 };
+  // Returns per face whether its orientation patch is consistent.
+  std::vector<uint8_t> orientFaces(const std::vector<int>& vfOffsets,
+                                   const std::vector<int>& vfFaces);
+  void buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces);
+  void buildEdgeData();
+  void buildComponents(const std::vector<uint8_t>& faceOrientable);
+  void buildGeometry();
+
+  std::vector<Vec3> points_;
+  std::vector<Triangle> triangles_;
+  std::vector<int> edgeOffsets_;
+  std::vector<VertexId> edgeTargets_;
+  std::vector<VertexId> edgeSources_;
+  std::vector<EdgeId> edgeReverse_;
+  std::vector<uint8_t> edgeFaceCounts_;
+  std::vector<int> ringOffsets_;
+  std::vector<int> ringFaces_;
+  std::vector<uint8_t> ringLinked_;
+  std::vector<uint8_t> vertexFlags_;
+  std::vector<int> component_;
+  std::vector<uint8_t> componentOrientable_;
+  int componentCount_ = 0;
+  std::vector<Vec3> faceNormals_;
+  std::vector<Vec3> vertexNormals_;
+  std::vector<double> faceAreas_;
+  double meanEdgeLength_ = 0.0;
+  BoundingBox bbox_;
+  int boundaryEdges_ = 0;
+  int nonManifoldEdges_ = 0;
+  int isolatedVertices_ = 0;
+  int flippedFaces_ = 0;
+};
+
+}  // namespace meshwire::core

@@ -1,0 +1,23 @@
+# Tests: one GoogleTest executable per folder, each folder one layer's unit area.
+file(GLOB support_sources CONFIGURE_DEPENDS support/*.cpp)
+add_library(meshwire_test_support STATIC ${support_sources})
+target_include_directories(meshwire_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(meshwire_test_support PUBLIC meshwire_core_mesh GTest::gtest)
+target_compile_definitions(meshwire_test_support PRIVATE
+  MESHWIRE_CGAL_DATA_DIR="${CMAKE_BINARY_DIR}/cgal-data")
+
+meshwire_test(meshwire_tests_core_mesh DIR core/mesh DEPS meshwire_core_mesh)
+meshwire_test(meshwire_tests_core_fields DIR core/fields DEPS meshwire_core_fields)
+meshwire_test(meshwire_tests_core_sample DIR core/sample DEPS meshwire_core_sample meshwire_core_fields)
+meshwire_test(meshwire_tests_core_wrap DIR core/wrap DEPS meshwire_core_wrap meshwire_core_sample)
+meshwire_test(meshwire_tests_core_smooth DIR core/smooth DEPS meshwire_core_smooth meshwire_core_wrap)
+meshwire_test(meshwire_tests_core_region DIR core/region DEPS meshwire_core_region meshwire_core_wrap)
+if(TARGET meshwire_vtkfilters)
+  meshwire_test(meshwire_tests_vtkfilters DIR vtkfilters DEPS meshwire_vtkfilters)
+endif()
+if(TARGET meshwire-cli)
+  add_subdirectory(cli)
+endif()
+if(TARGET meshwire_ui)
+  add_subdirectory(ui)
+endif()

@@ -1,0 +1,1 @@
+# CLI contract tests (added by the CLI work).

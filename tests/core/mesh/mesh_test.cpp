@@ -1,0 +1,135 @@
+// Mesh topology: CSR edges, CCW one-rings, orientation repair, boundaries, components.
+#include "core/mesh/mesh.h"
+
+#include "core/mesh/errors.h"
+#include "tests/support/test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace meshwire::core {
+namespace {
+
+TEST(Mesh, IcosphereCountsAndEuler) {
+  Mesh mesh(test::icosphere(1.0, 2));
+  EXPECT_EQ(mesh.vertexCount(), 162);
+  EXPECT_EQ(mesh.triangleCount(), 320);
+  EXPECT_EQ(mesh.undirectedEdgeCount(), 480);
+  EXPECT_EQ(mesh.vertexCount() - mesh.undirectedEdgeCount() + mesh.triangleCount(), 2);
+  EXPECT_EQ(mesh.boundaryEdgeCount(), 0);
+  EXPECT_EQ(mesh.nonManifoldEdgeCount(), 0);
+  EXPECT_EQ(mesh.componentCount(), 1);
+  EXPECT_EQ(mesh.flippedFaceCount(), 0);
+}
+
+TEST(Mesh, ReverseEdgesAndSources) {
+  Mesh mesh(test::icosphere(1.0, 1));
+  for (EdgeId e = 0; e < mesh.directedEdgeCount(); ++e) {
+    const EdgeId r = mesh.reverseEdge(e);
+    ASSERT_GE(r, 0);
+    EXPECT_EQ(mesh.edgeSource(r), mesh.edgeTarget(e));
+    EXPECT_EQ(mesh.edgeTarget(r), mesh.edgeSource(e));
+    EXPECT_EQ(mesh.edgeFaceCount(e), 2);
+  }
+}
+
+// Around an outward-oriented sphere vertex, consecutive CCW neighbours a, b satisfy
+// ((a - v) x (b - v)) . n > 0 and each consecutive pair spans a face.
+TEST(Mesh, OneRingsAreCounterClockwise) {
+  Mesh mesh(test::icosphere(2.0, 2));
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    auto ring = mesh.neighbors(v);
+    const int k = static_cast<int>(ring.size());
+    ASSERT_GE(k, 5);
+    for (int i = 0; i < k; ++i) {
+      const Vec3 a = mesh.point(ring[i]) - mesh.point(v);
+      const Vec3 b = mesh.point(ring[(i + 1) % k]) - mesh.point(v);
+      EXPECT_GT(a.cross(b).dot(mesh.point(v)), 0.0) << "vertex " << v;
+      EXPECT_TRUE(mesh.ringFaceLinked(v, i));
+    }
+  }
+}
+
+TEST(Mesh, FlippedFacesAreReoriented) {
+  MeshGeometry g = test::icosphere(1.0, 1);
+  for (size_t f = 0; f < g.triangles.size(); f += 3) std::swap(g.triangles[f][1], g.triangles[f][2]);
+  Mesh mesh(g);
+  EXPECT_GT(mesh.flippedFaceCount(), 0);
+  // Every face normal now points the same way relative to the sphere: all outward or all inward.
+  int outward = 0;
+  for (int f = 0; f < mesh.triangleCount(); ++f) {
+    const Triangle& t = mesh.triangle(f);
+    const Vec3 c = (mesh.point(t[0]) + mesh.point(t[1]) + mesh.point(t[2])) / 3.0;
+    if (mesh.faceNormals()[f].dot(c) > 0) ++outward;
+  }
+  EXPECT_TRUE(outward == 0 || outward == mesh.triangleCount()) << outward;
+  EXPECT_TRUE(mesh.isComponentOrientable(0));
+}
+
+TEST(Mesh, GridBoundaryAndMeanEdgeLength) {
+  Mesh mesh(test::grid(3, 2));
+  // 4x3 vertices, 12 triangles; edges: 3*3 horizontal + 4*2 vertical + 6 diagonals = 23.
+  EXPECT_EQ(mesh.vertexCount(), 12);
+  EXPECT_EQ(mesh.undirectedEdgeCount(), 23);
+  EXPECT_EQ(mesh.boundaryEdgeCount(), 10);
+  EXPECT_NEAR(mesh.meanEdgeLength(), (17.0 + 6.0 * std::sqrt(2.0)) / 23.0, 1e-12);
+  EXPECT_TRUE(mesh.isBoundaryVertex(0));
+  EXPECT_FALSE(mesh.isBoundaryVertex(5));  // interior (1,1)
+  EXPECT_DOUBLE_EQ(mesh.bbox().max.x(), 3.0);
+  EXPECT_DOUBLE_EQ(mesh.bbox().max.y(), 2.0);
+  // A boundary corner's open fan starts at the boundary: (0,0) has faces (0,1,5),(0,5,4).
+  auto ring = mesh.neighbors(0);
+  ASSERT_EQ(ring.size(), 3u);
+  EXPECT_EQ(ring[0], 1);
+  EXPECT_EQ(ring[1], 5);
+  EXPECT_EQ(ring[2], 4);
+}
+
+TEST(Mesh, NonManifoldEdgeAndComponents) {
+  // Three triangles on edge 0-1 (a "book"), plus a separate triangle and an isolated vertex.
+  MeshGeometry g;
+  g.points = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1},
+              {5, 5, 5}, {6, 5, 5}, {5, 6, 5}, {9, 9, 9}};
+  g.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {5, 6, 7}};
+  Mesh mesh(g);
+  EXPECT_EQ(mesh.nonManifoldEdgeCount(), 1);
+  EXPECT_EQ(mesh.componentCount(), 2);
+  EXPECT_EQ(mesh.isolatedVertexCount(), 1);
+  EXPECT_NE(mesh.componentOf(0), mesh.componentOf(5));
+  EXPECT_EQ(mesh.componentOf(0), mesh.componentOf(4));
+  EXPECT_TRUE(mesh.isNonManifoldVertex(0));
+  EXPECT_EQ(mesh.edgeFaceCount(mesh.findEdge(0, 1)), 3);
+  EXPECT_TRUE(mesh.isIsolatedVertex(8));
+}
+
+TEST(Mesh, BowtieVertexHasTwoFans) {
+  MeshGeometry g;
+  g.points = {{0, 0, 0}, {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}};
+  g.triangles = {{0, 1, 2}, {0, 4, 3}};
+  Mesh mesh(g);
+  EXPECT_TRUE(mesh.isNonManifoldVertex(0));
+  EXPECT_EQ(mesh.valence(0), 4);
+  std::set<int> ring(mesh.neighbors(0).begin(), mesh.neighbors(0).end());
+  EXPECT_EQ(ring, (std::set<int>{1, 2, 3, 4}));
+}
+
+TEST(Mesh, RejectsBadIndicesAndNonFinitePoints) {
+  MeshGeometry g = test::fan(4, 1.0, 0.0);
+  g.triangles.push_back({0, 1, 9});
+  EXPECT_THROW(Mesh{g}, InvalidMesh);
+  MeshGeometry h = test::fan(4, 1.0, 0.0);
+  h.triangles.push_back({0, 0, 1});
+  EXPECT_THROW(Mesh{h}, InvalidMesh);
+  MeshGeometry k = test::fan(4, 1.0, 0.0);
+  k.points[2].x() = std::nan("");
+  try {
+    Mesh{k};
+    FAIL();
+  } catch (const InvalidMesh& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 2"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace meshwire::core
