@@ -30,12 +30,34 @@ double normalCurvature(const Mesh& mesh, VertexId v) {
   return minDot > 1.5 ? 0.0 : 1.0 - minDot;
 }
 
+// Max's vertex normal (N. Max, 1999): face normals weighted by sin(angle) / (|a| |b|), i.e.
+// sum of (a x b) / (|a|^2 |b|^2). It is exact for vertices on a sphere, which the tangent-
+// circle reading needs: its error grows like R theta / |e| with a normal off by theta.
+std::vector<Vec3> maxVertexNormals(const Mesh& mesh) {
+  std::vector<Vec3> normals(mesh.vertexCount(), Vec3::Zero());
+  parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+    for (VertexId v = begin; v < end; ++v) {
+      Vec3 sum = Vec3::Zero();
+      for (int f : mesh.ringFaces(v)) {
+        const Triangle& t = mesh.triangle(f);
+        const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+        const Vec3 a = mesh.point(t[(c + 1) % 3]) - mesh.point(v);
+        const Vec3 b = mesh.point(t[(c + 2) % 3]) - mesh.point(v);
+        const double d = a.squaredNorm() * b.squaredNorm();
+        if (d > 0.0) sum += a.cross(b) / d;
+      }
+      const double norm = sum.norm();
+      normals[v] = norm > 0.0 ? Vec3(sum / norm) : mesh.vertexNormals()[v];
+    }
+  });
+  return normals;
+}
+
 // Eq. 2 read as the circle through v and its neighbour that is tangent to the surface at
 // the circle's end: r = |e|^2 / (2 |n . e|). Exact on a sphere with exact normals.
-double circleCurvature(const Mesh& mesh, VertexId v) {
+double circleCurvature(const Mesh& mesh, const std::vector<Vec3>& normals, VertexId v) {
   const int k = mesh.valence(v);
   if (k == 0) return 0.0;
-  const auto& normals = mesh.vertexNormals();
   double sum = 0.0;
   for (VertexId u : mesh.neighbors(v)) {
     const Vec3 e = mesh.point(u) - mesh.point(v);
@@ -148,7 +170,11 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind) {
   };
   switch (kind) {
     case CurvatureKind::Normal: compute(normalCurvature); break;
-    case CurvatureKind::Circle: compute(circleCurvature); break;
+    case CurvatureKind::Circle: {
+      const std::vector<Vec3> normals = maxVertexNormals(mesh);
+      compute([&](const Mesh& m, VertexId v) { return circleCurvature(m, normals, v); });
+      break;
+    }
     case CurvatureKind::CirclePaper: compute(circlePaperCurvature); break;
     case CurvatureKind::Mean: compute(meanCurvature); break;
     case CurvatureKind::Gauss: compute(gaussCurvature); break;

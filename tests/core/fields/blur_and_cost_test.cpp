@@ -1,0 +1,175 @@
+// Blur (eq. 4, Table 1) and costs (eq. 5) against hand computations on tiny meshes, and
+// the change tracking of MeshFields.
+#include "core/fields/curvature_blur.h"
+#include "core/fields/edge_costs.h"
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/errors.h"
+
+#include "tests/support/test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace meshwire::core {
+namespace {
+
+TEST(Blur, TableOneSigma) {
+  EXPECT_EQ(tableSigma(6), 0.85);
+  EXPECT_EQ(tableSigma(7), 0.85);
+  EXPECT_EQ(tableSigma(8), 1.7);
+  EXPECT_EQ(tableSigma(16), 1.7);
+  EXPECT_EQ(tableSigma(17), 2.5);
+  EXPECT_EQ(tableSigma(36), 2.5);
+  EXPECT_EQ(tableSigma(37), 3.5);
+}
+
+TEST(Blur, NormalizedKeepsAConstantField) {
+  Mesh mesh(test::icosphere(1.0, 2));
+  std::vector<float> ones(mesh.vertexCount(), 1.0f);
+  for (int rings : {1, 2, 3}) {
+    const auto bac = blurCurvature(mesh, ones, {BlurMode::Normalized, rings, {}});
+    for (float x : bac) ASSERT_NEAR(x, 1.0f, 1e-6f);
+  }
+}
+
+// Eq. 4 by hand on a 7-vertex fan (centre 0 and six ring vertices at distance 1 in the
+// plane): k = 6, Table 1 sigma = 0.85, BAC(0) = sum_i AC(i) e^{-1/(2 s^2)} / (sqrt(2 pi) s).
+TEST(Blur, PaperMatchesHandComputationOnAFan) {
+  Mesh mesh(test::fan(6, 1.0, 0.0));
+  std::vector<float> ac = {0.9f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
+  const auto bac = blurCurvature(mesh, ac, {BlurMode::Paper, 1, {}});
+  const double s = 0.85;
+  const double w = std::exp(-1.0 / (2 * s * s)) / (std::sqrt(2 * M_PI) * s);
+  EXPECT_NEAR(bac[0], (0.1 + 0.2 + 0.3 + 0.4 + 0.5 + 0.6) * w, 1e-6);
+  // Ring vertex 1: neighbours 0 (distance 1), 2 and 6 (distance 1 too: a regular hexagon).
+  EXPECT_NEAR(bac[1], (0.9 + 0.2 + 0.6) * w, 1e-6);
+  // The normalized reading on the same fan (sigma 1 L, L = 1): weights over ring + centre,
+  // divided by their sum, then the field rescaled so its maximum is 1.
+  const auto normalized = blurCurvature(mesh, ac, {BlurMode::Normalized, 1, 1.0});
+  ASSERT_DOUBLE_EQ(mesh.meanEdgeLength(), 1.0);
+  const double wn = std::exp(-0.5);
+  std::vector<double> expected(7);
+  expected[0] = (0.9 + wn * 2.1) / (1 + 6 * wn);
+  for (int i = 1; i <= 6; ++i) {
+    const int prev = i == 1 ? 6 : i - 1, next = i == 6 ? 1 : i + 1;
+    expected[i] = (ac[i] + wn * (ac[0] + ac[prev] + ac[next])) / (1 + 3 * wn);
+  }
+  const double maxExpected = *std::max_element(expected.begin(), expected.end());
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(normalized[i], expected[i] / maxExpected, 1e-6) << i;
+}
+
+TEST(Blur, RejectsBadOptions) {
+  Mesh mesh(test::fan(6, 1.0, 0.0));
+  std::vector<float> ac(7, 0.5f);
+  EXPECT_THROW(blurCurvature(mesh, ac, {BlurMode::Normalized, 0, {}}), InvalidArgument);
+  EXPECT_THROW(blurCurvature(mesh, ac, {BlurMode::Normalized, 1, -1.0}), InvalidArgument);
+}
+
+// A 4-vertex strip: triangles (0,1,2), (1,3,2). BAC = 0.2, 0.9, 0.5, 0.1.
+TEST(Cost, DirectionTermAndCostByHand) {
+  MeshGeometry g;
+  g.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  g.triangles = {{0, 1, 2}, {1, 3, 2}};
+  Mesh mesh(g);
+  std::vector<float> bac = {0.2f, 0.9f, 0.5f, 0.1f};
+  // Neighbours of 0: 1 (0.9) and 2 (0.5): o = 1, a = (1, 0, 0).
+  EXPECT_EQ(strongestNeighbour(mesh, bac, 0), 1);
+  const EdgeId e02 = mesh.findEdge(0, 2);
+  // BAC(2) > BAC(0): fd = 1 + cos(a, b) with b = (0, 1, 0): 1.
+  EXPECT_NEAR(directionTerm(mesh, bac, 1, e02), 1.0, 1e-12);
+  const EdgeId e01 = mesh.findEdge(0, 1);
+  EXPECT_NEAR(directionTerm(mesh, bac, 1, e01), 2.0, 1e-12);
+  // Edge 1 -> 2 from vertex 1: o(1) = 2 (0.5 beats 0.2 and 0.1), BAC(2) < BAC(1):
+  // fd = 1 + cos(a, -b) with a = b = (-1, 1, 0): 0.
+  const EdgeId e12 = mesh.findEdge(1, 2);
+  EXPECT_NEAR(directionTerm(mesh, bac, 2, e12), 0.0, 1e-12);
+
+  CostOptions options;
+  options.mode = CostMode::Paper;
+  options.threshold = 0.75;
+  const EdgeCosts costs = computeEdgeCosts(mesh, bac, {}, options);
+  EXPECT_EQ(costs.featureMask, (std::vector<uint8_t>{0, 1, 0, 0}));
+  // cost(0 -> 1) = 0.43 * 1 + 0.43 * 2 + 0.14 * 0.9; cost(0 -> 2) = 0.43 * 1 + 0.14 * 0.5.
+  EXPECT_NEAR(costs.cost[e01], 0.43 + 0.86 + 0.126, 1e-6);
+  EXPECT_NEAR(costs.cost[e02], 0.43 + 0.07, 1e-6);
+  EXPECT_NEAR(costs.cost[e12], 0.14 * 0.5, 1e-6);
+  // W = (MAX - cost) / MAX, directed.
+  EXPECT_NEAR(costs.weight[e01], (costs.maxCost - costs.cost[e01]) / costs.maxCost, 1e-6);
+  EXPECT_NEAR(costs.maxCost, 0.43 + 0.86 + 0.126, 1e-6);
+}
+
+// Per unit length, every crease edge is cheaper than every face edge, and edges far from
+// the creases (at a face centre) cost over 50 times a crease edge.
+TEST(Cost, DefaultIsSymmetricPositiveAndPrefersFeatureEdges) {
+  Mesh mesh(test::cube(1.0, 6));
+  MeshFields fields(mesh);
+  const FieldSet& f = fields.update();
+  double creaseMax = 0.0, faceMin = 1e30, centreMin = 1e30;
+  for (EdgeId e = 0; e < mesh.directedEdgeCount(); ++e) {
+    ASSERT_GT(f.weight[e], 0.0f);
+    ASSERT_FLOAT_EQ(f.weight[e], f.weight[mesh.reverseEdge(e)]);
+    const Vec3 a = mesh.point(mesh.edgeSource(e)), b = mesh.point(mesh.edgeTarget(e));
+    const Vec3 mid = (a + b) / 2.0;
+    int planes = 0;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(mid[k]) < 1e-9 || std::abs(mid[k] - 1.0) < 1e-9) ++planes;
+    const double perLength = f.weight[e] / ((a - b).norm() / mesh.meanEdgeLength());
+    if (planes >= 2) {
+      creaseMax = std::max(creaseMax, perLength);
+    } else {
+      faceMin = std::min(faceMin, perLength);
+      if ((a - Vec3(0.5, 0.5, 0.0)).norm() < 1e-9) centreMin = std::min(centreMin, perLength);
+    }
+  }
+  EXPECT_LT(creaseMax, faceMin);
+  EXPECT_LT(creaseMax * 50.0, centreMin);
+}
+
+TEST(MeshFields, WeightChangeRecomputesCostsOnly) {
+  Mesh mesh(test::icosphere(1.0, 2));
+  MeshFields fields(mesh);
+  fields.update();
+  FieldOptions options = fields.options();
+  options.cost.wz = 0.5;
+  fields.setOptions(options);
+  fields.update();
+  EXPECT_EQ(fields.curvatureRuns(), 1);
+  EXPECT_EQ(fields.blurRuns(), 1);
+  EXPECT_EQ(fields.costRuns(), 2);
+  options.blur.rings = 2;
+  fields.setOptions(options);
+  fields.update();
+  EXPECT_EQ(fields.curvatureRuns(), 1);
+  EXPECT_EQ(fields.blurRuns(), 2);
+  EXPECT_EQ(fields.costRuns(), 3);
+  options.curvature.kind = CurvatureKind::Circle;
+  fields.setOptions(options);
+  fields.update();
+  EXPECT_EQ(fields.curvatureRuns(), 2);
+}
+
+TEST(MeshFields, CancelThrows) {
+  Mesh mesh(test::icosphere(1.0, 1));
+  MeshFields fields(mesh);
+  EXPECT_THROW(fields.update([](double) { return false; }), Cancelled);
+}
+
+TEST(MeshFields, OneAndTwoThreadsAgree) {
+  Mesh mesh(test::icosphere(1.0, 5));
+  setenv("MESHWIRE_THREADS", "1", 1);
+  MeshFields one(mesh);
+  const FieldSet a = one.update();
+  setenv("MESHWIRE_THREADS", "2", 1);
+  MeshFields two(mesh);
+  const FieldSet b = two.update();
+  unsetenv("MESHWIRE_THREADS");
+  EXPECT_EQ(a.ac, b.ac);
+  EXPECT_EQ(a.bac, b.bac);
+  EXPECT_EQ(a.weight, b.weight);
+}
+
+}  // namespace
+}  // namespace meshwire::core
