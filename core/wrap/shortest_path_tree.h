@@ -1,0 +1,86 @@
+// Reusable Dijkstra engine over the mesh's directed CSR edges (paper 3.4.2, geometric wrapping):
+// full trees (scissors), on-the-fly growth that resumes (livewire), sphere windows (livelane).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace meshwire::core {
+
+// Livelane's virtual sphere: only vertices with |p - centre| <= radius are entered.
+struct SphereWindow {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0;
+};
+
+// One shortest-path tree, rooted at a source, over non-negative per-directed-edge weights
+// (edge <u, v> relaxed with weights[e], e in CSR order). Vertices are settled in increasing
+// (distance, vertex id) order, so stopping and resuming gives exactly the full tree's prefix,
+// and ties go to the lowest id. Per-vertex state is stamped with a generation: reset() costs
+// O(1), not O(V). Not thread-safe; one instance per concurrent search.
+class ShortestPathTree {
+ public:
+  static constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+  // Allocates the per-vertex arrays once (12 bytes a vertex). The mesh must outlive the tree.
+  explicit ShortestPathTree(const Mesh& mesh);
+
+  // Starts a new search from `source`. `weights` (size directedEdgeCount(), finite, >= 0)
+  // must stay alive while the tree is grown. With a window, vertices outside it are never
+  // reached (the source is always inside). Throws InvalidArgument on a bad source or size.
+  void reset(std::span<const float> weights, VertexId source,
+             std::optional<SphereWindow> window = std::nullopt);
+
+  // Settles every vertex reachable from the source (inside the window).
+  void growAll();
+  // Settles vertices until `target` is settled or nothing is left; returns isSettled(target).
+  // Resumes where the previous call stopped; costs nothing if the target is already settled.
+  bool growUntilSettled(VertexId target);
+
+  VertexId source() const { return source_; }
+  bool hasSource() const { return source_ >= 0; }
+  bool isSettled(VertexId v) const { return nodes_[v].mark == settledMark(); }
+  bool isReached(VertexId v) const { return nodes_[v].mark >= reachedMark(); }
+  // True once the frontier is empty: every reachable vertex is settled.
+  bool exhausted() const { return heap_.empty(); }
+  // Shortest distance of a settled vertex (kInfinity otherwise).
+  float distance(VertexId v) const { return isSettled(v) ? nodes_[v].dist : kInfinity; }
+  // Tree parent of a settled vertex (-1 for the source and for unsettled vertices).
+  VertexId parent(VertexId v) const { return isSettled(v) ? nodes_[v].parent : -1; }
+  // The tree path source -> v (source first); empty if v is not settled.
+  std::vector<VertexId> pathTo(VertexId v) const;
+  // Vertices in settling order (the source first).
+  std::span<const VertexId> settledVertices() const { return settled_; }
+  const std::optional<SphereWindow>& window() const { return window_; }
+  const Mesh& mesh() const { return mesh_; }
+
+ private:
+  struct Node {
+    float dist;
+    uint32_t mark;  // 2 * generation: reached (in the heap); 2 * generation + 1: settled
+    VertexId parent;
+  };
+  uint32_t reachedMark() const { return 2 * generation_; }
+  uint32_t settledMark() const { return 2 * generation_ + 1; }
+  template <bool kWindowed>
+  void grow(VertexId target);
+  bool insideWindow(VertexId v) const;
+
+  const Mesh& mesh_;
+  std::vector<Node> nodes_;
+  // Lazy-deletion binary min-heap of (float bits of dist << 32 | vertex): for non-negative
+  // floats the bit pattern orders like the value and the low word breaks ties by lowest id.
+  std::vector<uint64_t> heap_;
+  std::vector<VertexId> settled_;
+  std::span<const float> weights_;
+  std::optional<SphereWindow> window_;
+  VertexId source_ = -1;
+  uint32_t generation_ = 0;
+};
+
+}  // namespace meshwire::core

@@ -1,0 +1,48 @@
+// Geometric snapping (paper 3.4.1): hill-climbing on the vertex potential F = wz fz + wg fg,
+// the eq. 5 cost choosing the direction, as fixed in ALGORITHMS.md section 4.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/mesh.h"
+
+namespace meshwire::core {
+
+enum class SnapStrategy { Adjacent, Euclidean, Hops };
+std::string toString(SnapStrategy strategy);              // "adjacent", "euclidean", "hops"
+SnapStrategy parseSnapStrategy(const std::string& name);  // throws InvalidArgument
+
+struct SnapOptions {
+  SnapStrategy strategy = SnapStrategy::Adjacent;
+  // Euclidean radius d: absolute, else in units of L, else (paper) the distance from the
+  // current vertex to its farthest one-ring neighbour, re-evaluated at every move.
+  std::optional<double> radius;
+  std::optional<double> radiusEdges;
+  int hops = 3;          // candidates within at most this many edges
+  int maxMoves = 10000;  // guards against bugs only: F strictly increases
+  // eq. 5's direction weight for candidates that are not neighbours of u (FieldSet carries
+  // wz and wg but not wd); neighbours use FieldSet::cost as computed by the fields.
+  double wd = 0.43;
+};
+
+struct SnapResult {
+  VertexId start = -1;
+  VertexId end = -1;
+  std::vector<VertexId> trajectory;  // every vertex visited, start first, end last
+  int moves = 0;                     // trajectory.size() - 1
+};
+
+// Throws InvalidArgument on a start out of range, fields of the wrong size, hops < 1 or a
+// non-positive radius. Work is local: a candidate search touches only the vertices it visits.
+//
+// cost(u, v) for a candidate v: FieldSet::cost of the directed edge u -> v when v is a
+// neighbour of u; otherwise eq. 5 evaluated on the pair, cost = wz fz(v) + wd fd(u, v) +
+// wg fg(v) = F(v) + wd fd(u, v), with fd's b = v - u and o = u's neighbour of largest BAC
+// (lowest id on ties), exactly as for an edge.
+SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
+                      const SnapOptions& options = {});
+
+}  // namespace meshwire::core
