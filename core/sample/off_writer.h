@@ -1,0 +1,16 @@
+// ASCII OFF output for generated meshes (the `sample` command's mesh file); the matching
+// reader is core/mesh/off_reader.h.
+#pragma once
+
+#include <string>
+
+#include "core/mesh/mesh_types.h"
+
+namespace meshwire::core {
+
+// Writes "OFF", "V T 0", one "x y z" line per point (%.9g) and one "3 a b c" line per
+// triangle. Writes path + ".tmp" first and renames it over path, so a failed write never
+// destroys an existing file. Throws IoError naming the path.
+void writeOff(const std::string& path, const MeshGeometry& geometry);
+
+}  // namespace meshwire::core
