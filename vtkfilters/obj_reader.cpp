@@ -1,0 +1,112 @@
+// OBJ parsing in two passes (count `v` lines, then read), line by line so a large file is
+// never held whole; every problem is reported as path:line.
+#include "vtkfilters/obj_reader.h"
+
+#include "core/mesh/errors.h"
+#include "vtkfilters/mesh_file_checks.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string_view>
+
+namespace meshwire::vtk {
+namespace {
+
+void splitWords(std::string_view line, std::vector<std::string_view>& words) {
+  words.clear();
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    size_t j = i;
+    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+    if (j > i) words.push_back(line.substr(i, j - i));
+    i = j;
+  }
+}
+
+}  // namespace
+
+FileGeometry readObj(const std::string& path) {
+  checkReadableFile(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::IoError(path + ": cannot be opened for reading");
+  std::string line;
+  int64_t vertexLines = 0;
+  while (std::getline(in, line)) {
+    if (line.find('\0') != std::string::npos)
+      throw core::InvalidMesh(path + ": binary data in an OBJ (text) file");
+    if (line.size() > 1 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++vertexLines;
+  }
+  if (in.bad()) throw core::IoError(path + ": read error");
+  in.clear();
+  in.seekg(0);
+
+  FileGeometry geometry;
+  geometry.points.reserve(static_cast<size_t>(vertexLines));
+  std::vector<std::string_view> words;
+  std::vector<int> polygon;
+  int lineNo = 0;
+  bool allColoured = true;
+  auto fail = [&](const std::string& what) -> void {
+    throw core::InvalidMesh(path + ":" + std::to_string(lineNo) + ": " + what);
+  };
+  auto parseDouble = [&](std::string_view word) {
+    double value = 0;
+    auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || ptr != word.data() + word.size())
+      fail("expected a number, found '" + std::string(word.substr(0, 40)) + "'");
+    return value;
+  };
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    splitWords(line, words);
+    if (words.empty()) continue;
+    if (words[0] == "v") {
+      const size_t v = geometry.points.size();
+      if (words.size() < 4) fail("vertex " + std::to_string(v) + " has fewer than 3 coordinates");
+      core::Vec3 p;
+      for (int k = 0; k < 3; ++k) {
+        p[k] = parseDouble(words[1 + k]);
+        if (!std::isfinite(p[k])) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
+      }
+      geometry.points.push_back(p);
+      if (words.size() >= 7 && allColoured) {
+        std::array<uint8_t, 3> rgb{};
+        for (int k = 0; k < 3; ++k)
+          rgb[k] = static_cast<uint8_t>(std::clamp(parseDouble(words[4 + k]) * 255.0 + 0.5, 0.0, 255.0));
+        geometry.colors.push_back(rgb);
+      } else {
+        allColoured = false;
+      }
+    } else if (words[0] == "f") {
+      const int64_t nv = static_cast<int64_t>(geometry.points.size());
+      if (words.size() < 4)
+        fail("face has " + std::to_string(words.size() - 1) + " vertices (at least 3 needed)");
+      polygon.clear();
+      for (size_t i = 1; i < words.size(); ++i) {
+        std::string_view ref = words[i].substr(0, words[i].find('/'));
+        int64_t id = 0;
+        auto [ptr, ec] = std::from_chars(ref.data(), ref.data() + ref.size(), id);
+        if (ec != std::errc() || ptr != ref.data() + ref.size() || id == 0)
+          fail("bad vertex reference '" + std::string(words[i].substr(0, 40)) + "'");
+        // Negative ids count back from the vertices read so far; positive ones may refer
+        // forward, so they are checked against the total.
+        const int64_t index = id < 0 ? nv + id : id - 1;
+        if (index < 0 || index >= vertexLines)
+          fail("face refers to vertex " + std::to_string(id) + ", but the file has " +
+               std::to_string(vertexLines) + " vertices");
+        polygon.push_back(static_cast<int>(index));
+      }
+      for (size_t i = 1; i + 1 < polygon.size(); ++i)
+        geometry.triangles.push_back({polygon[0], polygon[i], polygon[i + 1]});
+    }
+    // vt, vn, g, o, s, usemtl, mtllib, l, p: not geometry of the surface.
+  }
+  if (!allColoured || geometry.colors.size() != geometry.points.size()) geometry.colors.clear();
+  return geometry;
+}
+
+}  // namespace meshwire::vtk

@@ -1,0 +1,85 @@
+// Collects VTK messages during one read or write so they can become exceptions.
+#include "vtkfilters/vtk_error_capture.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+
+namespace meshwire::vtk {
+
+class CapturingOutputWindow : public vtkOutputWindow {
+ public:
+  static CapturingOutputWindow* New();
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow)
+  ScopedVtkErrorCapture* owner = nullptr;
+
+  void DisplayText(const char* text) override { add(text, false); }
+  void DisplayErrorText(const char* text) override { add(text, true); }
+  void DisplayWarningText(const char* text) override { add(text, false); }
+  void DisplayGenericWarningText(const char* text) override { add(text, false); }
+  void DisplayDebugText(const char*) override {}
+
+ private:
+  void add(const char* text, bool error) {
+    if (!owner || !text) return;
+    (error ? owner->errors_ : owner->warnings_).push_back(stripVtkPrefix(text));
+  }
+};
+vtkStandardNewMacro(CapturingOutputWindow);
+
+std::string stripVtkPrefix(const std::string& message) {
+  std::string text = message;
+  // "ERROR: In file, line N\n" then "vtkClass (0x...): message"
+  if (auto nl = text.find('\n'); nl != std::string::npos && text.rfind("ERROR", 0) == 0)
+    text = text.substr(nl + 1);
+  if (auto nl = text.find('\n'); nl != std::string::npos && text.rfind("Warning", 0) == 0)
+    text = text.substr(nl + 1);
+  if (text.rfind("vtk", 0) == 0) {
+    if (auto colon = text.find("): "); colon != std::string::npos) text = text.substr(colon + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+ScopedVtkErrorCapture::ScopedVtkErrorCapture() {
+  previous_ = vtkOutputWindow::GetInstance();
+  auto window = vtkSmartPointer<CapturingOutputWindow>::New();
+  window->owner = this;
+  window_ = window;
+  vtkOutputWindow::SetInstance(window_);
+  callback_ = vtkSmartPointer<vtkCallbackCommand>::New();
+  callback_->SetCallback(&ScopedVtkErrorCapture::onEvent);
+  callback_->SetClientData(this);
+}
+
+ScopedVtkErrorCapture::~ScopedVtkErrorCapture() {
+  for (auto& [object, tag] : observed_) object->RemoveObserver(tag);
+  static_cast<CapturingOutputWindow*>(window_.GetPointer())->owner = nullptr;
+  vtkOutputWindow::SetInstance(previous_);
+}
+
+void ScopedVtkErrorCapture::observe(vtkObject* object) {
+  unsigned long errorTag = object->AddObserver(vtkCommand::ErrorEvent, callback_);
+  unsigned long warningTag = object->AddObserver(vtkCommand::WarningEvent, callback_);
+  observed_.emplace_back(object, errorTag);
+  observed_.emplace_back(object, warningTag);
+}
+
+std::string ScopedVtkErrorCapture::errorText() const {
+  std::string text;
+  for (const std::string& e : errors_) {
+    if (!text.empty()) text += "; ";
+    text += e;
+  }
+  return text;
+}
+
+void ScopedVtkErrorCapture::onEvent(vtkObject*, unsigned long event, void* clientData,
+                                    void* callData) {
+  auto* self = static_cast<ScopedVtkErrorCapture*>(clientData);
+  std::string text = callData ? stripVtkPrefix(static_cast<const char*>(callData)) : "";
+  (event == vtkCommand::ErrorEvent ? self->errors_ : self->warnings_).push_back(text);
+}
+
+}  // namespace meshwire::vtk
