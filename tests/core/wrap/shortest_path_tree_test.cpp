@@ -1,0 +1,158 @@
+// Dijkstra engine: hand-computed paths, the reference tree with its tie rule, resuming,
+// windows and stamps reused across many searches.
+#include "core/wrap/shortest_path_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/mesh/errors.h"
+#include "tests/core/wrap/wrap_test_util.h"
+#include "tests/support/test_meshes.h"
+
+namespace meshwire::core {
+namespace {
+
+using test::edgeWeights;
+using test::grid;
+
+// grid(4, 4): vertex (i, j) has id 5 j + i; each quad is split by the (i, j)-(i+1, j+1) diagonal.
+int gid(int i, int j) { return 5 * j + i; }
+
+// Weight 1 along the bottom row and the right column (both directions), 10 elsewhere.
+std::vector<float> laneWeights(const Mesh& mesh) {
+  return edgeWeights(mesh, [&](int u, int v) {
+    const Vec3 a = mesh.point(u), b = mesh.point(v);
+    const bool bottom = a.y() == 0 && b.y() == 0;
+    const bool right = a.x() == 4 && b.x() == 4;
+    return bottom || right ? 1.0f : 10.0f;
+  });
+}
+
+TEST(ShortestPathTree, HandComputedLanePaths) {
+  Mesh mesh(grid(4, 4));
+  auto w = laneWeights(mesh);
+  ShortestPathTree tree(mesh);
+  tree.reset(w, gid(0, 0));
+  tree.growAll();
+  EXPECT_EQ(tree.pathTo(gid(4, 4)), (std::vector<VertexId>{0, 1, 2, 3, 4, 9, 14, 19, 24}));
+  EXPECT_FLOAT_EQ(tree.distance(gid(4, 4)), 8.0f);
+  // The centre: the diagonal 0-6-12 (20) beats every route using the lane (>= 21).
+  EXPECT_EQ(tree.pathTo(gid(2, 2)), (std::vector<VertexId>{0, 6, 12}));
+  EXPECT_FLOAT_EQ(tree.distance(gid(2, 2)), 20.0f);
+  EXPECT_EQ(tree.pathTo(0), (std::vector<VertexId>{0}));
+  EXPECT_EQ(tree.settledVertices().size(), 25u);
+  EXPECT_EQ(tree.settledVertices().front(), 0);
+}
+
+TEST(ShortestPathTree, TiesGoToTheLowestIdSettledFirst) {
+  Mesh mesh(grid(4, 4));
+  auto unit = edgeWeights(mesh, [](int, int) { return 1.0f; });
+  ShortestPathTree tree(mesh);
+  tree.reset(unit, 0);
+  tree.growAll();
+  // (2, 1) is 2 hops away via (1, 0) or (1, 1): (1, 0) = 1 has the lower id.
+  EXPECT_EQ(tree.pathTo(gid(2, 1)), (std::vector<VertexId>{0, 1, 7}));
+  // (1, 2) via (0, 1) = 5 or (1, 1) = 6: 5.
+  EXPECT_EQ(tree.pathTo(gid(1, 2)), (std::vector<VertexId>{0, 5, 11}));
+}
+
+TEST(ShortestPathTree, MatchesReferenceTreeWithManyTies) {
+  Mesh mesh(grid(9, 7, true));
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(1, 3);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = static_cast<float>(pick(rng));  // directed, small integers
+  ShortestPathTree tree(mesh);
+  for (int source : {0, 37, 79}) {
+    auto ref = test::referenceTree(mesh, w, source);
+    tree.reset(w, source);
+    tree.growAll();
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+      ASSERT_EQ(tree.distance(v), static_cast<float>(ref.dist[v])) << "vertex " << v;
+      ASSERT_EQ(tree.parent(v), ref.parent[v]) << "vertex " << v << " from " << source;
+    }
+  }
+}
+
+TEST(ShortestPathTree, ResumedGrowthEqualsFullTree) {
+  Mesh mesh(grid(20, 20, true));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.5f, 2.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = u(rng);
+  ShortestPathTree full(mesh), lazy(mesh);
+  full.reset(w, 210);
+  full.growAll();
+  lazy.reset(w, 210);
+  std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
+  size_t settledBefore = 0;
+  for (int k = 0; k < 200; ++k) {
+    const int t = vertex(rng);
+    ASSERT_TRUE(lazy.growUntilSettled(t));
+    ASSERT_EQ(lazy.pathTo(t), full.pathTo(t));
+    ASSERT_EQ(lazy.distance(t), full.distance(t));
+    ASSERT_GE(lazy.settledVertices().size(), settledBefore);
+    settledBefore = lazy.settledVertices().size();
+  }
+  // Growth stops at the target: a near target settles only a few vertices.
+  lazy.reset(w, 210);
+  lazy.growUntilSettled(211);
+  EXPECT_LT(lazy.settledVertices().size(), 30u);
+  EXPECT_FALSE(lazy.isSettled(0));
+  EXPECT_FALSE(lazy.exhausted());
+}
+
+TEST(ShortestPathTree, WindowKeepsTheSearchInsideTheSphere) {
+  Mesh mesh(grid(20, 20));
+  auto w = edgeWeights(mesh, [&](int a, int b) {
+    return static_cast<float>((mesh.point(a) - mesh.point(b)).norm());
+  });
+  ShortestPathTree tree(mesh);
+  const VertexId s = 10 * 21 + 10;
+  tree.reset(w, s, SphereWindow{mesh.point(s), 3.5});
+  tree.growAll();
+  // Disc of radius 3.5 around (10, 10) on the unit lattice: 37 lattice points.
+  EXPECT_EQ(tree.settledVertices().size(), 37u);
+  for (VertexId v : tree.settledVertices()) EXPECT_LE((mesh.point(v) - mesh.point(s)).norm(), 3.5);
+  EXPECT_FALSE(tree.isSettled(10 * 21 + 14));
+  EXPECT_FALSE(tree.growUntilSettled(10 * 21 + 14));
+  EXPECT_TRUE(tree.exhausted());
+}
+
+TEST(ShortestPathTree, StampsIsolateConsecutiveSearches) {
+  Mesh mesh(grid(6, 6));
+  auto w = edgeWeights(mesh, [](int, int) { return 1.0f; });
+  ShortestPathTree tree(mesh);
+  tree.reset(w, 0);
+  tree.growAll();
+  tree.reset(w, 48);
+  EXPECT_FALSE(tree.isSettled(48));  // reached, on the heap, not yet settled
+  EXPECT_TRUE(tree.isReached(48));
+  EXPECT_TRUE(tree.settledVertices().empty());
+  EXPECT_FALSE(tree.isReached(0));  // nothing of the old search survives
+  EXPECT_TRUE(tree.growUntilSettled(47));
+  EXPECT_EQ(tree.pathTo(47), (std::vector<VertexId>{48, 47}));
+  EXPECT_TRUE(tree.pathTo(0).empty());  // not settled in this search
+  EXPECT_EQ(tree.distance(0), ShortestPathTree::kInfinity);
+}
+
+TEST(ShortestPathTree, DisconnectedAndBadInput) {
+  MeshGeometry g;
+  g.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 0, 0}, {6, 0, 0}, {5, 1, 0}};
+  g.triangles = {{0, 1, 2}, {3, 4, 5}};
+  Mesh mesh(g);
+  auto w = edgeWeights(mesh, [](int, int) { return 1.0f; });
+  ShortestPathTree tree(mesh);
+  tree.reset(w, 0);
+  EXPECT_FALSE(tree.growUntilSettled(4));
+  EXPECT_TRUE(tree.exhausted());
+  EXPECT_EQ(tree.settledVertices().size(), 3u);
+  EXPECT_TRUE(tree.pathTo(4).empty());
+  EXPECT_THROW(tree.reset(w, 6), InvalidArgument);
+  std::vector<float> shortWeights(3, 1.0f);
+  EXPECT_THROW(tree.reset(shortWeights, 0), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace meshwire::core
