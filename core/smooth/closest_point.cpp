@@ -113,60 +113,62 @@ TriangleClosestPoint::TriangleClosestPoint(const std::vector<Vec3>& points,
       if (k < 0 || k >= static_cast<int>(points.size()))
         throw InvalidArgument("TriangleClosestPoint: triangle index out of range");
 
-  triangleIds_.resize(n);
-  std::iota(triangleIds_.begin(), triangleIds_.end(), 0);
-  std::vector<Vec3> centroids(n);
+  // Partitioning contiguous (centroid, id) records keeps the build streaming through memory;
+  // sorting ids that point elsewhere costs a cache miss per comparison on large meshes.
+  std::vector<BuildItem> items(n);
   for (int f = 0; f < n; ++f)
-    centroids[f] =
-        (points[triangles[f][0]] + points[triangles[f][1]] + points[triangles[f][2]]) / 3.0;
-  corners_.resize(3 * static_cast<size_t>(n));
-  for (int f = 0; f < n; ++f)
-    for (int k = 0; k < 3; ++k) corners_[3 * f + k] = points[triangles[f][k]];
-
+    items[f] = {(points[triangles[f][0]] + points[triangles[f][1]] + points[triangles[f][2]]) / 3.0,
+                f};
   nodes_.reserve(2 * (n / kLeafSize + 1));
-  build(0, n, centroids, 0);
+  build(items, 0, n, 0);
 
-  // The build permuted triangleIds_; lay the corners out in the same (leaf) order.
-  std::vector<Vec3> ordered(corners_.size());
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) ordered[3 * i + k] = corners_[3 * triangleIds_[i] + k];
-  corners_.swap(ordered);
+  triangleIds_.resize(n);
+  corners_.resize(3 * static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    triangleIds_[i] = items[i].id;
+    for (int k = 0; k < 3; ++k) corners_[3 * i + k] = points[triangles[items[i].id][k]];
+  }
+  // Boxes bottom-up: children always have larger indices than their parent.
+  for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {
+    Node& node = nodes_[i];
+    if (node.left < 0) {
+      node.lo = node.hi = corners_[3 * node.first];
+      for (int j = 3 * node.first; j < 3 * (node.first + node.count); ++j) {
+        node.lo = node.lo.cwiseMin(corners_[j]);
+        node.hi = node.hi.cwiseMax(corners_[j]);
+      }
+    } else {
+      node.lo = nodes_[node.left].lo.cwiseMin(nodes_[node.right].lo);
+      node.hi = nodes_[node.left].hi.cwiseMax(nodes_[node.right].hi);
+    }
+  }
 }
 
-int TriangleClosestPoint::build(int first, int count, std::vector<Vec3>& centroids, int depth) {
+int TriangleClosestPoint::build(std::vector<BuildItem>& items, int first, int count, int depth) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  Eigen::Vector3d clo = lo, chi = hi;
-  for (int i = first; i < first + count; ++i) {
-    const int f = triangleIds_[i];
-    for (int k = 0; k < 3; ++k) {
-      lo = lo.cwiseMin(corners_[3 * f + k]);
-      hi = hi.cwiseMax(corners_[3 * f + k]);
-    }
-    clo = clo.cwiseMin(centroids[f]);
-    chi = chi.cwiseMax(centroids[f]);
-  }
-  nodes_[index].lo = lo;
-  nodes_[index].hi = hi;
   // Depth guard: identical centroids cannot be split, stop rather than recurse forever.
   if (count <= kLeafSize || depth > 60) {
     nodes_[index].first = first;
     nodes_[index].count = count;
     return index;
   }
+  Eigen::Vector3d lo = items[first].centroid, hi = lo;
+  for (int i = first + 1; i < first + count; ++i) {
+    lo = lo.cwiseMin(items[i].centroid);
+    hi = hi.cwiseMax(items[i].centroid);
+  }
   int axis = 0;
-  (chi - clo).maxCoeff(&axis);
+  (hi - lo).maxCoeff(&axis);
   const int half = count / 2;
-  std::nth_element(triangleIds_.begin() + first, triangleIds_.begin() + first + half,
-                   triangleIds_.begin() + first + count, [&](int x, int y) {
-                     if (centroids[x][axis] != centroids[y][axis])
-                       return centroids[x][axis] < centroids[y][axis];
-                     return x < y;
+  std::nth_element(items.begin() + first, items.begin() + first + half,
+                   items.begin() + first + count, [axis](const BuildItem& x, const BuildItem& y) {
+                     if (x.centroid[axis] != y.centroid[axis])
+                       return x.centroid[axis] < y.centroid[axis];
+                     return x.id < y.id;
                    });
-  const int left = build(first, half, centroids, depth + 1);
-  const int right = build(first + half, count - half, centroids, depth + 1);
+  const int left = build(items, first, half, depth + 1);
+  const int right = build(items, first + half, count - half, depth + 1);
   nodes_[index].left = left;
   nodes_[index].right = right;
   return index;

@@ -46,7 +46,11 @@ class TriangleClosestPoint {
     int first = 0;  // leaf: range [first, first + count) of the leaf-ordered triangles
     int count = 0;
   };
-  int build(int first, int count, std::vector<Vec3>& centroids, int depth);
+  struct BuildItem {
+    Vec3 centroid;
+    int id;
+  };
+  int build(std::vector<BuildItem>& items, int first, int count, int depth);
 
   std::vector<Node> nodes_;
   // Leaf-ordered triangle corners (3 per triangle) and their original ids: the query reads

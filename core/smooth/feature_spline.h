@@ -44,7 +44,10 @@ struct SmoothedCurve {
 // the end). seedPositions: indices into path of the user and automatic seeds (any order).
 // None: the vertex path itself. BSpline: clamped cubic B-spline with the path vertices as
 // control points (ends pinned on their vertices); closed: periodic, pins nothing.
-// SeedSpline: passes exactly through every seed (and the ends of an open feature).
+// SeedSpline: passes exactly through every seed (and the ends of an open feature), G1 at each.
+// Sample order: an open curve runs from path[0] to path.back(); a closed bspline starts at
+// (P[n-1] + 4 P[0] + P[1]) / 6, beside path[0]; a closed seed-spline starts at its lowest seed.
+// With None the samples are the path vertices and sampleSpacing is ignored.
 // Every sample that is not pinned is projected onto the surface with `surface`.
 // Throws InvalidArgument on ids or seed positions out of range, a non-positive spacing, or a
 // closed path with fewer than 3 distinct vertices.
