@@ -1,0 +1,111 @@
+#include "ui/view/cell_pick.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellPicker.h>
+#include <vtkMath.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProp3D.h>
+#include <vtkRenderer.h>
+#include <vtkStaticCellLocator.h>
+
+#include <limits>
+
+namespace meshwire::ui {
+
+namespace {
+
+vtkMTimeType cellsTime(vtkPolyData* mesh) {
+  vtkMTimeType t = 0;
+  for (vtkCellArray* cells :
+       {mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips()}) {
+    if (cells != nullptr && cells->GetMTime() > t) {
+      t = cells->GetMTime();
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+SurfacePicker::SurfacePicker()
+    : picker_(vtkSmartPointer<vtkCellPicker>::New()),
+      locator_(vtkSmartPointer<vtkStaticCellLocator>::New()) {
+  // A pick is exact to the triangle; the tolerance only matters for lines and vertices.
+  picker_->SetTolerance(1e-6);
+  picker_->AddLocator(locator_);
+}
+
+SurfacePicker::~SurfacePicker() = default;
+
+void SurfacePicker::setMesh(vtkPolyData* mesh, vtkProp3D* actor) {
+  mesh_ = mesh;
+  actor_ = actor;
+  picker_->InitializePickList();
+  if (actor != nullptr) {
+    picker_->AddPickList(actor);
+    picker_->PickFromListOn();
+  } else {
+    picker_->PickFromListOff();
+  }
+  rebuildIfStale();
+}
+
+vtkPolyData* SurfacePicker::mesh() const { return mesh_; }
+vtkCellPicker* SurfacePicker::picker() const { return picker_; }
+
+void SurfacePicker::rebuildIfStale() {
+  if (mesh_ == nullptr || mesh_->GetNumberOfCells() == 0) {
+    return;
+  }
+  const vtkMTimeType pointsTime =
+      mesh_->GetPoints() != nullptr ? mesh_->GetPoints()->GetMTime() : 0;
+  const vtkMTimeType cells = cellsTime(mesh_);
+  if (builtMesh_ == mesh_.Get() && pointsTime == builtPointsTime_ && cells == builtCellsTime_) {
+    return;
+  }
+  locator_->SetDataSet(mesh_);
+  locator_->BuildLocator();
+  builtMesh_ = mesh_.Get();
+  builtPointsTime_ = pointsTime;
+  builtCellsTime_ = cells;
+  ++builds_;
+}
+
+std::optional<PickResult> SurfacePicker::pick(int displayX, int displayY, vtkRenderer* renderer) {
+  if (mesh_ == nullptr || renderer == nullptr || mesh_->GetNumberOfCells() == 0) {
+    return std::nullopt;
+  }
+  rebuildIfStale();
+  if (picker_->Pick(displayX, displayY, 0.0, renderer) == 0) {
+    return std::nullopt;
+  }
+  // Another prop (without a pick list) may have been hit: only the mesh counts.
+  if (picker_->GetDataSet() != mesh_.Get() || picker_->GetCellId() < 0) {
+    return std::nullopt;
+  }
+  PickResult result;
+  result.cellId = picker_->GetCellId();
+  picker_->GetPickPosition(result.position.data());
+
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  mesh_->GetCellPoints(result.cellId, npts, ids);
+  double best = std::numeric_limits<double>::infinity();
+  for (vtkIdType i = 0; i < npts; ++i) {
+    double p[3];
+    mesh_->GetPoint(ids[i], p);
+    const double d = vtkMath::Distance2BetweenPoints(p, result.position.data());
+    if (d < best) {
+      best = d;
+      result.vertexId = ids[i];
+      result.vertexPosition = {p[0], p[1], p[2]};
+    }
+  }
+  if (result.vertexId < 0) {
+    return std::nullopt;
+  }
+  return result;
+}
+
+}  // namespace meshwire::ui
