@@ -2,8 +2,6 @@
 // actually present, so nothing is allocated for a count the file cannot hold.
 #include "vtkfilters/mesh_file_checks.h"
 
-#include "core/mesh/errors.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cstring>
@@ -13,6 +11,8 @@
 #include <sstream>
 #include <string_view>
 #include <vector>
+
+#include "core/mesh/errors.h"
 
 namespace meshwire::vtk {
 namespace {
@@ -52,8 +52,8 @@ bool parseCount(std::string_view word, uint64_t& value) {
 
 struct PlyProperty {
   std::string name;
-  int size = 0;          // bytes of a scalar, or of each list item
-  int countSize = 0;     // list: bytes of the count; 0 for a scalar property
+  int size = 0;       // bytes of a scalar, or of each list item
+  int countSize = 0;  // list: bytes of the count; 0 for a scalar property
   bool countSigned = false;
   bool integer = false;  // item type is an integer type
 };
@@ -153,7 +153,8 @@ int64_t decodeCount(const unsigned char* bytes, int size, bool isSigned, bool bi
     int at = bigEndian ? i : size - 1 - i;
     raw = (raw << 8) | bytes[at];
   }
-  if (isSigned && size < 8 && (raw >> (8 * size - 1)) & 1) return static_cast<int64_t>(raw) - (int64_t{1} << (8 * size));
+  if (isSigned && size < 8 && (raw >> (8 * size - 1)) & 1)
+    return static_cast<int64_t>(raw) - (int64_t{1} << (8 * size));
   return static_cast<int64_t>(raw);
 }
 
@@ -172,7 +173,8 @@ void walkBinaryPly(const std::string& path, const std::vector<PlyElement>& eleme
     if (fixed) {
       uint64_t row = 0;
       for (const PlyProperty& p : e.properties) row += static_cast<uint64_t>(p.size);
-      if (!in.skip(row * e.count)) invalid(path, "the file is truncated inside " + elementName(e, 0) + " or later");
+      if (!in.skip(row * e.count))
+        invalid(path, "the file is truncated inside " + elementName(e, 0) + " or later");
       continue;
     }
     for (uint64_t i = 0; i < e.count; ++i) {
@@ -185,7 +187,8 @@ void walkBinaryPly(const std::string& path, const std::vector<PlyElement>& eleme
         if (!in.read(countBytes, static_cast<size_t>(p.countSize)))
           invalid(path, "the file ends inside " + elementName(e, i));
         int64_t n = decodeCount(countBytes, p.countSize, p.countSigned, bigEndian);
-        if (n < 0) invalid(path, elementName(e, i) + " has a negative list length " + std::to_string(n));
+        if (n < 0)
+          invalid(path, elementName(e, i) + " has a negative list length " + std::to_string(n));
         if (e.name == "face" && n < 3)
           invalid(path, "face " + std::to_string(i) + " has " + std::to_string(n) +
                             " vertices (at least 3 needed)");
@@ -220,7 +223,8 @@ void walkAsciiPly(const std::string& path, const std::vector<PlyElement>& elemen
         double value = number(e, i);
         if (p.countSize == 0) continue;
         if (value < 0 || value != static_cast<double>(static_cast<int64_t>(value)))
-          invalid(path, std::to_string(line) + ": bad list length '" + word + "' in " + elementName(e, i));
+          invalid(path, std::to_string(line) + ": bad list length '" + word + "' in " +
+                            elementName(e, i));
         const auto n = static_cast<int64_t>(value);
         if (e.name == "face" && n < 3)
           invalid(path, std::to_string(line) + ": face " + std::to_string(i) + " has " +
@@ -296,7 +300,8 @@ void validatePly(const std::string& path, uint64_t fileSize) {
       bool isSigned = false, isInteger = false;
       if (words.size() == 5 && words[1] == "list") {
         p.countSize = plyTypeSize(words[2], p.countSigned, isInteger);
-        if (p.countSize == 0 || !isInteger) invalid(path, here() + "bad list count type '" + std::string(words[2]) + "'");
+        if (p.countSize == 0 || !isInteger)
+          invalid(path, here() + "bad list count type '" + std::string(words[2]) + "'");
         p.size = plyTypeSize(words[3], isSigned, p.integer);
         p.name = std::string(words[4]);
       } else if (words.size() == 3) {
@@ -354,8 +359,7 @@ void validateLegacyVtk(const std::string& path, uint64_t fileSize) {
   while (std::getline(lines, l4) && splitWords(l4).empty()) {
   }
   auto words4 = splitWords(l4);
-  if (words4.size() < 2 || words4[0] != "DATASET")
-    invalid(path, "4: expected 'DATASET POLYDATA'");
+  if (words4.size() < 2 || words4[0] != "DATASET") invalid(path, "4: expected 'DATASET POLYDATA'");
   if (words4[1] != "POLYDATA")
     invalid(path, "4: legacy VTK dataset type " + std::string(words4[1]) +
                       " is not supported (only POLYDATA)");
@@ -369,8 +373,8 @@ void validateLegacyVtk(const std::string& path, uint64_t fileSize) {
     if (line.empty() || !std::isupper(static_cast<unsigned char>(line[0]))) continue;
     auto words = splitWords(line);
     if (words.size() < 2) continue;
-    static const char* kKeywords[] = {"POINTS",    "POLYGONS",   "TRIANGLE_STRIPS", "LINES",
-                                      "VERTICES",  "POINT_DATA", "CELL_DATA",       "OFFSETS"};
+    static const char* kKeywords[] = {"POINTS",   "POLYGONS",   "TRIANGLE_STRIPS", "LINES",
+                                      "VERTICES", "POINT_DATA", "CELL_DATA",       "OFFSETS"};
     bool known = std::any_of(std::begin(kKeywords), std::end(kKeywords),
                              [&](const char* k) { return words[0] == k; });
     if (!known) continue;
@@ -415,7 +419,8 @@ bool validateStl(const std::string& path, uint64_t fileSize) {
 void validateVtp(const std::string& path, uint64_t fileSize) {
   const std::string head = readPrefix(path, std::min<uint64_t>(fileSize, 1 << 20));
   const size_t first = head.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos || head[first] != '<' || head.find("<VTKFile") == std::string::npos)
+  if (first == std::string::npos || head[first] != '<' ||
+      head.find("<VTKFile") == std::string::npos)
     invalid(path, "not a VTK XML file: no <VTKFile> element at the start");
   if (head.find("type=\"PolyData\"") == std::string::npos)
     invalid(path, "the VTK XML file is not of type PolyData");

@@ -2,14 +2,14 @@
 // never held whole; every problem is reported as path:line.
 #include "vtkfilters/obj_reader.h"
 
-#include "core/mesh/errors.h"
-#include "vtkfilters/mesh_file_checks.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <string_view>
+
+#include "core/mesh/errors.h"
+#include "vtkfilters/mesh_file_checks.h"
 
 namespace meshwire::vtk {
 namespace {
@@ -70,13 +70,15 @@ FileGeometry readObj(const std::string& path) {
       core::Vec3 p;
       for (int k = 0; k < 3; ++k) {
         p[k] = parseDouble(words[1 + k]);
-        if (!std::isfinite(p[k])) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
+        if (!std::isfinite(p[k]))
+          fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
       }
       geometry.points.push_back(p);
       if (words.size() >= 7 && allColoured) {
         std::array<uint8_t, 3> rgb{};
         for (int k = 0; k < 3; ++k)
-          rgb[k] = static_cast<uint8_t>(std::clamp(parseDouble(words[4 + k]) * 255.0 + 0.5, 0.0, 255.0));
+          rgb[k] =
+              static_cast<uint8_t>(std::clamp(parseDouble(words[4 + k]) * 255.0 + 0.5, 0.0, 255.0));
         geometry.colors.push_back(rgb);
       } else {
         allColoured = false;

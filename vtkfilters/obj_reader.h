@@ -3,9 +3,9 @@
 // indices and so would break the file-id contract of ARCHITECTURE.md.
 #pragma once
 
-#include "vtkfilters/read_mesh.h"
-
 #include <string>
+
+#include "vtkfilters/read_mesh.h"
 
 namespace meshwire::vtk {
 

@@ -1,8 +1,6 @@
 // core::Mesh <-> vtkPolyData with point ids preserved in both directions.
 #include "vtkfilters/polydata_convert.h"
 
-#include "core/mesh/errors.h"
-
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDoubleArray.h>
@@ -14,6 +12,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+
+#include "core/mesh/errors.h"
 
 namespace meshwire::vtk {
 
@@ -82,7 +82,8 @@ core::Mesh toCoreMesh(vtkPolyData* data) {
     geometry.points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
   }
   vtkCellArray* polys = data->GetPolys();
-  if (!polys || polys->GetNumberOfCells() == 0) throw core::InvalidMesh("the input has no triangles");
+  if (!polys || polys->GetNumberOfCells() == 0)
+    throw core::InvalidMesh("the input has no triangles");
   geometry.triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
   auto it = ::vtk::TakeSmartPointer(polys->NewIterator());
   vtkIdType cell = 0;

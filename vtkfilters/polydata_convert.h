@@ -2,14 +2,14 @@
 // named VTK arrays from core's per-vertex and per-edge fields.
 #pragma once
 
-#include "core/mesh/loaded_mesh.h"
-#include "core/mesh/mesh.h"
-
 #include <vtkSmartPointer.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "core/mesh/loaded_mesh.h"
+#include "core/mesh/mesh.h"
 
 class vtkPolyData;
 class vtkFloatArray;

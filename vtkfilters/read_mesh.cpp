@@ -2,12 +2,6 @@
 // exact coincident-point merge that keeps the file-id map of the CLI contract.
 #include "vtkfilters/read_mesh.h"
 
-#include "core/mesh/errors.h"
-#include "core/mesh/off_reader.h"
-#include "vtkfilters/mesh_file_checks.h"
-#include "vtkfilters/obj_reader.h"
-#include "vtkfilters/vtk_error_capture.h"
-
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -27,6 +21,12 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+
+#include "core/mesh/errors.h"
+#include "core/mesh/off_reader.h"
+#include "vtkfilters/mesh_file_checks.h"
+#include "vtkfilters/obj_reader.h"
+#include "vtkfilters/vtk_error_capture.h"
 
 namespace meshwire::vtk {
 namespace {
@@ -90,7 +90,8 @@ FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> 
     double p[3];
     data->GetPoint(i, p);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw core::InvalidMesh(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+      throw core::InvalidMesh(path + ": vertex " + std::to_string(i) +
+                              " has a non-finite coordinate");
     geometry.points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
   }
   validateCells(path, data->GetPolys(), n, "face");
@@ -101,7 +102,8 @@ FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> 
   if (rgb && rgb->GetNumberOfComponents() >= 3 && rgb->GetNumberOfTuples() == n) {
     geometry.colors.resize(static_cast<size_t>(n));
     for (vtkIdType i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) geometry.colors[static_cast<size_t>(i)][k] = rgb->GetTypedComponent(i, k);
+      for (int k = 0; k < 3; ++k)
+        geometry.colors[static_cast<size_t>(i)][k] = rgb->GetTypedComponent(i, k);
   }
 
   vtkSmartPointer<vtkPolyData> triangles = data;
@@ -146,7 +148,8 @@ FileGeometry readWithVtk(const std::string& path, vtkSmartPointer<Reader> reader
     reader->Update();
     if (capture.hasErrors() || reader->GetErrorCode() != 0) {
       std::string text = capture.errorText();
-      if (text.empty()) text = "the reader failed (VTK error code " + std::to_string(reader->GetErrorCode()) + ")";
+      if (text.empty())
+        text = "the reader failed (VTK error code " + std::to_string(reader->GetErrorCode()) + ")";
       throw core::InvalidMesh(path + ": " + text);
     }
     output = reader->GetOutput();

@@ -2,21 +2,21 @@
 // contract (ARCHITECTURE.md): OFF via core, OBJ parsed here, STL/PLY/VTP/VTK via VTK readers.
 #pragma once
 
-#include "core/mesh/loaded_mesh.h"
-#include "core/mesh/mesh_types.h"
-
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "core/mesh/loaded_mesh.h"
+#include "core/mesh/mesh_types.h"
 
 namespace meshwire::vtk {
 
 // Geometry in the file's own vertex numbering, before coincident points are merged.
 struct FileGeometry {
   std::vector<core::Vec3> points;
-  std::vector<core::Triangle> triangles;               // file vertex ids
-  std::vector<std::array<uint8_t, 3>> colors;          // per file vertex, or empty
+  std::vector<core::Triangle> triangles;       // file vertex ids
+  std::vector<std::array<uint8_t, 3>> colors;  // per file vertex, or empty
 };
 
 // Dispatches on the extension (case-insensitive): .off .obj .stl .ply .vtp .vtk.

@@ -3,6 +3,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 
@@ -11,8 +12,7 @@ namespace meshwire::vtk {
 class CapturingOutputWindow : public vtkOutputWindow {
  public:
   static CapturingOutputWindow* New();
-  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow)
-  ScopedVtkErrorCapture* owner = nullptr;
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow) ScopedVtkErrorCapture* owner = nullptr;
 
   void DisplayText(const char* text) override { add(text, false); }
   void DisplayErrorText(const char* text) override { add(text, true); }
@@ -43,6 +43,9 @@ std::string stripVtkPrefix(const std::string& message) {
 }
 
 ScopedVtkErrorCapture::ScopedVtkErrorCapture() {
+  // VTK 9 logs every error to stderr through vtkLogger as well as the output window.
+  previousVerbosity_ = static_cast<int>(vtkLogger::GetCurrentVerbosityCutoff());
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   previous_ = vtkOutputWindow::GetInstance();
   auto window = vtkSmartPointer<CapturingOutputWindow>::New();
   window->owner = this;
@@ -57,6 +60,7 @@ ScopedVtkErrorCapture::~ScopedVtkErrorCapture() {
   for (auto& [object, tag] : observed_) object->RemoveObserver(tag);
   static_cast<CapturingOutputWindow*>(window_.GetPointer())->owner = nullptr;
   vtkOutputWindow::SetInstance(previous_);
+  vtkLogger::SetStderrVerbosity(static_cast<vtkLogger::Verbosity>(previousVerbosity_));
 }
 
 void ScopedVtkErrorCapture::observe(vtkObject* object) {

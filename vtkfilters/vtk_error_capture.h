@@ -38,6 +38,7 @@ class ScopedVtkErrorCapture {
   vtkSmartPointer<vtkOutputWindow> window_;
   vtkSmartPointer<vtkCallbackCommand> callback_;
   std::vector<std::pair<vtkSmartPointer<vtkObject>, unsigned long>> observed_;
+  int previousVerbosity_ = 0;
 
   friend class CapturingOutputWindow;
 };

@@ -1,0 +1,314 @@
+// readMesh: every format gives the OFF's mesh, the merge keeps the smallest file id, and every
+// malformed input is rejected with a message naming the file and the element or line.
+#include "vtkfilters/read_mesh.h"
+
+#include <gtest/gtest.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+
+#include "core/mesh/errors.h"
+#include "tests/support/test_meshes.h"
+#include "tests/vtkfilters/vtk_test_util.h"
+#include "vtkfilters/polydata_convert.h"
+
+namespace meshwire {
+namespace {
+
+using core::Vec3;
+
+// Triangles as sorted coordinate triples: equal for meshes that differ only in numbering.
+std::vector<std::array<std::array<double, 3>, 3>> triangleSet(const core::Mesh& mesh) {
+  std::vector<std::array<std::array<double, 3>, 3>> set;
+  for (const auto& t : mesh.triangles()) {
+    std::array<std::array<double, 3>, 3> tri;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = mesh.point(t[k]);
+      tri[k] = {p.x(), p.y(), p.z()};
+    }
+    std::sort(tri.begin(), tri.end());
+    set.push_back(tri);
+  }
+  std::sort(set.begin(), set.end());
+  return set;
+}
+
+// A mesh whose coordinates are exact in float (STL stores floats).
+core::MeshGeometry sampleGeometry() { return test::cube(2.0, 2); }
+
+template <typename Writer>
+std::string writeWith(vtkSmartPointer<Writer> writer, const std::string& name, vtkPolyData* data) {
+  const std::string path = test::scratchDir() + "/" + name;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  EXPECT_EQ(writer->Write(), 1) << path;
+  return path;
+}
+
+void expectSameMesh(const core::LoadedMesh& a, const core::LoadedMesh& b) {
+  ASSERT_EQ(a.mesh.vertexCount(), b.mesh.vertexCount());
+  ASSERT_EQ(a.mesh.triangleCount(), b.mesh.triangleCount());
+  for (int v = 0; v < a.mesh.vertexCount(); ++v)
+    EXPECT_EQ((a.mesh.point(v) - b.mesh.point(v)).norm(), 0.0) << "vertex " << v;
+  EXPECT_EQ(a.mesh.triangles(), b.mesh.triangles());
+  EXPECT_EQ(a.fileIdOfVertex, b.fileIdOfVertex);
+}
+
+TEST(ReadMesh, EveryFormatGivesTheOffMesh) {
+  const core::MeshGeometry g = sampleGeometry();
+  const auto off = vtk::readMesh(test::writeFile("sample.off", test::offText(g)));
+  ASSERT_EQ(off.mesh.vertexCount(), static_cast<int>(g.points.size()));
+  // The polydata carries the OFF's own vertex order and (oriented) triangles.
+  vtkSmartPointer<vtkPolyData> data = vtk::toPolyData(off.mesh);
+
+  auto ply = vtkSmartPointer<vtkPLYWriter>::New();
+  ply->SetFileTypeToBinary();
+  expectSameMesh(off, vtk::readMesh(writeWith(ply, "sample.ply", data)));
+  auto plyAscii = vtkSmartPointer<vtkPLYWriter>::New();
+  plyAscii->SetFileTypeToASCII();
+  // Upper-case extensions dispatch too (vtkPLYWriter itself insists on ".ply").
+  const std::string upper = test::scratchDir() + "/sample_ascii.PLY";
+  std::filesystem::rename(writeWith(plyAscii, "sample_ascii.ply", data), upper);
+  expectSameMesh(off, vtk::readMesh(upper));
+  expectSameMesh(off, vtk::readMesh(writeWith(vtkSmartPointer<vtkXMLPolyDataWriter>::New(),
+                                              "sample.vtp", data)));
+  auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
+  expectSameMesh(off, vtk::readMesh(writeWith(legacy, "sample.vtk", data)));
+  auto legacyBinary = vtkSmartPointer<vtkPolyDataWriter>::New();
+  legacyBinary->SetFileTypeToBinary();
+  expectSameMesh(off, vtk::readMesh(writeWith(legacyBinary, "sample_binary.vtk", data)));
+  expectSameMesh(
+      off, vtk::readMesh(writeWith(vtkSmartPointer<vtkOBJWriter>::New(), "sample.obj", data)));
+
+  // STL has no shared vertices: ids are the order of first appearance, same triangles.
+  for (bool binary : {true, false}) {
+    auto stl = vtkSmartPointer<vtkSTLWriter>::New();
+    if (binary)
+      stl->SetFileTypeToBinary();
+    else
+      stl->SetFileTypeToASCII();
+    const auto read = vtk::readMesh(writeWith(stl, binary ? "b.stl" : "a.STL", data));
+    EXPECT_EQ(read.mesh.vertexCount(), off.mesh.vertexCount());
+    EXPECT_EQ(triangleSet(read.mesh), triangleSet(off.mesh));
+    for (int v = 0; v < read.mesh.vertexCount(); ++v) EXPECT_EQ(read.toFileId(v), v);
+  }
+}
+
+TEST(ReadMesh, PlyKeepsVertexColours) {
+  core::Mesh mesh(sampleGeometry());
+  vtkSmartPointer<vtkPolyData> data = vtk::toPolyData(mesh);
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb->SetName("RGB");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(mesh.vertexCount());
+  for (int v = 0; v < mesh.vertexCount(); ++v) {
+    const unsigned char c[3] = {static_cast<unsigned char>(v), 7,
+                                static_cast<unsigned char>(250 - v)};
+    rgb->SetTypedTuple(v, c);
+  }
+  data->GetPointData()->SetScalars(rgb);
+  auto writer = vtkSmartPointer<vtkPLYWriter>::New();
+  writer->SetArrayName("RGB");
+  const auto read = vtk::readMesh(writeWith(writer, "colours.ply", data));
+  ASSERT_EQ(read.vertexColors.size(), static_cast<size_t>(mesh.vertexCount()));
+  for (int v = 0; v < mesh.vertexCount(); ++v) {
+    EXPECT_EQ(read.vertexColors[v][0], v);
+    EXPECT_EQ(read.vertexColors[v][1], 7);
+    EXPECT_EQ(read.vertexColors[v][2], 250 - v);
+  }
+}
+
+TEST(ReadMesh, MergedPointsMapToTheSmallestFileId) {
+  // File vertex 3 repeats vertex 1; vertex 5 is isolated and must be kept.
+  const std::string path = test::writeFile("dup.off",
+                                           "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n5 5 5\n"
+                                           "3 0 1 2\n3 2 3 4\n");
+  const auto loaded = vtk::readMesh(path);
+  ASSERT_EQ(loaded.mesh.vertexCount(), 5);
+  EXPECT_EQ(loaded.vertexOfFileId, (std::vector<core::VertexId>{0, 1, 2, 1, 3, 4}));
+  EXPECT_EQ(loaded.fileIdOfVertex, (std::vector<int64_t>{0, 1, 2, 4, 5}));
+  EXPECT_EQ(loaded.toFileId(*loaded.toVertex(3)), 1);
+  EXPECT_EQ(loaded.mesh.isolatedVertexCount(), 1);
+  EXPECT_EQ(loaded.mesh.undirectedEdgeCount(), 5);  // the two triangles share edge 1-2
+}
+
+TEST(ReadMesh, StlIdsAreTheOrderOfFirstAppearance) {
+  const std::string path =
+      test::writeFile("two.stl",
+                      "solid two\n"
+                      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                      "vertex 0 1 0\nendloop\nendfacet\n"
+                      "facet normal 0 0 1\nouter loop\nvertex 0 1 0\nvertex 1 0 0\n"
+                      "vertex 1 1 0\nendloop\nendfacet\nendsolid two\n");
+  const auto loaded = vtk::readMesh(path);
+  ASSERT_EQ(loaded.mesh.vertexCount(), 4);
+  EXPECT_EQ(loaded.mesh.point(0), Vec3(0, 0, 0));
+  EXPECT_EQ(loaded.mesh.point(1), Vec3(1, 0, 0));
+  EXPECT_EQ(loaded.mesh.point(2), Vec3(0, 1, 0));
+  EXPECT_EQ(loaded.mesh.point(3), Vec3(1, 1, 0));
+  EXPECT_EQ(loaded.vertexOfFileId, (std::vector<core::VertexId>{0, 1, 2, 3}));
+  EXPECT_EQ(loaded.mesh.undirectedEdgeCount(), 5);
+}
+
+TEST(ReadMesh, ObjNegativeIndicesQuadsAndSlashes) {
+  const std::string path = test::writeFile("quad.obj",
+                                           "# quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\n"
+                                           "vn 0 0 1\nf -4/1/1 -3/1/1 -2/1/1 -1/1/1\n");
+  const auto loaded = vtk::readMesh(path);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 2);
+}
+
+// ---- bad input: each case names the file and the element or line ----
+
+struct BadCase {
+  std::string name;
+  std::string content;
+  std::vector<std::string> expected;  // substrings of the message besides the path
+};
+
+void expectRejected(const std::string& path, const std::vector<std::string>& expected) {
+  try {
+    vtk::readMesh(path);
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const core::InvalidMesh& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    for (const auto& s : expected)
+      EXPECT_NE(message.find(s), std::string::npos) << "'" << s << "' not in: " << message;
+  } catch (const core::IoError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    for (const auto& s : expected)
+      EXPECT_NE(message.find(s), std::string::npos) << "'" << s << "' not in: " << message;
+  }
+}
+
+const char* kPlyHeader =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+
+std::string binaryStl(uint32_t claimed, int actual) {
+  std::string s(80, ' ');
+  s.append(reinterpret_cast<const char*>(&claimed), 4);
+  s.append(static_cast<size_t>(actual) * 50, '\0');
+  return s;
+}
+
+TEST(ReadMeshBadInput, EachCaseHasItsMessage) {
+  std::string garbage;
+  for (int i = 0; i < 3000; ++i) garbage.push_back(static_cast<char>((i * 7919 + 13) % 256));
+  const std::vector<BadCase> cases = {
+      {"empty.off", "", {"empty (0 bytes)"}},
+      {"empty.ply", "", {"empty (0 bytes)"}},
+      {"empty.stl", "", {"empty (0 bytes)"}},
+      {"empty.vtp", "", {"empty (0 bytes)"}},
+      {"empty.vtk", "", {"empty (0 bytes)"}},
+      {"empty.obj", "", {"empty (0 bytes)"}},
+      {"header.ply", "plx\nformat ascii 1.0\nend_header\n", {"not a PLY file"}},
+      {"header.vtk", "# not vtk\ntitle\nASCII\nDATASET POLYDATA\n", {"1:", "legacy VTK"}},
+      {"grid.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\n",
+       {"4:", "STRUCTURED_POINTS"}},
+      {"header.vtp",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\"></VTKFile>\n",
+       {"PolyData"}},
+      {"header.stl", "hello this is not an stl file at all", {"not an STL file"}},
+      {"huge.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n"
+       "property float y\nproperty float z\nend_header\n",
+       {"3:", "1000000000000"}},
+      {"huge2.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\nproperty float x\n"
+       "property float y\nproperty float z\nend_header\n0000",
+       {"3:", "100000000", "can hold at most"}},
+      {"huge.vtk",
+       "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000000 float\n",
+       {"5:", "POINTS", "1000000000000"}},
+      {"huge.vtp",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData>"
+       "<Piece NumberOfPoints=\"1000000000000\" "
+       "NumberOfPolys=\"1\"></Piece></PolyData></VTKFile>\n",
+       {"piece 0", "NumberOfPoints", "1000000000000"}},
+      {"huge.stl", binaryStl(1000000000u, 2), {"1000000000 triangles"}},
+      {"zero.stl", binaryStl(0u, 0), {"no triangles"}},
+      {"truncated.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0",
+       {"ends inside", "'face' number 1"}},
+      {"truncated.stl", binaryStl(3u, 2), {"3 triangles", "but the file has"}},
+      {"truncated.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 2", {":5:", "2 vertices"}},
+      {"nan.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 nan 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n",
+       {"vertex 1", "non-finite"}},
+      {"inf.obj", "v 0 0 0\nv 1 0 inf\nv 1 1 0\nf 1 2 3\n", {":2:", "vertex 1", "non-finite"}},
+      {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n1 1 0\n3 0 1 2\n", {":4:", "non-finite"}},
+      {"range.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 7\n",
+       {"face 1", "vertex 7"}},
+      {"negative.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 -1 2\n3 0 2 3\n",
+       {"face 0", "vertex -1"}},
+      {"range.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+       "POLYGONS 1 4\n3 0 1 9\n",
+       {"face 0", "vertex 9"}},
+      {"range.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 4\n", {":4:", "vertex 4"}},
+      {"negative.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 -5\n", {":4:", "vertex -5"}},
+      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n1 1 0\n3 0 1 3\n", {"face 0", "vertex 3"}},
+      {"small.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n2 0 2\n",
+       {"face 1", "2 vertices"}},
+      {"small.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+       "POLYGONS 1 3\n2 0 1\n",
+       {"face 0", "2 vertices"}},
+      {"garbage.ply", garbage, {"not a PLY file"}},
+      {"garbage.stl", garbage, {"not an STL file"}},
+      {"garbage.vtk", garbage, {"legacy VTK"}},
+      {"garbage.vtp", garbage, {"VTKFile"}},
+      {"garbage.obj", garbage, {"binary data"}},
+      {"garbage.off", garbage, {"binary data"}},
+      {"noface.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\n", {"no triangles"}},
+      {"degenerate.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n1 0 0\n3 0 1 2\n", {"no triangles"}},
+      {"lines.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+       "LINES 1 3\n2 0 1\n",
+       {"no triangles"}},
+      {"broken.vtp",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData>"
+       "<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\"><Points><DataArray type=\"Float32\" "
+       "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1</DataArray></Points>",
+       {}},
+      {"unknown.xyz", "1 2 3\n", {"unknown mesh format"}},
+  };
+  for (const BadCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    testing::internal::CaptureStderr();
+    expectRejected(test::writeFile(c.name, c.content), c.expected);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err, "") << "VTK printed instead of throwing";
+  }
+}
+
+TEST(ReadMeshBadInput, FileSystemProblems) {
+  const std::string dir = test::scratchDir() + "/adir.ply";
+  std::filesystem::create_directories(dir);
+  expectRejected(dir, {"is a directory"});
+  expectRejected(test::scratchDir() + "/missing.stl", {"no such file"});
+  // Root ignores permission bits: a path through a regular file cannot be opened either.
+  const std::string file = test::writeFile("plain.txt", "x");
+  expectRejected(file + "/mesh.off", {});
+  EXPECT_THROW(vtk::readMesh(file + "/mesh.off"), core::IoError);
+}
+
+}  // namespace
+}  // namespace meshwire
