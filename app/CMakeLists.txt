@@ -1,1 +1,17 @@
-# apps
+# app/: the two executables. meshwire-cli is the headless contract (ARCHITECTURE.md);
+# meshwire is the Qt6 desktop application.
+file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(meshwire-cli ${cli_sources})
+target_link_libraries(meshwire-cli PRIVATE meshwire_vtkfilters CLI11::CLI11 nlohmann_json::nlohmann_json)
+meshwire_warnings(meshwire-cli)
+vtk_module_autoinit(TARGETS meshwire-cli MODULES ${VTK_LIBRARIES})
+
+if(TARGET meshwire_ui)
+  file(GLOB gui_sources CONFIGURE_DEPENDS gui/*.cpp)
+  if(gui_sources)
+    add_executable(meshwire ${gui_sources})
+    target_link_libraries(meshwire PRIVATE meshwire_ui CLI11::CLI11)
+    meshwire_warnings(meshwire)
+    vtk_module_autoinit(TARGETS meshwire MODULES ${VTK_LIBRARIES})
+  endif()
+endif()

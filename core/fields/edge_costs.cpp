@@ -35,8 +35,13 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
   return bac[v] > bac[u] ? 1.0 + cosine(a, b) : 1.0 + cosine(a, -b);
 }
 
+// The edge's own dihedral term carries most of the weight: on coarse CAD meshes every vertex
+// of a crease region has a high AC, so vertex fields alone cannot tell the crease edge from
+// the edges beside it (measured: README, "Choosing the default cost"). The blurred vertex
+// field keeps a quarter so smooth fissures, whose bending is spread over several edges,
+// still attract the path.
 double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV) {
-  const double strength = std::max(edgeStrength, 0.5 * (bacU + bacV));
+  const double strength = 0.75 * edgeStrength + 0.25 * 0.5 * (bacU + bacV);
   const double s = strength + kStrengthFloor;
   return lengthInL / (s * s);
 }

@@ -27,8 +27,8 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                            const std::vector<float>& edgeTerm, const CostOptions& options);
 
-// MeshWire's default weight of one edge: length over squared feature strength, where the
-// strength is the larger of the edge's own normalised dihedral term and its endpoints' BAC.
+// MeshWire's default weight of one edge: length (in L) over (strength + 0.05)^2, where the
+// strength is 3/4 the edge's normalised dihedral term plus 1/4 its endpoints' mean BAC.
 double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV);
 
 }  // namespace meshwire::core

@@ -1,0 +1,96 @@
+// Shared plumbing of meshwire-cli: exit codes of the contract, the field options every
+// computing command takes, file-id parsing and JSON output (ARCHITECTURE.md, CLI contract).
+#pragma once
+
+#include "core/fields/field_options.h"
+#include "core/mesh/loaded_mesh.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace meshwire::cli {
+
+enum ExitCode { kOk = 0, kUsage = 2, kBadMesh = 3, kNoPath = 4, kNotWritable = 5 };
+
+// An error that ends the command with a given exit code; the message goes to stderr.
+class CliError : public std::runtime_error {
+ public:
+  CliError(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
+};
+
+// The field options of the contract, as CLI11 binds them.
+struct FieldArgs {
+  std::string curvature = "normal";
+  std::string blur = "normalized";
+  int blurRings = 1;
+  std::optional<double> sigma;
+  std::vector<double> weights = {0.43, 0.43, 0.14};
+  double threshold = 0.75;
+  std::string cost = "default";
+  std::optional<double> lengthWeight;
+  std::optional<double> window;
+  std::optional<double> windowEdges;
+
+  void addTo(CLI::App& command);
+  core::FieldOptions toOptions() const;
+  // Livelane window radius in model units for this mesh.
+  double windowRadius(const core::Mesh& mesh) const;
+};
+
+// Loads a mesh with readMesh; any failure becomes exit code 3 with the reader's message.
+core::LoadedMesh loadMesh(const std::string& path);
+
+// File id -> mesh vertex, exit code 2 when out of range.
+core::VertexId toVertex(const core::LoadedMesh& mesh, long long fileId, const std::string& what);
+std::vector<core::VertexId> toVertices(const core::LoadedMesh& mesh,
+                                       const std::vector<long long>& fileIds,
+                                       const std::string& what);
+std::vector<long long> toFileIds(const core::LoadedMesh& mesh,
+                                 const std::vector<core::VertexId>& vertices);
+
+// Runs a writer; core::IoError (or any failure) becomes exit code 5 naming the file.
+template <typename Write>
+void writeOutput(const std::string& path, Write&& write) {
+  try {
+    write();
+  } catch (const std::exception& e) {
+    throw CliError(kNotWritable, std::string("cannot write ") + path + ": " + e.what());
+  }
+}
+
+// {"min", "max", "mean"} of a float array (zeros for an empty one).
+nlohmann::json stats(const std::vector<float>& values);
+
+// A millisecond stopwatch for the timings_ms objects.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+        .count();
+  }
+  void restart() { start_ = std::chrono::steady_clock::now(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Every command registers itself with a callback that runs it and returns the JSON result.
+using CommandRunner = std::function<nlohmann::json()>;
+void registerInfo(CLI::App& app, CommandRunner& runner);
+void registerFields(CLI::App& app, CommandRunner& runner);
+void registerSnap(CLI::App& app, CommandRunner& runner);
+void registerTrace(CLI::App& app, CommandRunner& runner);
+void registerSample(CLI::App& app, CommandRunner& runner);
+void registerBench(CLI::App& app, CommandRunner& runner);
+
+}  // namespace meshwire::cli

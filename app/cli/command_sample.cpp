@@ -1,0 +1,68 @@
+// `meshwire-cli sample molar|crease-block -o OUT.off`: the project's own generated meshes
+// with their analytic feature lines written beside them as OUT.off.json.
+#include "cli_support.h"
+
+#include "core/mesh/errors.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/ground_truth_json.h"
+#include "core/sample/molar_generator.h"
+#include "core/sample/off_writer.h"
+
+namespace meshwire::cli {
+namespace {
+
+struct SampleArgs {
+  std::string kind;
+  std::string out;
+  std::optional<int> resolution;
+  uint32_t seed = 1;
+};
+
+nlohmann::json runSample(const SampleArgs& args) {
+  core::SampleMesh sample;
+  try {
+    if (args.kind == "molar") {
+      core::MolarOptions options;
+      if (args.resolution) options.resolution = *args.resolution;
+      options.seed = args.seed;
+      sample = core::generateMolar(options);
+    } else {
+      core::CreaseBlockOptions options;
+      if (args.resolution) options.resolution = *args.resolution;
+      options.seed = args.seed;
+      sample = core::generateCreaseBlock(options);
+    }
+  } catch (const core::InvalidArgument& e) {
+    throw CliError(kUsage, e.what());
+  }
+  const std::string truth = args.out + ".json";
+  writeOutput(args.out, [&] { core::writeOff(args.out, sample.geometry); });
+  writeOutput(truth, [&] { core::writeGroundTruthJson(truth, sample); });
+  nlohmann::json features = nlohmann::json::array();
+  for (size_t i = 0; i < sample.features.size(); ++i)
+    features.push_back({{"name", sample.featureNames[i]},
+                        {"closed", static_cast<bool>(sample.featureClosed[i])},
+                        {"points", sample.features[i].size()}});
+  return {{"schema", 1},
+          {"vertices", sample.geometry.points.size()},
+          {"triangles", sample.geometry.triangles.size()},
+          {"mesh", args.out},
+          {"ground_truth", truth},
+          {"features", features}};
+}
+
+}  // namespace
+
+void registerSample(CLI::App& app, CommandRunner& runner) {
+  auto* command = app.add_subcommand("sample", "generate a synthetic mesh with known feature lines");
+  auto args = std::make_shared<SampleArgs>();
+  command->add_option("KIND", args->kind, "molar | crease-block")
+      ->required()
+      ->check(CLI::IsMember({"molar", "crease-block"}));
+  command->add_option("-o,--output", args->out, "output OFF file")->required();
+  command->add_option("--resolution", args->resolution, "grid cells along the longest side");
+  command->add_option("--seed", args->seed, "random seed of the small jitter")->capture_default_str();
+  command->callback([&runner, args] { runner = [args] { return runSample(*args); }; });
+}
+
+}  // namespace meshwire::cli

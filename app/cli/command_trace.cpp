@@ -1,0 +1,184 @@
+// `meshwire-cli trace MESH --seeds A,B,...`: geometric wrapping (paper 3.4.2: scissors,
+// livewire, livelane), spline post-processing (3.4.3), VTP export and region cut-out.
+#include "cli_support.h"
+#include "snap_args.h"
+
+#include "core/feature/feature_tracer.h"
+#include "core/fields/mesh_fields.h"
+#include "core/region/region_cut.h"
+#include "core/mesh/errors.h"
+#include "vtkfilters/feature_export.h"
+#include "vtkfilters/region_export.h"
+
+#include <sstream>
+
+namespace meshwire::cli {
+namespace {
+
+struct TraceArgs {
+  std::string path;
+  std::vector<std::string> seedGroups;
+  std::string cursor;
+  std::string method = "livewire";
+  bool closed = false;
+  bool snap = false;
+  SnapArgs snapArgs;
+  std::string smooth = "none";
+  std::optional<double> sampleSpacing;
+  std::string out;
+  std::string meshOut;
+  std::string regionOut;
+  std::optional<long long> inside;
+  FieldArgs fields;
+};
+
+std::vector<long long> parseIds(const std::string& text, const std::string& option) {
+  std::vector<long long> ids;
+  std::stringstream stream(text);
+  std::string token;
+  while (std::getline(stream, token, ',')) {
+    try {
+      size_t used = 0;
+      ids.push_back(std::stoll(token, &used));
+      if (used != token.size()) throw std::invalid_argument(token);
+    } catch (const std::exception&) {
+      throw CliError(kUsage, option + ": '" + token + "' is not a vertex id");
+    }
+  }
+  return ids;
+}
+
+nlohmann::json featureJson(const core::LoadedMesh& loaded, const core::TracedFeature& feature) {
+  nlohmann::json out = {{"vertex_path", toFileIds(loaded, feature.trace.vertexPath)},
+                        {"length", feature.trace.length},
+                        {"seeds", toFileIds(loaded, feature.trace.seeds)},
+                        {"auto_seeds", toFileIds(loaded, feature.trace.autoSeeds)},
+                        {"closed", feature.trace.closed},
+                        {"method", core::toString(feature.method)}};
+  if (!feature.snappedFrom.empty()) out["snapped_from"] = toFileIds(loaded, feature.snappedFrom);
+  if (feature.smoothed) {
+    out["smoothed_length"] = feature.smoothed->length;
+    out["smoothed_points"] = feature.smoothed->points.size();
+  }
+  out["timings_ms"] = {{"trace", feature.traceMs}, {"smooth", feature.smoothMs}};
+  return out;
+}
+
+nlohmann::json runTrace(const TraceArgs& args) {
+  core::FeatureRequest request;
+  const core::FieldOptions fieldOptions = args.fields.toOptions();
+  try {
+    request.method = core::parseWrapMethod(args.method);
+  } catch (const core::InvalidArgument& e) {
+    throw CliError(kUsage, e.what());
+  }
+  const auto smoothMode = core::parseSmoothMode(args.smooth);
+  if (!smoothMode) throw CliError(kUsage, "--smooth must be none, bspline or seed-spline");
+  request.smooth.mode = *smoothMode;
+  if (args.sampleSpacing && !(*args.sampleSpacing > 0))
+    throw CliError(kUsage, "--sample-spacing must be positive");
+  request.smooth.sampleSpacing = args.sampleSpacing;
+  request.closed = args.closed;
+  request.snap = args.snap;
+  request.snapOptions = args.snapArgs.toOptions(fieldOptions);
+  if (!args.cursor.empty()) {
+    if (request.method != core::WrapMethod::Livelane)
+      throw CliError(kUsage, "--cursor is for --method livelane");
+    if (!args.seedGroups.empty()) throw CliError(kUsage, "give either --cursor or --seeds");
+  } else if (args.seedGroups.empty()) {
+    throw CliError(kUsage, "trace needs --seeds A,B[,C...] (or --cursor for livelane)");
+  }
+  if (!args.regionOut.empty() && !args.inside)
+    throw CliError(kUsage, "--region-out needs --inside V");
+  if (args.inside && args.regionOut.empty()) throw CliError(kUsage, "--inside needs --region-out");
+
+  Stopwatch clock;
+  const core::LoadedMesh loaded = loadMesh(args.path);
+  const double loadMs = clock.ms();
+  std::vector<std::vector<core::VertexId>> groups;
+  if (!args.cursor.empty()) {
+    groups.push_back(toVertices(loaded, parseIds(args.cursor, "--cursor"), "--cursor vertex"));
+    request.cursorMode = true;
+  }
+  for (const std::string& group : args.seedGroups)
+    groups.push_back(toVertices(loaded, parseIds(group, "--seeds"), "--seeds vertex"));
+  for (const auto& group : groups) {
+    if (group.size() < 2)
+      throw CliError(kUsage, request.cursorMode ? "--cursor needs at least two vertices"
+                                                : "--seeds needs at least two vertices");
+  }
+  std::optional<core::VertexId> inside;
+  if (args.inside) inside = toVertex(loaded, *args.inside, "--inside");
+  request.windowRadius = args.fields.windowRadius(loaded.mesh);
+
+  clock.restart();
+  core::MeshFields fields(loaded.mesh, fieldOptions);
+  const core::FieldSet& set = fields.update();
+  const double fieldsMs = clock.ms();
+
+  core::FeatureTracer tracer(loaded.mesh, set, request);
+  std::vector<core::TracedFeature> features;
+  for (const auto& group : groups) {
+    core::TracedFeature feature = tracer.trace(group);
+    if (!feature.trace.found)
+      throw CliError(kNoPath, "no path: " + feature.trace.noPathReason);
+    features.push_back(std::move(feature));
+  }
+
+  nlohmann::json out = {{"schema", 1}};
+  if (features.size() == 1) {
+    out.update(featureJson(loaded, features[0]));
+  } else {
+    out["features"] = nlohmann::json::array();
+    for (const auto& feature : features) out["features"].push_back(featureJson(loaded, feature));
+  }
+
+  if (!args.regionOut.empty()) {
+    if (features.size() != 1 || !features[0].trace.closed)
+      throw CliError(kUsage, "--region-out needs exactly one closed feature (--closed)");
+    const core::RegionResult region =
+        core::regionInside(loaded.mesh, features[0].trace.vertexPath, *inside);
+    if (!region.ok()) throw CliError(kNoPath, "region: " + region.error);
+    writeOutput(args.regionOut, [&] { vtk::writeRegion(args.regionOut, loaded, region.triangles); });
+    out["region_triangles"] = region.triangles.size();
+  }
+  if (!args.out.empty()) {
+    std::vector<vtk::ExportFeature> exports;
+    for (const auto& feature : features) exports.push_back(toExportFeature(feature));
+    const vtk::ExportParameters parameters =
+        exportParameters(request, args.smooth, request.windowRadius);
+    writeOutput(args.out, [&] { vtk::writeFeatures(args.out, loaded, set, exports, parameters); });
+  }
+  if (!args.meshOut.empty()) {
+    writeOutput(args.meshOut, [&] {
+      vtk::writeMeshWithFields(args.meshOut, loaded, set, fieldOptions, request.windowRadius);
+    });
+  }
+  out["timings_ms"]["load"] = loadMs;
+  out["timings_ms"]["fields"] = fieldsMs;
+  return out;
+}
+
+}  // namespace
+
+void registerTrace(CLI::App& app, CommandRunner& runner) {
+  auto* command = app.add_subcommand("trace", "trace feature lines between seeds");
+  auto args = std::make_shared<TraceArgs>();
+  command->add_option("MESH", args->path, "mesh file")->required();
+  command->add_option("--seeds", args->seedGroups, "A,B[,C...]: one feature per --seeds option");
+  command->add_option("--cursor", args->cursor, "livelane: V0,V1,...: first seed, then cursor vertices");
+  command->add_option("--method", args->method, "scissors|livewire|livelane")->capture_default_str();
+  command->add_flag("--closed", args->closed, "close the feature into a loop");
+  command->add_flag("--snap", args->snap, "snap seeds and cursor vertices to the nearest feature first");
+  args->snapArgs.addTo(*command);
+  command->add_option("--smooth", args->smooth, "none|bspline|seed-spline")->capture_default_str();
+  command->add_option("--sample-spacing", args->sampleSpacing, "spacing of smoothed samples (model units)");
+  command->add_option("-o,--output", args->out, "write the feature lines as VTP");
+  command->add_option("--mesh-out", args->meshOut, "write the mesh with its fields as VTP");
+  command->add_option("--region-out", args->regionOut, "write the triangles inside a closed feature");
+  command->add_option("--inside", args->inside, "a vertex on the region's side (with --region-out)");
+  args->fields.addTo(*command);
+  command->callback([&runner, args] { runner = [args] { return runTrace(*args); }; });
+}
+
+}  // namespace meshwire::cli

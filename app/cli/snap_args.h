@@ -1,0 +1,25 @@
+// The snapping options of the CLI contract (--strategy, --radius, --radius-edges, --hops),
+// shared by `snap` and by `trace --snap`.
+#pragma once
+
+#include "core/fields/field_options.h"
+#include "core/wrap/snapping.h"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace meshwire::cli {
+
+struct SnapArgs {
+  std::string strategy = "adjacent";
+  std::optional<double> radius;
+  std::optional<double> radiusEdges;
+  int hops = 3;
+
+  void addTo(CLI::App& command);
+  core::SnapOptions toOptions(const core::FieldOptions& fields) const;
+};
+
+}  // namespace meshwire::cli

@@ -1,0 +1,86 @@
+// Snap -> trace -> smooth for one feature. The closest-point hierarchy is built lazily, only
+// when a smoothing mode needs it, and reused for every later feature on the same mesh.
+#include "core/feature/feature_tracer.h"
+
+#include <chrono>
+
+namespace meshwire::core {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request)
+    : mesh_(mesh), fields_(fields), request_(std::move(request)) {}
+
+const TriangleClosestPoint& FeatureTracer::surface() {
+  if (!surface_) surface_ = std::make_unique<TriangleClosestPoint>(mesh_);
+  return *surface_;
+}
+
+std::vector<int> seedPositionsOf(const TraceResult& trace) {
+  std::vector<int> positions;
+  if (trace.vertexPath.empty()) return positions;
+  positions.push_back(0);
+  int at = 0;
+  for (const auto& segment : trace.segments) {
+    if (segment.empty()) continue;
+    at += static_cast<int>(segment.size()) - 1;
+    positions.push_back(at);
+  }
+  // A closed feature's last position is the first seed again.
+  if (trace.closed && positions.size() > 1) positions.pop_back();
+  return positions;
+}
+
+TracedFeature FeatureTracer::trace(const std::vector<VertexId>& vertices) {
+  TracedFeature out;
+  out.method = request_.method;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<VertexId> input = vertices;
+  if (request_.snap) {
+    bool moved = false;
+    for (VertexId& v : input) {
+      const VertexId snapped = snapVertex(mesh_, fields_, v, request_.snapOptions).end;
+      moved = moved || snapped != v;
+      v = snapped;
+    }
+    if (moved) out.snappedFrom = vertices;
+  }
+  TraceOptions options;
+  options.method = request_.method;
+  options.closed = request_.closed;
+  if (request_.windowRadius > 0) options.window = request_.windowRadius;
+  if (request_.cursorMode)
+    options.cursor = input;
+  else
+    options.seeds = input;
+  out.trace = traceFeature(mesh_, fields_, options);
+  out.traceMs = msSince(start);
+  if (!out.trace.found) return out;
+
+  out.seedPositions = seedPositionsOf(out.trace);
+  // Seed kinds in path order: the automatic seeds are exactly the trace's auto_seeds.
+  size_t nextAuto = 0;
+  for (int position : out.seedPositions) {
+    const VertexId v = out.trace.vertexPath[position];
+    const bool automatic = nextAuto < out.trace.autoSeeds.size() &&
+                           out.trace.autoSeeds[nextAuto] == v && position != 0 &&
+                           position + 1 != static_cast<int>(out.trace.vertexPath.size());
+    if (automatic) ++nextAuto;
+    out.seedKinds.push_back(automatic ? 2 : 1);
+  }
+  if (request_.smooth.mode != SmoothMode::None) {
+    const auto smoothStart = std::chrono::steady_clock::now();
+    out.smoothed = smoothFeature(mesh_, surface(), out.trace.vertexPath, out.seedPositions,
+                                 out.trace.closed, request_.smooth);
+    out.smoothMs = msSince(smoothStart);
+  }
+  return out;
+}
+
+}  // namespace meshwire::core

@@ -1,0 +1,61 @@
+// One feature from seeds to a smoothed curve: snapping (paper 3.4.1), wrapping (3.4.2) and
+// post-processing (3.4.3) in the order the CLI, the VTK feature-path filter and the GUI share.
+#pragma once
+
+#include "core/fields/mesh_fields.h"
+#include "core/smooth/closest_point.h"
+#include "core/smooth/feature_spline.h"
+#include "core/wrap/live_path.h"
+#include "core/wrap/snapping.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace meshwire::core {
+
+struct FeatureRequest {
+  WrapMethod method = WrapMethod::Livewire;
+  bool closed = false;
+  bool snap = false;  // snap every seed (and livelane cursor vertex) first
+  SnapOptions snapOptions;
+  SmoothOptions smooth;
+  double windowRadius = 0.0;  // livelane wd, model units (0: 8 L)
+  bool cursorMode = false;    // the vertex list is livelane's cursor walk, not seeds
+};
+
+struct TracedFeature {
+  TraceResult trace;
+  WrapMethod method = WrapMethod::Livewire;
+  std::vector<VertexId> snappedFrom;  // the vertices as given, when --snap moved them
+  // Indices into trace.vertexPath of every seed, and their kinds (1 user, 2 automatic).
+  std::vector<int> seedPositions;
+  std::vector<uint8_t> seedKinds;
+  std::optional<SmoothedCurve> smoothed;
+  double traceMs = 0.0, smoothMs = 0.0;
+};
+
+// Holds what is built once per mesh (the closest-point hierarchy) across features.
+class FeatureTracer {
+ public:
+  FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request);
+
+  // `vertices`: seeds in order, or the livelane cursor walk when request.cursorMode.
+  // trace.found is false (with the reason) when no path exists; throws InvalidArgument on
+  // bad ids.
+  TracedFeature trace(const std::vector<VertexId>& vertices);
+  const FeatureRequest& request() const { return request_; }
+
+ private:
+  const TriangleClosestPoint& surface();
+
+  const Mesh& mesh_;
+  const FieldSet& fields_;
+  FeatureRequest request_;
+  std::unique_ptr<TriangleClosestPoint> surface_;
+};
+
+// Indices into `path` at which the segments of a trace start and end, i.e. where its seeds sit.
+std::vector<int> seedPositionsOf(const TraceResult& trace);
+
+}  // namespace meshwire::core

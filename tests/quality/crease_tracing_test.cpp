@@ -1,0 +1,85 @@
+// Crease tracing quality on real CAD meshes from Debian's CGAL data (issue protocol): for the
+// twelve longest crease chains, scissors between the second and second-to-last chain vertex
+// with the default parameters; the share of path length on crease edges (dihedral > 30 deg).
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/off_reader.h"
+#include "core/wrap/live_path.h"
+#include "tests/quality/crease_ground_truth.h"
+#include "tests/support/test_meshes.h"
+
+#include <gtest/gtest.h>
+
+namespace meshwire::core {
+namespace {
+
+struct CreaseScore {
+  double mean = 0.0;
+  int chains = 0;
+};
+
+CreaseScore scoreCreases(const Mesh& mesh, std::span<const float> weights) {
+  const auto crease = test::creaseEdges(mesh, 30.0);
+  const auto chains = test::creaseChains(mesh, crease);
+  CreaseScore score;
+  for (size_t c = 0; c < chains.size() && c < 12; ++c) {
+    const auto& chain = chains[c];
+    if (chain.size() < 4) continue;
+    TraceOptions options;
+    options.method = WrapMethod::Scissors;
+    options.seeds = {chain[1], chain[chain.size() - 2]};
+    const TraceResult result = traceFeature(mesh, weights, options);
+    EXPECT_TRUE(result.found);
+    score.mean += test::creaseShare(mesh, crease, result.vertexPath);
+    ++score.chains;
+  }
+  if (score.chains > 0) score.mean /= score.chains;
+  return score;
+}
+
+Mesh loadCgal(const std::string& name) {
+  const std::string path = test::cgalMesh(name);
+  if (path.empty()) return Mesh();
+  return Mesh(readOff(path).geometry);
+}
+
+std::vector<float> weightsFor(const Mesh& mesh, CostMode mode) {
+  FieldOptions options;
+  options.cost.mode = mode;
+  MeshFields fields(mesh, options);
+  return fields.update().weight;
+}
+
+TEST(CreaseTracing, FandiskDefaultCostFollowsCreases) {
+  const Mesh mesh = loadCgal("fandisk.off");
+  if (mesh.vertexCount() == 0) GTEST_SKIP() << "libcgal-demo is not installed";
+  const CreaseScore defaults = scoreCreases(mesh, weightsFor(mesh, CostMode::Default));
+  const CreaseScore length = scoreCreases(mesh, weightsFor(mesh, CostMode::Length));
+  const CreaseScore paper = scoreCreases(mesh, weightsFor(mesh, CostMode::Paper));
+  EXPECT_EQ(defaults.chains, 12);
+  EXPECT_GE(defaults.mean, 0.95);
+  // The anchors of the issue, measured here on the same protocol.
+  EXPECT_NEAR(length.mean, 0.63, 0.02);
+  EXPECT_LT(paper.mean, length.mean);
+  EXPECT_GT(defaults.mean, length.mean);
+}
+
+// Meshes the default cost was not designed on: CAD parts with coarse triangulations, where
+// vertex curvature alone cannot separate a crease from its neighbours.
+class UnseenCadMesh : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(UnseenCadMesh, DefaultCostBeatsLengthAndStaysOnCreases) {
+  const Mesh mesh = loadCgal(GetParam());
+  if (mesh.vertexCount() == 0) GTEST_SKIP() << "libcgal-demo is not installed";
+  const CreaseScore defaults = scoreCreases(mesh, weightsFor(mesh, CostMode::Default));
+  const CreaseScore length = scoreCreases(mesh, weightsFor(mesh, CostMode::Length));
+  ASSERT_GT(defaults.chains, 0);
+  EXPECT_GE(defaults.mean, 0.95) << GetParam();
+  EXPECT_GE(defaults.mean, length.mean) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal, UnseenCadMesh,
+                         ::testing::Values("anchor.off", "joint.off", "part.off", "couplingdown.off",
+                                           "turbine.off", "spool.off", "rotor.off", "cheese.off"));
+
+}  // namespace
+}  // namespace meshwire::core
