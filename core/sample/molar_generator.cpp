@@ -31,8 +31,9 @@ Vector2d lipsPoint(double t) {
   return {kLipsA * std::cos(th), kLipsY + s * (0.9 + 0.1 * s * s) + 0.06 * s * s - 0.18 * bow};
 }
 
-// Central mesio-distal fissure: a gentle arc through both lip corners (the "mouth line").
-double centralY(double x) { return kLipsY + 0.025 * (kLipsA * kLipsA - x * x); }
+// Central mesio-distal fissure: a gentle arc through both lip corners (the "mouth line"),
+// sagging towards the fuller lower lip so it keeps clear of both lips' grooves.
+double centralY(double x) { return kLipsY - 0.025 * (kLipsA * kLipsA - x * x); }
 Vector2d centralPoint(double t) {
   const double x = -4.3 + 8.6 * t;
   return {x, centralY(x)};
@@ -64,8 +65,8 @@ MolarSurface::MolarSurface(uint32_t seed) {
   const Vector2d buccalStart = lipsPoint(0.75 - 0.33 / (2.0 * kPi));
   const Vector2d distoStart = centralPoint((2.9 + 4.3) / 8.6);
   fissures_ = {
-      {"central", false, 0.7, 0.4, centralPoint},
-      {"lips", true, 0.55, 0.32, lipsPoint},
+      {"central", false, 0.7, 0.38, centralPoint},
+      {"lips", true, 0.55, 0.3, lipsPoint},
       {"buccal", false, 0.45, 0.3,
        bezier(buccalStart, buccalStart + Vector2d(0.0, -1.2), {-0.5, -3.0}, {-0.9, -4.3})},
       {"lingual", false, 0.45, 0.3,
@@ -191,9 +192,16 @@ double MolarSurface::height(double x, double y) const {
     if (!nearestOnFissure(f, p, t, d)) continue;
     const MolarFissure& fissure = fissures_[f];
     const Vector2d q = fissure.point(t);
+    // Beyond an open end the bottom height follows the end tangent line: holding B(q) at the
+    // endpoint would put a slope kink across the end normal (first-order mesh error there).
+    Vector2d qb = q;
+    if (!fissure.closed && (t == 0.0 || t == 1.0)) {
+      const Vector2d tangent = (fissure.point(t == 0.0 ? 1e-6 : 1.0 - 1e-6) - q).normalized();
+      qb = q + tangent * (p - q).dot(tangent);
+    }
     const double s = d / fissure.halfWidth;
     const double phi = std::pow(1.0 - s * s, 3);
-    z = std::min(z, bp * (1.0 - phi) + (background(q.x(), q.y()) - fissure.depth) * phi);
+    z = std::min(z, bp * (1.0 - phi) + (background(qb.x(), qb.y()) - fissure.depth) * phi);
   }
   return z;
 }
