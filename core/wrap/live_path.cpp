@@ -118,23 +118,14 @@ std::optional<std::vector<VertexId>> LivePath::route(VertexId a, VertexId b) {
     return std::nullopt;
   }
   if (a == b) return std::vector<VertexId>{a};
-  const bool liveIsA = liveTree_.hasSource() && liveTree_.source() == a;
+  // Edits are rare: a fresh tree per route keeps them independent of the live tree's state.
   if (options_.method == WrapMethod::Livelane) {
-    const SphereWindow window{mesh_.point(a), options_.windowRadius(mesh_)};
-    ShortestPathTree* tree = &liveTree_;
-    if (!liveIsA || !liveTree_.window()) {
-      routeTree_.reset(weights_, a, window);
-      tree = &routeTree_;
-    }
-    if (tree->growUntilSettled(b)) return tree->pathTo(b);
+    routeTree_.reset(weights_, a, SphereWindow{mesh_.point(a), options_.windowRadius(mesh_)});
+    if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
     // Not reachable inside a's window (a moved seed, or the closing segment): unrestricted.
   }
-  ShortestPathTree* tree = &liveTree_;
-  if (!liveIsA || liveTree_.window()) {
-    routeTree_.reset(weights_, a);
-    tree = &routeTree_;
-  }
-  if (tree->growUntilSettled(b)) return tree->pathTo(b);
+  routeTree_.reset(weights_, a);
+  if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
   reason_ = NoPathReason::DifferentComponent;
   return std::nullopt;
 }
@@ -343,7 +334,6 @@ bool LivePath::setWeights(std::span<const float> weights) {
   const std::span<const float> old = weights_;
   weights_ = weights;
   if (seeds_.empty()) return true;
-  liveTree_.reset(weights_, seeds_.back().vertex);  // no route may reuse the old weights' tree
   const int n = static_cast<int>(seeds_.size());
   std::vector<std::vector<VertexId>> segments;
   for (int i = 0; i < static_cast<int>(segments_.size()); ++i) {

@@ -53,7 +53,8 @@ struct LivePathOptions {
 // (except that livelane's automatic seeds placed before a failing hover stay).
 class LivePath {
  public:
-  // `weights` (per directed edge, CSR order, >= 0) must outlive the LivePath.
+  // `weights` (per directed edge, CSR order, >= 0) must outlive the LivePath; after changing
+  // their values call setWeights() (the live tree is grown incrementally from them).
   LivePath(const Mesh& mesh, std::span<const float> weights, LivePathOptions options = {});
 
   // Clears everything and puts the first (user) seed. Returns false on a bad id.
