@@ -1,0 +1,37 @@
+// BAC as a pipeline stage.
+#include "vtkfilters/blur_filter.h"
+
+#include <vtkFloatArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include "vtkfilters/polydata_convert.h"
+
+namespace meshwire::vtk {
+
+vtkStandardNewMacro(vtkMeshWireBlurFilter);
+
+void vtkMeshWireBlurFilter::PrintSelf(ostream& os, vtkIndent indent) {
+  Superclass::PrintSelf(os, indent);
+  os << indent << "BlurMode: " << BlurMode << " ("
+     << core::toString(static_cast<core::BlurMode>(BlurMode)) << ")\n";
+  os << indent << "Rings: " << Rings << "\n";
+  os << indent << "Sigma: " << Sigma << "\n";
+  os << indent << "UseTableSigma: " << (UseTableSigma ? "On" : "Off") << "\n";
+}
+
+void vtkMeshWireBlurFilter::ApplyOptions(core::FieldOptions& options) const {
+  options.blur.mode = static_cast<core::BlurMode>(BlurMode);
+  options.blur.rings = Rings;
+  options.blur.sigma = UseTableSigma ? std::nullopt : std::optional<double>(Sigma);
+}
+
+void vtkMeshWireBlurFilter::Execute(MeshState& state, const core::FieldOptions& options,
+                                    vtkPolyData*, vtkPolyData* output, vtkInformationVector*) {
+  const core::FieldSet& fields = state.updateBlur(options);
+  output->GetPointData()->AddArray(makeFloatArray("BAC", fields.bac));
+  output->GetPointData()->SetActiveScalars("BAC");
+}
+
+}  // namespace meshwire::vtk

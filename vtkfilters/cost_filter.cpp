@@ -1,0 +1,90 @@
+// Costs as a pipeline stage, with the directed values made visible on the edges.
+#include "vtkfilters/cost_filter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <limits>
+
+#include "vtkfilters/polydata_convert.h"
+
+namespace meshwire::vtk {
+
+vtkStandardNewMacro(vtkMeshWireCostFilter);
+
+vtkMeshWireCostFilter::vtkMeshWireCostFilter() { SetNumberOfOutputPorts(2); }
+
+vtkPolyData* vtkMeshWireCostFilter::GetEdgeOutput() { return GetOutput(1); }
+
+void vtkMeshWireCostFilter::PrintSelf(ostream& os, vtkIndent indent) {
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Wz: " << Wz << "\n" << indent << "Wd: " << Wd << "\n";
+  os << indent << "Wg: " << Wg << "\n" << indent << "Threshold: " << Threshold << "\n";
+  os << indent << "CostMode: " << CostMode << " ("
+     << core::toString(static_cast<core::CostMode>(CostMode)) << ")\n";
+  os << indent << "LengthWeight: " << LengthWeight << "\n";
+  os << indent << "UseModeLengthWeight: " << (UseModeLengthWeight ? "On" : "Off") << "\n";
+}
+
+void vtkMeshWireCostFilter::ApplyOptions(core::FieldOptions& options) const {
+  options.cost.wz = Wz;
+  options.cost.wd = Wd;
+  options.cost.wg = Wg;
+  options.cost.threshold = Threshold;
+  options.cost.mode = static_cast<core::CostMode>(CostMode);
+  options.cost.lengthWeight =
+      UseModeLengthWeight ? std::nullopt : std::optional<double>(LengthWeight);
+}
+
+void vtkMeshWireCostFilter::Execute(MeshState& state, const core::FieldOptions& options,
+                                    vtkPolyData* input, vtkPolyData* output,
+                                    vtkInformationVector* outputVector) {
+  const core::FieldSet& fields = state.updateCosts(options);
+  const core::Mesh& mesh = state.mesh();
+  // Build the edge output completely before touching any output, so a failure leaves none.
+  auto edges = vtkSmartPointer<vtkPolyData>::New();
+  edges->SetPoints(input->GetPoints());
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType edgeCount = mesh.undirectedEdgeCount();
+  lines->AllocateExact(edgeCount, 2 * edgeCount);
+  auto array = [&](const char* name) {
+    auto a = vtkSmartPointer<vtkFloatArray>::New();
+    a->SetName(name);
+    a->Allocate(edgeCount);
+    return a;
+  };
+  auto costForward = array("CostForward"), costBackward = array("CostBackward");
+  auto weightForward = array("WeightForward"), weightBackward = array("WeightBackward");
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (core::VertexId u = 0; u < mesh.vertexCount(); ++u) {
+    for (core::EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+      const core::VertexId v = mesh.edgeTarget(e);
+      if (v <= u) continue;
+      const core::EdgeId back = mesh.reverseEdge(e);
+      const vtkIdType ids[2] = {u, v};
+      lines->InsertNextCell(2, ids);
+      costForward->InsertNextValue(fields.cost[e]);
+      weightForward->InsertNextValue(fields.weight[e]);
+      costBackward->InsertNextValue(back >= 0 ? fields.cost[back] : nan);
+      weightBackward->InsertNextValue(back >= 0 ? fields.weight[back] : nan);
+    }
+  }
+  edges->SetLines(lines);
+  edges->GetCellData()->AddArray(costForward);
+  edges->GetCellData()->AddArray(costBackward);
+  edges->GetCellData()->AddArray(weightForward);
+  edges->GetCellData()->AddArray(weightBackward);
+  edges->GetCellData()->SetActiveScalars("WeightForward");
+
+  output->GetPointData()->AddArray(makeByteArray("FeatureMask", fields.featureMask));
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(edges);
+}
+
+}  // namespace meshwire::vtk

@@ -1,0 +1,57 @@
+// vtkMeshWireCostFilter: the eq. 5 costs and wrapping weights (paper 3.3; ALGORITHMS.md
+// section 3). Port 0: the mesh + point array "FeatureMask" (fz, uchar). Port 1: the mesh edges
+// as lines (each undirected edge once, u < v, in CSR order of u) with cell arrays
+// "CostForward"/"CostBackward" (cost(u, v) / cost(v, u)) and "WeightForward"/"WeightBackward".
+#pragma once
+
+#include "vtkfilters/field_filter.h"
+
+namespace meshwire::vtk {
+
+class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
+ public:
+  static vtkMeshWireCostFilter* New();
+  vtkTypeMacro(vtkMeshWireCostFilter,
+               vtkMeshWireFieldFilter) void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkMeshWireCostFilter(const vtkMeshWireCostFilter&) = delete;
+  void operator=(const vtkMeshWireCostFilter&) = delete;
+
+  // eq. 5 weights (defaults 0.43, 0.43, 0.14) and the fz threshold (0.75).
+  vtkSetClampMacro(Wz, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Wz, double);
+  vtkSetClampMacro(Wd, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Wd, double);
+  vtkSetClampMacro(Wg, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Wg, double);
+  vtkSetMacro(Threshold, double);
+  vtkGetMacro(Threshold, double);
+  // A core::CostMode: 0 default, 1 paper, 2 length.
+  vtkSetClampMacro(CostMode, int, 0, 2);
+  vtkGetMacro(CostMode, int);
+  void SetCostMode(core::CostMode mode) { SetCostMode(static_cast<int>(mode)); }
+  // The edge-length term lambda; used only when UseModeLengthWeight is off.
+  vtkSetClampMacro(LengthWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LengthWeight, double);
+  // On (default): the cost mode's own length weight.
+  vtkSetMacro(UseModeLengthWeight, bool);
+  vtkGetMacro(UseModeLengthWeight, bool);
+  vtkBooleanMacro(UseModeLengthWeight, bool);
+
+  // The edge lines of port 1.
+  vtkPolyData* GetEdgeOutput();
+
+ protected:
+  vtkMeshWireCostFilter();
+  ~vtkMeshWireCostFilter() override = default;
+  void ApplyOptions(core::FieldOptions& options) const override;
+  int Stage() const override { return 3; }
+  void Execute(MeshState& state, const core::FieldOptions& options, vtkPolyData* input,
+               vtkPolyData* output, vtkInformationVector* outputVector) override;
+
+  double Wz = 0.43, Wd = 0.43, Wg = 0.14, Threshold = 0.75;
+  int CostMode = 0;
+  double LengthWeight = 0.0;
+  bool UseModeLengthWeight = true;
+};
+
+}  // namespace meshwire::vtk
