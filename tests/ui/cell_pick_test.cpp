@@ -4,6 +4,7 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkMath.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -94,17 +95,19 @@ class SurfacePickerTest : public QObject {
     SurfacePicker picker;
     picker.setMesh(mesh_, actor_);
     QCOMPARE(picker.locatorBuilds(), 1);
-    const int cx = 250;  // the window centre, on the sphere
+    // The window centre, on the sphere (device pixels, whatever the device pixel ratio).
+    const int cx = view_->renderWindow()->GetSize()[0] / 2;
+    const int cy = view_->renderWindow()->GetSize()[1] / 2;
     for (int i = 0; i < 5; ++i) {
-      QVERIFY(picker.pick(cx + i, 200, view_->renderer()).has_value());
+      QVERIFY(picker.pick(cx + i, cy, view_->renderer()).has_value());
     }
     picker.setMesh(mesh_, actor_);
     QCOMPARE(picker.locatorBuilds(), 1);
     // Moving the points invalidates the locator: the next pick rebuilds it.
     mesh_->GetPoints()->Modified();
-    QVERIFY(picker.pick(cx, 200, view_->renderer()).has_value());
+    QVERIFY(picker.pick(cx, cy, view_->renderer()).has_value());
     QCOMPARE(picker.locatorBuilds(), 2);
-    QVERIFY(picker.pick(cx, 200, view_->renderer()).has_value());
+    QVERIFY(picker.pick(cx, cy, view_->renderer()).has_value());
     QCOMPARE(picker.locatorBuilds(), 2);
   }
 
