@@ -1,0 +1,299 @@
+// The VTP exports: read back with vtkXMLPolyDataReader (and python3-vtk9 when installed) every
+// array has the right size and values; a failed write names the path and keeps the old file.
+#include "vtkfilters/feature_export.h"
+
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/mesh/errors.h"
+#include "meshwire/version.h"
+#include "tests/support/test_meshes.h"
+#include "tests/vtkfilters/vtk_test_util.h"
+#include "vtkfilters/read_mesh.h"
+
+namespace meshwire {
+namespace {
+
+// A 4x4 grid whose file repeats vertex 0 as file vertex 1, so mesh vertex v >= 1 is file v + 1.
+core::LoadedMesh shiftedGrid() {
+  core::MeshGeometry g = test::grid(4, 4);
+  vtk::FileGeometry file;
+  file.points = g.points;
+  file.points.insert(file.points.begin() + 1, g.points[0]);
+  for (auto t : g.triangles) {
+    for (int& i : t)
+      if (i >= 1) ++i;
+    file.triangles.push_back(t);
+  }
+  return vtk::buildLoadedMesh("grid", std::move(file));
+}
+
+std::vector<double> values(vtkDataArray* array) {
+  std::vector<double> out;
+  if (!array) return out;
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i) out.push_back(array->GetTuple1(i));
+  return out;
+}
+
+std::string fieldString(vtkPolyData* data, const char* name) {
+  auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && array->GetNumberOfValues() == 1 ? array->GetValue(0)
+                                                  : "<missing " + std::string(name) + ">";
+}
+
+vtkSmartPointer<vtkPolyData> readBack(const std::string& path) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
+  return data;
+}
+
+struct Fixture {
+  core::LoadedMesh mesh = shiftedGrid();
+  core::FieldSet fields;
+  std::vector<vtk::ExportFeature> features;
+  vtk::ExportParameters parameters;
+  Fixture() {
+    core::MeshFields computer(mesh.mesh);
+    fields = computer.update();
+    // Fake but distinct BAC values, so interpolation is checked against known numbers.
+    for (size_t v = 0; v < fields.bac.size(); ++v) fields.bac[v] = 0.01f * static_cast<float>(v);
+    vtk::ExportFeature a;
+    a.path = {0, 1, 2, 3, 4};
+    a.seedPositions = {0, 2, 4};
+    a.seedKinds = {1, 2, 1};
+    a.method = 2;
+    vtk::ExportCurve curve;
+    const core::Triangle& t0 = mesh.mesh.triangle(0);
+    const core::Vec3 inside =
+        0.2 * mesh.mesh.point(t0[0]) + 0.3 * mesh.mesh.point(t0[1]) + 0.5 * mesh.mesh.point(t0[2]);
+    curve.points = {mesh.mesh.point(0), inside, mesh.mesh.point(4)};
+    curve.meshVertex = {0, -1, 4};
+    curve.isSeed = {1, 0, 1};
+    curve.triangle = {-1, 0, -1};
+    curve.barycentric = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.2, 0.3, 0.5),
+                         Eigen::Vector3d::Zero()};
+    a.smoothed = curve;
+    vtk::ExportFeature b;
+    b.path = {6, 7, 12, 6};
+    b.seedPositions = {0};
+    b.seedKinds = {1};
+    b.closed = true;
+    b.method = 0;
+    features = {a, b};
+    parameters.fields.cost.wz = 0.5;
+    parameters.fields.blur.sigma = 1.25;
+    parameters.smooth = "bspline";
+  }
+};
+
+TEST(FeatureExport, ReadBackHasEveryArrayWithItsValues) {
+  Fixture fx;
+  const std::string path = test::scratchDir() + "/features.vtp";
+  vtk::writeFeatureExport(path, fx.mesh, fx.fields, fx.features, fx.parameters);
+  vtkSmartPointer<vtkPolyData> data = readBack(path);
+  ASSERT_EQ(data->GetNumberOfLines(), 3);
+  ASSERT_EQ(data->GetNumberOfPoints(), 3 + 5 + 4);
+  EXPECT_EQ(values(data->GetCellData()->GetArray("FeatureId")), (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(values(data->GetCellData()->GetArray("Kind")), (std::vector<double>{1, 0, 0}));
+  EXPECT_EQ(values(data->GetCellData()->GetArray("Closed")), (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(values(data->GetCellData()->GetArray("Method")), (std::vector<double>{2, 2, 0}));
+  // File ids: mesh vertex v >= 1 is file vertex v + 1; -1 for the projected sample.
+  EXPECT_EQ(values(data->GetPointData()->GetArray("MeshVertexId")),
+            (std::vector<double>{0, -1, 5, 0, 2, 3, 4, 5, 7, 8, 13, 7}));
+  EXPECT_EQ(values(data->GetPointData()->GetArray("IsSeed")),
+            (std::vector<double>{1, 0, 1, 1, 0, 2, 0, 1, 1, 0, 0, 0}));
+  const std::vector<double> bac = values(data->GetPointData()->GetArray("BAC"));
+  ASSERT_EQ(bac.size(), 12u);
+  const core::Triangle& t0 = fx.mesh.mesh.triangle(0);
+  const double expected =
+      0.2 * fx.fields.bac[t0[0]] + 0.3 * fx.fields.bac[t0[1]] + 0.5 * fx.fields.bac[t0[2]];
+  EXPECT_NEAR(bac[1], expected, 1e-6);
+  EXPECT_FLOAT_EQ(bac[0], 0.0f);
+  EXPECT_FLOAT_EQ(bac[2], 0.04f);
+  EXPECT_FLOAT_EQ(bac[9], 0.07f);
+  // Line connectivity follows the points in order.
+  auto it = ::vtk::TakeSmartPointer(data->GetLines()->NewIterator());
+  std::vector<vtkIdType> sizes;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    sizes.push_back(n);
+  }
+  EXPECT_EQ(sizes, (std::vector<vtkIdType>{3, 5, 4}));
+  double p[3];
+  data->GetPoint(1, p);
+  const core::Vec3 inside = fx.features[0].smoothed->points[1];
+  EXPECT_EQ(core::Vec3(p[0], p[1], p[2]), inside);
+
+  auto* schema = data->GetFieldData()->GetArray("SchemaVersion");
+  ASSERT_NE(schema, nullptr);
+  EXPECT_EQ(schema->GetTuple1(0), 1);
+  EXPECT_EQ(fieldString(data, "MeshWireVersion"), MESHWIRE_VERSION);
+  auto* names = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("MethodNames"));
+  ASSERT_NE(names, nullptr);
+  ASSERT_EQ(names->GetNumberOfValues(), 3);
+  EXPECT_EQ(names->GetValue(2), "livelane");
+  EXPECT_EQ(fieldString(data, "param.curvature"), "normal");
+  EXPECT_EQ(fieldString(data, "param.blur"), "normalized");
+  EXPECT_EQ(fieldString(data, "param.blur-rings"), "1");
+  EXPECT_EQ(fieldString(data, "param.sigma"), "1.25");
+  EXPECT_EQ(fieldString(data, "param.weights"), "0.5,0.43,0.14");
+  EXPECT_EQ(fieldString(data, "param.threshold"), "0.75");
+  EXPECT_EQ(fieldString(data, "param.cost"), "default");
+  EXPECT_EQ(fieldString(data, "param.length-weight"), "0");
+  EXPECT_EQ(fieldString(data, "param.window"), "8L");
+  EXPECT_EQ(fieldString(data, "param.smooth"), "bspline");
+}
+
+TEST(FeatureExport, MeshWithFieldsReadsBack) {
+  Fixture fx;
+  const std::string path = test::scratchDir() + "/mesh_fields.vtp";
+  core::FieldOptions options;
+  options.curvature.kind = core::CurvatureKind::Gauss;
+  vtk::writeMeshWithFields(path, fx.mesh, fx.fields, options);
+  vtkSmartPointer<vtkPolyData> data = readBack(path);
+  ASSERT_EQ(data->GetNumberOfPoints(), fx.mesh.mesh.vertexCount());
+  ASSERT_EQ(data->GetNumberOfPolys(), fx.mesh.mesh.triangleCount());
+  const auto ac = values(data->GetPointData()->GetArray("AC"));
+  const auto bac = values(data->GetPointData()->GetArray("BAC"));
+  const auto mask = values(data->GetPointData()->GetArray("FeatureMask"));
+  const auto fileIds = values(data->GetPointData()->GetArray("FileId"));
+  ASSERT_EQ(ac.size(), fx.fields.ac.size());
+  ASSERT_EQ(bac.size(), fx.fields.bac.size());
+  ASSERT_EQ(mask.size(), fx.fields.featureMask.size());
+  ASSERT_EQ(fileIds.size(), fx.fields.ac.size());
+  for (size_t v = 0; v < ac.size(); ++v) {
+    EXPECT_EQ(ac[v], fx.fields.ac[v]);
+    EXPECT_EQ(bac[v], fx.fields.bac[v]);
+    EXPECT_EQ(mask[v], fx.fields.featureMask[v]);
+    EXPECT_EQ(fileIds[v], static_cast<double>(fx.mesh.fileIdOfVertex[v]));
+  }
+  EXPECT_EQ(fieldString(data, "param.curvature"), "gauss");
+  EXPECT_EQ(fieldString(data, "MeshWireVersion"), MESHWIRE_VERSION);
+  // And readMesh gives the same mesh back.
+  const core::LoadedMesh again = vtk::readMesh(path);
+  EXPECT_EQ(again.mesh.vertexCount(), fx.mesh.mesh.vertexCount());
+  EXPECT_EQ(again.mesh.triangles(), fx.mesh.mesh.triangles());
+}
+
+TEST(FeatureExport, Python3VtkReadsTheExport) {
+  if (std::system("python3 -c 'import vtk' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3 with vtk (python3-vtk9) is not installed";
+  Fixture fx;
+  const std::string path = test::scratchDir() + "/python.vtp";
+  vtk::writeFeatureExport(path, fx.mesh, fx.fields, fx.features, fx.parameters);
+  const std::string script = test::writeFile(
+      "names.py",
+      "import sys, vtk\n"
+      "r = vtk.vtkXMLPolyDataReader()\n"
+      "r.SetFileName(sys.argv[1])\n"
+      "r.Update()\n"
+      "d = r.GetOutput()\n"
+      "print(d.GetNumberOfLines())\n"
+      "for a in (d.GetCellData(), d.GetPointData(), d.GetFieldData()):\n"
+      "    print(sorted(a.GetArrayName(i) for i in range(a.GetNumberOfArrays())))\n");
+  FILE* pipe = popen(("python3 " + script + " " + path).c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  ASSERT_EQ(pclose(pipe), 0) << out;
+  EXPECT_EQ(
+      out,
+      "3\n['Closed', 'FeatureId', 'Kind', 'Method']\n['BAC', 'IsSeed', 'MeshVertexId']\n"
+      "['MeshWireVersion', 'MethodNames', 'SchemaVersion', 'param.blur', 'param.blur-rings', "
+      "'param.cost', 'param.curvature', 'param.length-weight', 'param.sigma', 'param.smooth', "
+      "'param.threshold', 'param.weights', 'param.window']\n");
+}
+
+size_t temporaryFilesIn(const std::string& dir) {
+  size_t count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos) ++count;
+  return count;
+}
+
+void expectIoError(const std::function<void()>& write, const std::string& path,
+                   const std::string& detail) {
+  try {
+    write();
+    ADD_FAILURE() << "writing " << path << " succeeded";
+  } catch (const core::IoError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find(detail), std::string::npos) << message;
+  }
+}
+
+TEST(FeatureExport, FailedWritesNameThePathAndKeepTheOldFile) {
+  Fixture fx;
+  // Under a regular file (root ignores permission bits, so this is the unwritable case).
+  const std::string plain = test::writeFile("plain_parent.txt", "keep me");
+  const std::string under = plain + "/features.vtp";
+  expectIoError(
+      [&] { vtk::writeFeatureExport(under, fx.mesh, fx.fields, fx.features, fx.parameters); },
+      under, "not a directory");
+  EXPECT_EQ(test::readFileText(plain), "keep me");
+
+  // A directory where the file should be: refused, the directory and its content untouched.
+  const std::string dir = test::scratchDir() + "/taken.vtp";
+  std::filesystem::create_directories(dir);
+  test::writeFile("taken.vtp/inside.txt", "inside");
+  expectIoError([&] { vtk::writeMeshWithFields(dir, fx.mesh, fx.fields, {}); }, dir,
+                "is a directory");
+  EXPECT_EQ(test::readFileText(dir + "/inside.txt"), "inside");
+
+  // A failure after the new data was written but before the rename: the old export survives
+  // byte for byte and no temporary file is left behind.
+  const std::string old = test::scratchDir() + "/old.vtp";
+  vtk::writeFeatureExport(old, fx.mesh, fx.fields, fx.features, fx.parameters);
+  const std::string before = test::readFileText(old);
+  ASSERT_FALSE(before.empty());
+  vtkSmartPointer<vtkPolyData> other = vtk::buildMeshWithFields(fx.mesh, fx.fields, {});
+  std::string tempSeen;
+  expectIoError(
+      [&] {
+        vtk::writePolyDataAtomically(old, other, [&](const std::string& temp) {
+          tempSeen = temp;
+          EXPECT_GT(std::filesystem::file_size(temp), 0u);
+          throw std::runtime_error("no space left on device (simulated)");
+        });
+      },
+      old, "simulated");
+  EXPECT_FALSE(tempSeen.empty());
+  EXPECT_FALSE(std::filesystem::exists(tempSeen));
+  EXPECT_EQ(test::readFileText(old), before);
+  EXPECT_EQ(temporaryFilesIn(test::scratchDir()), 0u);
+
+  // And a successful rewrite replaces it.
+  vtk::writePolyDataAtomically(old, other);
+  EXPECT_NE(test::readFileText(old), before);
+  EXPECT_EQ(readBack(old)->GetNumberOfPolys(), fx.mesh.mesh.triangleCount());
+}
+
+TEST(FeatureExport, BadFeatureIsRejected) {
+  Fixture fx;
+  fx.features[1].path.push_back(999);
+  EXPECT_THROW(vtk::buildFeaturePolyData(fx.mesh.mesh, fx.mesh.fileIdOfVertex, fx.fields.bac,
+                                         fx.features, fx.parameters),
+               core::InvalidArgument);
+}
+
+}  // namespace
+}  // namespace meshwire
