@@ -193,8 +193,14 @@ TEST(FeatureExport, MeshWithFieldsReadsBack) {
 }
 
 TEST(FeatureExport, Python3VtkReadsTheExport) {
-  if (std::system("python3 -c 'import vtk' >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "python3 with vtk (python3-vtk9) is not installed";
+  // Debian's python3-vtk9 belongs to /usr/bin/python3, which a pyenv on PATH may shadow.
+  std::string python;
+  for (const char* candidate : {"/usr/bin/python3", "python3"})
+    if (std::system((std::string(candidate) + " -c 'import vtk' >/dev/null 2>&1").c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  if (python.empty()) GTEST_SKIP() << "python3 with vtk (python3-vtk9) is not installed";
   Fixture fx;
   const std::string path = test::scratchDir() + "/python.vtp";
   vtk::writeFeatureExport(path, fx.mesh, fx.fields, fx.features, fx.parameters);
@@ -208,7 +214,7 @@ TEST(FeatureExport, Python3VtkReadsTheExport) {
       "print(d.GetNumberOfLines())\n"
       "for a in (d.GetCellData(), d.GetPointData(), d.GetFieldData()):\n"
       "    print(sorted(a.GetArrayName(i) for i in range(a.GetNumberOfArrays())))\n");
-  FILE* pipe = popen(("python3 " + script + " " + path).c_str(), "r");
+  FILE* pipe = popen((python + " " + script + " " + path).c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string out;
   char buffer[512];
