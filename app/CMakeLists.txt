@@ -3,6 +3,10 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(meshwire-cli ${cli_sources})
 target_link_libraries(meshwire-cli PRIVATE meshwire_vtkfilters CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The Boost Graph Library is a benchmark-only anchor of `bench` (issue 6); its Dijkstra is
+# header-only.
+find_package(Boost REQUIRED)
+target_link_libraries(meshwire-cli PRIVATE Boost::headers)
 meshwire_warnings(meshwire-cli)
 vtk_module_autoinit(TARGETS meshwire-cli MODULES ${VTK_LIBRARIES})
 

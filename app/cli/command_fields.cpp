@@ -39,7 +39,7 @@ nlohmann::json runFields(const FieldsArgs& args) {
   if (!args.meshOut.empty()) {
     clock.restart();
     writeOutput(args.meshOut, [&] {
-      vtk::writeMeshWithFields(args.meshOut, loaded, set, options, args.fields.windowRadius(loaded.mesh));
+      vtk::writeMeshWithFields(args.meshOut, loaded, set, options);
     });
     out["mesh_out"] = args.meshOut;
     out["timings_ms"]["write"] = clock.ms();

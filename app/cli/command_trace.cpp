@@ -9,6 +9,7 @@
 #include "core/mesh/errors.h"
 #include "vtkfilters/feature_export.h"
 #include "vtkfilters/region_export.h"
+#include "vtkfilters/traced_feature_export.h"
 
 #include <sstream>
 
@@ -144,14 +145,13 @@ nlohmann::json runTrace(const TraceArgs& args) {
   }
   if (!args.out.empty()) {
     std::vector<vtk::ExportFeature> exports;
-    for (const auto& feature : features) exports.push_back(toExportFeature(feature));
-    const vtk::ExportParameters parameters =
-        exportParameters(request, args.smooth, request.windowRadius);
-    writeOutput(args.out, [&] { vtk::writeFeatures(args.out, loaded, set, exports, parameters); });
+    for (const auto& feature : features) exports.push_back(vtk::toExportFeature(feature));
+    const vtk::ExportParameters parameters = vtk::exportParameters(fieldOptions, request);
+    writeOutput(args.out, [&] { vtk::writeFeatureExport(args.out, loaded, set, exports, parameters); });
   }
   if (!args.meshOut.empty()) {
     writeOutput(args.meshOut, [&] {
-      vtk::writeMeshWithFields(args.meshOut, loaded, set, fieldOptions, request.windowRadius);
+      vtk::writeMeshWithFields(args.meshOut, loaded, set, fieldOptions);
     });
   }
   out["timings_ms"]["load"] = loadMs;
