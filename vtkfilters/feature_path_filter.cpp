@@ -1,0 +1,146 @@
+// Tracing and smoothing as a pipeline stage, reusing the upstream field state.
+#include "vtkfilters/feature_path_filter.h"
+
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include "core/mesh/errors.h"
+#include "core/smooth/closest_point.h"
+#include "vtkfilters/polydata_convert.h"
+#include "vtkfilters/trace_export.h"
+
+namespace meshwire::vtk {
+
+vtkStandardNewMacro(vtkMeshWireFeaturePathFilter);
+
+vtkMeshWireFeaturePathFilter::vtkMeshWireFeaturePathFilter()
+    : Seeds(vtkSmartPointer<vtkIdList>::New()) {}
+vtkMeshWireFeaturePathFilter::~vtkMeshWireFeaturePathFilter() = default;
+
+void vtkMeshWireFeaturePathFilter::SetSeeds(vtkIdList* seeds) {
+  vtkNew<vtkIdList> copy;
+  if (seeds) copy->DeepCopy(seeds);
+  bool same = copy->GetNumberOfIds() == Seeds->GetNumberOfIds();
+  for (vtkIdType i = 0; same && i < copy->GetNumberOfIds(); ++i)
+    same = copy->GetId(i) == Seeds->GetId(i);
+  if (same) return;
+  Seeds->DeepCopy(copy);
+  Modified();
+}
+
+vtkIdList* vtkMeshWireFeaturePathFilter::GetSeeds() { return Seeds; }
+
+void vtkMeshWireFeaturePathFilter::PrintSelf(ostream& os, vtkIndent indent) {
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Seeds:";
+  for (vtkIdType i = 0; i < Seeds->GetNumberOfIds(); ++i) os << " " << Seeds->GetId(i);
+  os << "\n"
+     << indent << "Method: " << Method << " ("
+     << core::toString(static_cast<core::WrapMethod>(Method)) << ")\n";
+  os << indent << "Closed: " << (Closed ? "On" : "Off") << "\n";
+  os << indent << "SmoothMode: " << SmoothMode << " ("
+     << core::smoothModeName(static_cast<core::SmoothMode>(SmoothMode)) << ")\n";
+  os << indent << "SampleSpacing: " << SampleSpacing << "\n";
+  os << indent << "WindowEdges: " << WindowEdges << "\n";
+  os << indent << "Window: " << Window << "\n";
+  os << indent << "UseAbsoluteWindow: " << (UseAbsoluteWindow ? "On" : "Off") << "\n";
+  os << indent << "MeshBuilds: " << MeshBuilds << "\n";
+}
+
+int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                              vtkInformationVector* outputVector) {
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output) {
+    vtkErrorMacro(<< "no input mesh");
+    return 0;
+  }
+  output->Initialize();
+  if (input->GetNumberOfPoints() == 0) return 1;
+  try {
+    core::FieldOptions options;
+    std::shared_ptr<MeshState> state;
+    if (vtkMeshWireFieldState* upstream = vtkMeshWireFieldState::Find(input)) {
+      options = upstream->Options;
+      state = upstream->State;
+    } else if (Cache && Cache->key() == geometryKey(input)) {
+      state = Cache;
+    } else {
+      Cache.reset();
+      state = std::make_shared<MeshState>(toCoreMesh(input), geometryKey(input));
+      ++MeshBuilds;
+    }
+    Cache = state;
+    state->setProgress([this](double fraction) {
+      UpdateProgress(0.5 * fraction);
+      return !GetAbortExecute();
+    });
+    const core::FieldSet& fields = state->updateCosts(options);
+    state->setProgress({});
+    const core::Mesh& mesh = state->mesh();
+
+    core::TraceOptions trace;
+    trace.method = static_cast<core::WrapMethod>(Method);
+    for (vtkIdType i = 0; i < Seeds->GetNumberOfIds(); ++i) {
+      const vtkIdType id = Seeds->GetId(i);
+      if (id < 0 || id >= mesh.vertexCount())
+        throw core::InvalidArgument("seed " + std::to_string(id) +
+                                    " is not a vertex (the mesh has " +
+                                    std::to_string(mesh.vertexCount()) + ")");
+      trace.seeds.push_back(static_cast<core::VertexId>(id));
+    }
+    trace.closed = Closed;
+    if (UseAbsoluteWindow) trace.window = Window;
+    trace.windowEdges = WindowEdges;
+    const core::TraceResult result = core::traceFeature(mesh, fields, trace);
+    if (!result.found) throw core::InvalidArgument("no path: " + result.noPathReason);
+    if (GetAbortExecute()) throw core::Cancelled();
+    UpdateProgress(0.75);
+
+    ExportFeature feature = exportFeatureOf(result, trace.method);
+    const auto smooth = static_cast<core::SmoothMode>(SmoothMode);
+    if (smooth != core::SmoothMode::None) {
+      const core::TriangleClosestPoint surface(mesh);
+      core::SmoothOptions smoothOptions;
+      smoothOptions.mode = smooth;
+      if (SampleSpacing > 0) smoothOptions.sampleSpacing = SampleSpacing;
+      const core::SmoothedCurve curve = core::smoothFeature(
+          mesh, surface, feature.path, feature.seedPositions, feature.closed, smoothOptions);
+      feature.smoothed = exportCurveOf(curve, feature);
+    }
+
+    std::vector<int64_t> fileIds;
+    if (auto* ids = vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray("FileId"));
+        ids && ids->GetNumberOfTuples() == mesh.vertexCount()) {
+      fileIds.resize(static_cast<size_t>(mesh.vertexCount()));
+      for (vtkIdType v = 0; v < ids->GetNumberOfTuples(); ++v)
+        fileIds[static_cast<size_t>(v)] = ids->GetValue(v);
+    }
+    ExportParameters parameters;
+    parameters.fields = options;
+    if (UseAbsoluteWindow) parameters.window = Window;
+    parameters.windowEdges = WindowEdges;
+    parameters.smooth = core::smoothModeName(smooth);
+    vtkSmartPointer<vtkPolyData> lines =
+        buildFeaturePolyData(mesh, fileIds, fields.bac, {feature}, parameters);
+    output->ShallowCopy(lines);
+    UpdateProgress(1.0);
+    return 1;
+  } catch (const core::Cancelled&) {
+    if (Cache) Cache->setProgress({});
+    output->Initialize();
+    return 1;
+  } catch (const std::exception& e) {
+    if (Cache) Cache->setProgress({});
+    output->Initialize();
+    vtkErrorMacro(<< "feature path failed: " << e.what());
+    return 0;
+  }
+}
+
+}  // namespace meshwire::vtk
