@@ -12,6 +12,9 @@ void SnapArgs::addTo(CLI::App& command) {
   auto* r = command.add_option("--radius", radius, "euclidean radius (model units)");
   command.add_option("--radius-edges", radiusEdges, "euclidean radius in L")->excludes(r);
   command.add_option("--hops", hops, "hops strategy: at most N edges")->capture_default_str();
+  command.add_option("--snap-rule", rule, "coarse-to-fine (guide field first) | paper")
+      ->check(CLI::IsMember({"coarse-to-fine", "paper"}))
+      ->capture_default_str();
 }
 
 core::SnapOptions SnapArgs::toOptions(const core::FieldOptions& fields) const {
@@ -27,6 +30,7 @@ core::SnapOptions SnapArgs::toOptions(const core::FieldOptions& fields) const {
   options.radius = radius;
   options.radiusEdges = radiusEdges;
   options.hops = hops;
+  options.coarseToFine = rule != "paper";
   options.wd = fields.cost.wd;
   return options;
 }

@@ -17,6 +17,7 @@ struct SnapArgs {
   std::optional<double> radius;
   std::optional<double> radiusEdges;
   int hops = 3;
+  std::string rule = "coarse-to-fine";  // or "paper": the hill-climb on F alone
 
   void addTo(CLI::App& command);
   core::SnapOptions toOptions(const core::FieldOptions& fields) const;

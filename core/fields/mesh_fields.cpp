@@ -5,6 +5,7 @@
 #include "core/fields/approximate_curvature.h"
 #include "core/fields/curvature_blur.h"
 #include "core/fields/edge_costs.h"
+#include "core/fields/snap_guide.h"
 
 namespace meshwire::core {
 
@@ -33,6 +34,7 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   report(0.0);
   if (!curvatureValid_) {
     fields_.ac = approximateCurvature(mesh_, options_.curvature.kind);
+    fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     ++curvatureRuns_;
     curvatureValid_ = true;
     blurValid_ = false;

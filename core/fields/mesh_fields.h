@@ -15,6 +15,7 @@ namespace meshwire::core {
 struct FieldSet {
   std::vector<float> ac;           // normalised approximate curvature, [0, 1]
   std::vector<float> bac;          // blurred AC ([0, 1] except in paper blur mode)
+  std::vector<float> snapGuide;    // wide smoothing of AC that guides snapping coarse-to-fine
   std::vector<uint8_t> featureMask;  // fz: BAC > threshold
   std::vector<float> cost;         // eq. 5 cost(u, v) per directed edge (paper reading)
   std::vector<float> weight;       // wrapping weight W per directed edge (the chosen --cost)

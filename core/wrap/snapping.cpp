@@ -157,6 +157,20 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
   std::vector<Candidate> candidates;
   std::vector<VertexId> queue;
   VertexId u = start;
+  if (options.coarseToFine && static_cast<int>(fields.snapGuide.size()) == n) {
+    // Steepest one-ring ascent on the guide; strictly increasing, so it ends.
+    for (int move = 0; move < options.maxMoves; ++move) {
+      VertexId best = -1;
+      for (VertexId w : mesh.neighbors(u))
+        if (fields.snapGuide[w] > fields.snapGuide[u] &&
+            (best < 0 || fields.snapGuide[w] > fields.snapGuide[best] ||
+             (fields.snapGuide[w] == fields.snapGuide[best] && w < best)))
+          best = w;
+      if (best < 0) break;
+      u = best;
+      result.trajectory.push_back(u);
+    }
+  }
   for (int move = 0; move < options.maxMoves; ++move) {
     const float fu = fields.potential(u);
     gatherCandidates(mesh, u, options, visited, candidates, queue);

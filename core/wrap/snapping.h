@@ -23,6 +23,11 @@ struct SnapOptions {
   std::optional<double> radiusEdges;
   int hops = 3;          // candidates within at most this many edges
   int maxMoves = 10000;  // guards against bugs only: F strictly increases
+  // Coarse-to-fine (MeshWire's addition; false = the paper's rule alone): first climb the
+  // wide guide field FieldSet::snapGuide over one-rings, then the paper's climb on F. The
+  // 1-ring BAC is exactly 0 a few rings off a crease on flat faces, and weak curvature
+  // elsewhere then pulls the climb away; the guide field reaches those starts.
+  bool coarseToFine = true;
   // eq. 5's direction weight for candidates that are not neighbours of u (FieldSet carries
   // wz and wg but not wd); neighbours use FieldSet::cost as computed by the fields.
   double wd = 0.43;

@@ -198,9 +198,9 @@ SnapStats snapFrom(const Mesh& mesh, const FieldSet& f, const std::vector<uint8_
   return s;
 }
 
-// Measured here (fandisk, 712 crease vertices): default fields (normal AC, 1-ring blur):
-// ring 2 0.990 (3.24 moves), ring 3 only 0.377, because the 1-ring blur leaves BAC = 0 three
-// rings off a crease on flat faces and the climb cannot start. Circle AC: ring 2 0.980,
+// Measured here (fandisk, 712 crease vertices): default fields (normal AC, 1-ring blur), the
+// paper's rule alone: ring 2 0.990 (3.24 moves), ring 3 only 0.377, because the 1-ring blur
+// leaves BAC = 0 three rings off a crease on flat faces and the climb cannot start. Circle AC: ring 2 0.980,
 // ring 3 0.954; moves adjacent 3.46 / 4.64, hops 2.75 / 2.94, euclidean 3 L 2.75 / 3.14.
 TEST(Snapping, FandiskStartsOffACreaseEndOnIt) {
   const std::string path = test::cgalMesh("fandisk.off");
@@ -213,20 +213,28 @@ TEST(Snapping, FandiskStartsOffACreaseEndOnIt) {
 
   MeshFields defaults(mesh);
   const FieldSet& f = defaults.update();
-  SnapStats two = snapFrom(mesh, f, crease, rings, 2, 2, adjacent);
+  SnapOptions paperRule;
+  paperRule.coarseToFine = false;
+  SnapStats two = snapFrom(mesh, f, crease, rings, 2, 2, paperRule);
   ASSERT_GT(two.starts, 500);
   EXPECT_GE(two.share(), 0.95);
-  EXPECT_LT(snapFrom(mesh, f, crease, rings, 2, 2, hops).moves, two.moves);
-  EXPECT_LT(snapFrom(mesh, f, crease, rings, 2, 2, euclidean).moves, two.moves);
+  SnapOptions paperHops = hops, paperEuclidean = euclidean;
+  paperHops.coarseToFine = paperEuclidean.coarseToFine = false;
+  EXPECT_LT(snapFrom(mesh, f, crease, rings, 2, 2, paperHops).moves, two.moves);
+  EXPECT_LT(snapFrom(mesh, f, crease, rings, 2, 2, paperEuclidean).moves, two.moves);
+  // Rings 2 and 3 together: the paper's rule alone stalls three rings out (BAC is 0 on the
+  // flat faces there); the default coarse-to-fine climb reaches the crease.
+  EXPECT_LT(snapFrom(mesh, f, crease, rings, 3, 3, paperRule).share(), 0.6);
+  EXPECT_GE(snapFrom(mesh, f, crease, rings, 2, 3, adjacent).share(), 0.95);
 
   FieldOptions circleOptions;
   circleOptions.curvature.kind = CurvatureKind::Circle;
   MeshFields circle(mesh, circleOptions);
   const FieldSet& fc = circle.update();
-  SnapStats both = snapFrom(mesh, fc, crease, rings, 2, 3, adjacent);
+  SnapStats both = snapFrom(mesh, fc, crease, rings, 2, 3, paperRule);
   EXPECT_GE(both.share(), 0.95);
-  EXPECT_LT(snapFrom(mesh, fc, crease, rings, 2, 3, hops).moves, both.moves);
-  EXPECT_LT(snapFrom(mesh, fc, crease, rings, 2, 3, euclidean).moves, both.moves);
+  EXPECT_LT(snapFrom(mesh, fc, crease, rings, 2, 3, paperHops).moves, both.moves);
+  EXPECT_LT(snapFrom(mesh, fc, crease, rings, 2, 3, paperEuclidean).moves, both.moves);
 }
 
 }  // namespace
