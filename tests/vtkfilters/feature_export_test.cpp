@@ -112,9 +112,12 @@ TEST(FeatureExport, ReadBackHasEveryArrayWithItsValues) {
   EXPECT_EQ(values(data->GetCellData()->GetArray("Kind")), (std::vector<double>{1, 0, 0}));
   EXPECT_EQ(values(data->GetCellData()->GetArray("Closed")), (std::vector<double>{0, 0, 1}));
   EXPECT_EQ(values(data->GetCellData()->GetArray("Method")), (std::vector<double>{2, 2, 0}));
-  // File ids: mesh vertex v >= 1 is file vertex v + 1; -1 for the projected sample.
+  // File ids (the loader renumbers vertices, so go through its map); -1 for the projected
+  // sample. The grid's duplicated vertex makes file id != mesh id for most vertices.
+  auto file = [&](core::VertexId v) { return static_cast<double>(fx.mesh.toFileId(v)); };
   EXPECT_EQ(values(data->GetPointData()->GetArray("MeshVertexId")),
-            (std::vector<double>{0, -1, 5, 0, 2, 3, 4, 5, 7, 8, 13, 7}));
+            (std::vector<double>{file(0), -1, file(4), file(0), file(1), file(2), file(3), file(4),
+                                 file(6), file(7), file(12), file(6)}));
   EXPECT_EQ(values(data->GetPointData()->GetArray("IsSeed")),
             (std::vector<double>{1, 0, 1, 1, 0, 2, 0, 1, 1, 0, 0, 0}));
   const std::vector<double> bac = values(data->GetPointData()->GetArray("BAC"));

@@ -54,21 +54,34 @@ std::string writeWith(vtkSmartPointer<Writer> writer, const std::string& name, v
   return path;
 }
 
+// The same mesh in the contract's terms: every file id at the same point, and the same
+// triangles (as sorted file-id triples), whatever internal numbering the loader chose.
 void expectSameMesh(const core::LoadedMesh& a, const core::LoadedMesh& b) {
   ASSERT_EQ(a.mesh.vertexCount(), b.mesh.vertexCount());
   ASSERT_EQ(a.mesh.triangleCount(), b.mesh.triangleCount());
-  for (int v = 0; v < a.mesh.vertexCount(); ++v)
-    EXPECT_EQ((a.mesh.point(v) - b.mesh.point(v)).norm(), 0.0) << "vertex " << v;
-  EXPECT_EQ(a.mesh.triangles(), b.mesh.triangles());
-  EXPECT_EQ(a.fileIdOfVertex, b.fileIdOfVertex);
+  ASSERT_EQ(a.vertexOfFileId.size(), b.vertexOfFileId.size());
+  for (size_t i = 0; i < a.vertexOfFileId.size(); ++i)
+    EXPECT_EQ((a.mesh.point(a.vertexOfFileId[i]) - b.mesh.point(b.vertexOfFileId[i])).norm(), 0.0)
+        << "file vertex " << i;
+  auto fileTriangles = [](const core::LoadedMesh& m) {
+    std::vector<std::array<int64_t, 3>> out;
+    for (const core::Triangle& t : m.mesh.triangles()) {
+      std::array<int64_t, 3> f{m.toFileId(t[0]), m.toFileId(t[1]), m.toFileId(t[2])};
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());  // keep orientation
+      out.push_back(f);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(fileTriangles(a), fileTriangles(b));
 }
 
 TEST(ReadMesh, EveryFormatGivesTheOffMesh) {
   const core::MeshGeometry g = sampleGeometry();
   const auto off = vtk::readMesh(test::writeFile("sample.off", test::offText(g)));
   ASSERT_EQ(off.mesh.vertexCount(), static_cast<int>(g.points.size()));
-  // The polydata carries the OFF's own vertex order and (oriented) triangles.
-  vtkSmartPointer<vtkPolyData> data = vtk::toPolyData(off.mesh);
+  // The polydata carries the OFF file's own vertex order and (oriented) triangles.
+  vtkSmartPointer<vtkPolyData> data = vtk::toPolyData(core::Mesh(g));
 
   auto ply = vtkSmartPointer<vtkPLYWriter>::New();
   ply->SetFileTypeToBinary();
@@ -99,7 +112,17 @@ TEST(ReadMesh, EveryFormatGivesTheOffMesh) {
     const auto read = vtk::readMesh(writeWith(stl, binary ? "b.stl" : "a.STL", data));
     EXPECT_EQ(read.mesh.vertexCount(), off.mesh.vertexCount());
     EXPECT_EQ(triangleSet(read.mesh), triangleSet(off.mesh));
-    for (int v = 0; v < read.mesh.vertexCount(); ++v) EXPECT_EQ(read.toFileId(v), v);
+    // STL file id i is the i-th distinct point in the order the triangles list them.
+    std::vector<int> firstAppearance, seen(g.points.size(), 0);
+    for (const core::Triangle& t : g.triangles)
+      for (int v : t)
+        if (!seen[v]++) firstAppearance.push_back(v);
+    ASSERT_EQ(firstAppearance.size(), read.vertexOfFileId.size());
+    for (size_t i = 0; i < firstAppearance.size(); ++i) {
+      const core::VertexId v = *read.toVertex(static_cast<int64_t>(i));
+      EXPECT_EQ(read.toFileId(v), static_cast<int64_t>(i));
+      EXPECT_EQ(read.mesh.point(v), g.points[firstAppearance[i]]) << "file id " << i;
+    }
   }
 }
 
@@ -120,10 +143,11 @@ TEST(ReadMesh, PlyKeepsVertexColours) {
   writer->SetArrayName("RGB");
   const auto read = vtk::readMesh(writeWith(writer, "colours.ply", data));
   ASSERT_EQ(read.vertexColors.size(), static_cast<size_t>(mesh.vertexCount()));
-  for (int v = 0; v < mesh.vertexCount(); ++v) {
-    EXPECT_EQ(read.vertexColors[v][0], v);
+  for (int i = 0; i < mesh.vertexCount(); ++i) {
+    const core::VertexId v = *read.toVertex(i);  // colours follow the loader's renumbering
+    EXPECT_EQ(read.vertexColors[v][0], i);
     EXPECT_EQ(read.vertexColors[v][1], 7);
-    EXPECT_EQ(read.vertexColors[v][2], 250 - v);
+    EXPECT_EQ(read.vertexColors[v][2], 250 - i);
   }
 }
 
@@ -134,9 +158,12 @@ TEST(ReadMesh, MergedPointsMapToTheSmallestFileId) {
                                            "3 0 1 2\n3 2 3 4\n");
   const auto loaded = vtk::readMesh(path);
   ASSERT_EQ(loaded.mesh.vertexCount(), 5);
-  EXPECT_EQ(loaded.vertexOfFileId, (std::vector<core::VertexId>{0, 1, 2, 1, 3, 4}));
-  EXPECT_EQ(loaded.fileIdOfVertex, (std::vector<int64_t>{0, 1, 2, 4, 5}));
-  EXPECT_EQ(loaded.toFileId(*loaded.toVertex(3)), 1);
+  // Through the maps (the loader renumbers vertices for locality): file 3 is file 1's vertex.
+  EXPECT_EQ(*loaded.toVertex(3), *loaded.toVertex(1));
+  std::vector<int64_t> reported;
+  for (int64_t i = 0; i < 6; ++i) reported.push_back(loaded.toFileId(*loaded.toVertex(i)));
+  EXPECT_EQ(reported, (std::vector<int64_t>{0, 1, 2, 1, 4, 5}));
+  EXPECT_EQ(loaded.mesh.point(*loaded.toVertex(5)), Vec3(5, 5, 5));
   EXPECT_EQ(loaded.mesh.isolatedVertexCount(), 1);
   EXPECT_EQ(loaded.mesh.undirectedEdgeCount(), 5);  // the two triangles share edge 1-2
 }
@@ -151,11 +178,11 @@ TEST(ReadMesh, StlIdsAreTheOrderOfFirstAppearance) {
                       "vertex 1 1 0\nendloop\nendfacet\nendsolid two\n");
   const auto loaded = vtk::readMesh(path);
   ASSERT_EQ(loaded.mesh.vertexCount(), 4);
-  EXPECT_EQ(loaded.mesh.point(0), Vec3(0, 0, 0));
-  EXPECT_EQ(loaded.mesh.point(1), Vec3(1, 0, 0));
-  EXPECT_EQ(loaded.mesh.point(2), Vec3(0, 1, 0));
-  EXPECT_EQ(loaded.mesh.point(3), Vec3(1, 1, 0));
-  EXPECT_EQ(loaded.vertexOfFileId, (std::vector<core::VertexId>{0, 1, 2, 3}));
+  EXPECT_EQ(loaded.mesh.point(*loaded.toVertex(0)), Vec3(0, 0, 0));
+  EXPECT_EQ(loaded.mesh.point(*loaded.toVertex(1)), Vec3(1, 0, 0));
+  EXPECT_EQ(loaded.mesh.point(*loaded.toVertex(2)), Vec3(0, 1, 0));
+  EXPECT_EQ(loaded.mesh.point(*loaded.toVertex(3)), Vec3(1, 1, 0));
+  for (int64_t i = 0; i < 4; ++i) EXPECT_EQ(loaded.toFileId(*loaded.toVertex(i)), i);
   EXPECT_EQ(loaded.mesh.undirectedEdgeCount(), 5);
 }
 
