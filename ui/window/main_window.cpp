@@ -293,6 +293,8 @@ bool MainWindow::setColorArray(const QString& name) {
 
 QString MainWindow::colorArray() const { return colorArray_; }
 
+void MainWindow::refreshColorMenu() { rebuildColorMenu(); }
+
 void MainWindow::rebuildColorMenu() {
   colorMenu_->clear();
   auto* group = new QActionGroup(colorMenu_);

@@ -58,6 +58,8 @@ class MainWindow : public QMainWindow {
   QString colorArray() const;
   // The point arrays of the current mesh that setColorArray accepts.
   QStringList colorableArrays() const;
+  // Call after arrays were added to or removed from the shown mesh (View > Color by).
+  void refreshColorMenu();
 
   bool saveScreenshot(const QString& path);
 

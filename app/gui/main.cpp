@@ -1,0 +1,242 @@
+// meshwire: the desktop application (issue 5). `meshwire [MESH] [--session FILE]
+// [--screenshot OUT.png]`; with no mesh it opens the bundled synthetic molar.
+#include <CLI/CLI.hpp>
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QMessageBox>
+#include <QThread>
+#include <QWindow>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hover_bench.h"
+#include "meshwire/version.h"
+#include "ui/app/app_controller.h"
+#include "ui/log/log_sink.h"
+#include "ui/panels/tools_panel.h"
+#include "ui/session/session_file.h"
+#include "ui/view/vtk_view_widget.h"
+#include "ui/window/main_window.h"
+
+namespace {
+
+struct Args {
+  std::string mesh;
+  std::string session;
+  std::string screenshot;
+  std::string dumpSession;
+  std::string traceSeeds;
+  std::string method;
+  std::string colorBy = "BAC";
+  std::string size = "1200x760";
+  bool recover = false;
+  bool noRecover = false;
+  bool finishTrace = false;
+  int benchHover = 0;
+  std::string benchOut;
+};
+
+bool waitExposed(QWidget& widget, int timeoutMs) {
+  QDeadlineTimer deadline(timeoutMs);
+  while (!deadline.hasExpired()) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (widget.windowHandle() != nullptr && widget.windowHandle()->isExposed()) return true;
+    QThread::msleep(5);
+  }
+  return false;
+}
+
+std::vector<long long> parseIds(const std::string& text) {
+  std::vector<long long> ids;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) ids.push_back(std::stoll(item));
+  return ids;
+}
+
+int run(int argc, char** argv) {
+  Args args;
+  CLI::App cli{"MeshWire: user-steered feature lines on triangle meshes (Yoo & Ha 2005)"};
+  cli.set_version_flag("--version", std::string(MESHWIRE_VERSION));
+  cli.add_option("mesh", args.mesh,
+                 "Mesh file (OFF, OBJ, PLY, STL, VTP, VTK); default: the "
+                 "bundled molar");
+  cli.add_option("--session", args.session, "Open a saved session (JSON)");
+  cli.add_option("--screenshot", args.screenshot, "Render once, write this PNG and exit");
+  cli.add_option("--dump-session", args.dumpSession,
+                 "Write the session as loaded (after recovery) to this JSON file and exit");
+  cli.add_flag("--recover", args.recover,
+               "Accept a crash-recovery session without asking (also MESHWIRE_RECOVERY_ACCEPT=1)");
+  cli.add_flag("--no-recover", args.noRecover, "Discard a crash-recovery session");
+  cli.add_option("--trace-seeds", args.traceSeeds,
+                 "Place seeds at these file vertex ids as clicks would (tests and demos); the "
+                 "feature stays in progress unless --finish-trace");
+  cli.add_flag("--finish-trace", args.finishTrace, "Finish the --trace-seeds feature (Enter)");
+  cli.add_option("--method", args.method, "scissors, livewire or livelane");
+  cli.add_option("--color-by", args.colorBy,
+                 "Point array to colour by (AC, BAC, FeatureMask, "
+                 "RGB, or empty for plain)");
+  cli.add_option("--size", args.size, "Window size WxH");
+  cli.add_option("--bench-hover", args.benchHover,
+                 "Synthesise N mouse moves (livewire, livelane), print medians and exit");
+  cli.add_option("--bench-out", args.benchOut, "Write the --bench-hover JSON here too");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "meshwire: " << e.what() << "\n";
+    return 2;
+  }
+  int width = 1200, height = 760;
+  if (std::sscanf(args.size.c_str(), "%dx%d", &width, &height) != 2 || width < 200 ||
+      height < 150) {
+    std::cerr << "meshwire: --size must be WxH (at least 200x150)\n";
+    return 2;
+  }
+
+  meshwire::ui::VtkViewWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("meshwire"));
+  QApplication::setApplicationName(QStringLiteral("meshwire"));
+  meshwire::ui::installVtkLogRouting();
+
+  const bool headless =
+      !args.screenshot.empty() || !args.dumpSession.empty() || args.benchHover > 0;
+  meshwire::ui::MainWindow window;
+  meshwire::ui::AppController controller(&window);
+  window.resize(width, height);
+  window.show();
+  if (!waitExposed(window, 10000)) {
+    std::cerr << "meshwire: the window was never shown (no display?)\n";
+    return 1;
+  }
+
+  // A recovery file left by a session that did not exit cleanly.
+  bool recovered = false;
+  const char* acceptEnv = std::getenv("MESHWIRE_RECOVERY_ACCEPT");
+  const bool autoAccept = args.recover || (acceptEnv != nullptr && std::string(acceptEnv) == "1");
+  if (meshwire::ui::AppController::recoveryAvailable() && !args.noRecover) {
+    bool accept = autoAccept;
+    if (!accept && !headless) {
+      accept = QMessageBox::question(
+                   &window, QObject::tr("Recover session"),
+                   QObject::tr("MeshWire did not exit cleanly last time. Recover the session "
+                               "(mesh, parameters, every feature and seed)?\n\n%1")
+                       .arg(controller.recoveryFile()),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    }
+    if (accept) {
+      recovered = controller.loadSession(controller.recoveryFile(), true);
+      if (recovered) window.reportStatus(QObject::tr("Recovered the previous session"));
+    } else if (!headless) {
+      controller.clearRecovery();
+    }
+  } else if (args.noRecover) {
+    controller.clearRecovery();
+  }
+  // Screenshots and benchmarks never touch the user's recovery file unless recovering.
+  if (headless && !recovered) controller.setAutosave(false);
+
+  if (!recovered) {
+    bool ok = false;
+    if (!args.session.empty()) {
+      ok = controller.loadSession(QString::fromStdString(args.session), true);
+    } else {
+      const std::string mesh =
+          args.mesh.empty() ? std::string(MESHWIRE_RESOURCE_DIR) + "/molar.off" : args.mesh;
+      ok = controller.openMesh(QString::fromStdString(mesh), true);
+    }
+    if (!ok && headless) {
+      std::cerr << "meshwire: nothing to show\n";
+      return 3;
+    }
+  }
+  controller.waitForFields();
+  if (!args.method.empty()) {
+    try {
+      auto tools = controller.document().toolSettings();
+      tools.method = meshwire::core::parseWrapMethod(args.method);
+      controller.document().setToolSettings(tools);
+      controller.toolsPanel()->setSettings(tools);
+    } catch (const std::exception& e) {
+      std::cerr << "meshwire: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (controller.document().fieldsReady())
+    window.setColorArray(QString::fromStdString(args.colorBy));
+
+  if (!args.traceSeeds.empty() && controller.document().fieldsReady()) {
+    auto& doc = controller.document();
+    try {
+      for (long long id : parseIds(args.traceSeeds)) {
+        const auto v = doc.loadedMesh().toVertex(id);
+        if (!v)
+          throw std::runtime_error("--trace-seeds: vertex " + std::to_string(id) + " out of range");
+        doc.hover(*v);
+        if (!doc.placeSeed()) throw std::runtime_error("--trace-seeds: " + doc.lastError());
+        QApplication::processEvents();
+      }
+      if (args.finishTrace) doc.finishFeature();
+    } catch (const std::exception& e) {
+      std::cerr << "meshwire: " << e.what() << "\n";
+      return 2;
+    }
+  }
+
+  int status = 0;
+  if (args.benchHover > 0) {
+    if (!controller.document().fieldsReady()) {
+      std::cerr << "meshwire: no fields to benchmark\n";
+      return 3;
+    }
+    const nlohmann::json result = meshwire::app::runHoverBench(controller, args.benchHover);
+    std::cout << result.dump(2) << "\n";
+    if (!args.benchOut.empty()) {
+      std::ofstream out(args.benchOut);
+      out << result.dump(2) << "\n";
+      if (!out) {
+        std::cerr << "meshwire: cannot write " << args.benchOut << "\n";
+        status = 5;
+      }
+    }
+  }
+  if (!args.dumpSession.empty() &&
+      !controller.saveSession(QString::fromStdString(args.dumpSession))) {
+    std::cerr << "meshwire: cannot write " << args.dumpSession << "\n";
+    status = 5;
+  }
+  if (!args.screenshot.empty()) {
+    QApplication::processEvents();
+    if (!window.saveScreenshot(QString::fromStdString(args.screenshot))) {
+      std::cerr << "meshwire: cannot write screenshot " << args.screenshot << "\n";
+      status = 5;
+    }
+  }
+  if (headless) {
+    if (recovered) controller.clearRecovery();
+    return status;
+  }
+  const int code = QApplication::exec();
+  // A clean exit: nothing to recover next time.
+  controller.clearRecovery();
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "meshwire: " << e.what() << "\n";
+    return 1;
+  }
+}
