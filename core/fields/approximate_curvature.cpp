@@ -195,28 +195,41 @@ std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind) {
 std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
   std::vector<float> term(mesh.directedEdgeCount(), 0.0f);
   const auto& normals = mesh.faceNormals();
+  auto faceTerm = [&](const Vec3& a, const Vec3& b, bool orientable) {
+    if (a.isZero() || b.isZero()) return 0.0;  // a degenerate face has no direction
+    const double d = a.dot(b);
+    return 1.0 - (orientable ? d : std::abs(d));
+  };
   parallelFor(mesh.vertexCount(), [&](int begin, int end) {
     std::vector<int> shared;
     for (VertexId v = begin; v < end; ++v) {
       const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
+      const auto faces = mesh.ringFaces(v);
+      const int k = static_cast<int>(faces.size());
+      if (!mesh.isNonManifoldVertex(v)) {
+        // Consecutive linked ring faces (v, a, b) and (v, b, c) share the edge v -> b.
+        for (int i = 0; i < k; ++i) {
+          if (!mesh.ringFaceLinked(v, i)) continue;
+          const Triangle& t = mesh.triangle(faces[i]);
+          const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+          const EdgeId e = mesh.findEdge(v, t[(c + 2) % 3]);
+          term[e] = static_cast<float>(
+              faceTerm(normals[faces[i]], normals[faces[(i + 1) % k]], orientable));
+        }
+        continue;
+      }
+      // Non-manifold vertex: every pair of faces on each edge, the largest term.
       for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
         const VertexId u = mesh.edgeTarget(e);
         shared.clear();
-        for (int f : mesh.ringFaces(v)) {
+        for (int f : faces) {
           const Triangle& t = mesh.triangle(f);
           if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(f);
         }
         double worst = 0.0;
-        for (size_t i = 0; i < shared.size(); ++i) {
-          for (size_t j = i + 1; j < shared.size(); ++j) {
-            const Vec3& a = normals[shared[i]];
-            const Vec3& b = normals[shared[j]];
-            if (a.isZero() || b.isZero()) continue;
-            double d = a.dot(b);
-            if (!orientable) d = std::abs(d);
-            worst = std::max(worst, 1.0 - d);
-          }
-        }
+        for (size_t i = 0; i < shared.size(); ++i)
+          for (size_t j = i + 1; j < shared.size(); ++j)
+            worst = std::max(worst, faceTerm(normals[shared[i]], normals[shared[j]], orientable));
         term[e] = static_cast<float>(worst);
       }
     }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace meshwire::core {
 
@@ -52,31 +53,33 @@ std::vector<float> blurCurvature(const Mesh& mesh, const std::vector<float>& ac,
   const bool paper = options.mode == BlurMode::Paper;
   std::vector<float> bac(n, 0.0f);
   parallelFor(n, [&](int begin, int end) {
-    std::vector<int> stamp(n, 0);
+    std::vector<int> stamp(options.rings > 1 ? n : 0, 0);
     std::vector<VertexId> ring;
     for (VertexId v = begin; v < end; ++v) {
       if (mesh.valence(v) == 0) {
         bac[v] = paper ? 0.0f : ac[v];
         continue;
       }
-      if (options.rings == 1) {
-        ring.assign(mesh.neighbors(v).begin(), mesh.neighbors(v).end());
-      } else {
+      std::span<const VertexId> neighbourhood = mesh.neighbors(v);
+      if (options.rings > 1) {
         gatherRing(mesh, v, options.rings, stamp, ring);
+        neighbourhood = ring;
       }
-      const double sigma = options.sigma.value_or(tableSigma(static_cast<int>(ring.size())));
+      const double sigma = options.sigma.value_or(tableSigma(static_cast<int>(neighbourhood.size())));
       const Vec3& p = mesh.point(v);
       if (paper) {
         const double factor = 1.0 / (std::sqrt(2.0 * M_PI) * sigma);
         double sum = 0.0;
-        for (VertexId u : ring)
+        for (VertexId u : neighbourhood)
           sum += ac[u] * factor * std::exp(-(mesh.point(u) - p).squaredNorm() / (2 * sigma * sigma));
         bac[v] = static_cast<float>(sum);
       } else {
         const double s = sigma * L;
+        const float scale = static_cast<float>(-1.0 / (2 * s * s));
         double weighted = ac[v], weights = 1.0;  // v itself: distance 0, weight 1
-        for (VertexId u : ring) {
-          const double w = std::exp(-(mesh.point(u) - p).squaredNorm() / (2 * s * s));
+        for (VertexId u : neighbourhood) {
+          // Single precision: BAC is stored as float anyway, and expf is much cheaper.
+          const double w = std::exp(scale * static_cast<float>((mesh.point(u) - p).squaredNorm()));
           weighted += w * ac[u];
           weights += w;
         }

@@ -60,47 +60,50 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   out.cost.resize(mesh.directedEdgeCount());
   out.weight.resize(mesh.directedEdgeCount());
 
+  float maxEdgeTerm = 0.0f;
+  if (options.mode == CostMode::Default)
+    for (float x : edgeTerm) maxEdgeTerm = std::max(maxEdgeTerm, x);
+  const double inverseEdgeTerm = maxEdgeTerm > 0.0f ? 1.0 / maxEdgeTerm : 0.0;
+
+  // One pass per vertex: eq. 5 and, except for `paper` (which needs MAX_COST first), W.
   parallelFor(n, [&](int begin, int end) {
     for (VertexId u = begin; u < end; ++u) {
       const VertexId o = strongestNeighbour(mesh, bac, u);
+      const Vec3& pu = mesh.point(u);
+      const Vec3 a = o >= 0 ? Vec3(mesh.point(o) - pu) : Vec3::Zero();
+      const double aNorm = a.norm();
       for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
         const VertexId v = mesh.edgeTarget(e);
-        out.cost[e] = static_cast<float>(options.wz * out.featureMask[v] +
-                                         options.wd * directionTerm(mesh, bac, o, e) +
+        const Vec3 b = mesh.point(v) - pu;
+        const double bNorm = b.norm();
+        // fd = 1 + cos(a, b) toward a stronger vertex, 1 + cos(a, -b) otherwise.
+        const double cosAB = aNorm * bNorm > 0.0 ? a.dot(b) / (aNorm * bNorm) : 0.0;
+        const double fd = bac[v] > bac[u] ? 1.0 + cosAB : 1.0 - cosAB;
+        out.cost[e] = static_cast<float>(options.wz * out.featureMask[v] + options.wd * fd +
                                          options.wg * bac[v]);
+        const double length = bNorm / L;
+        if (options.mode == CostMode::Length) {
+          out.weight[e] = static_cast<float>(length);
+        } else if (options.mode == CostMode::Default) {
+          out.weight[e] = static_cast<float>(
+              defaultWeight(length, edgeTerm[e] * inverseEdgeTerm, bac[u], bac[v]) +
+              lambda * length);
+        }
       }
     }
   });
   out.maxCost = out.cost.empty() ? 0.0f : *std::max_element(out.cost.begin(), out.cost.end());
-
-  float maxEdgeTerm = 0.0f;
-  if (options.mode == CostMode::Default)
-    for (float x : edgeTerm) maxEdgeTerm = std::max(maxEdgeTerm, x);
-
-  parallelFor(n, [&](int begin, int end) {
-    for (VertexId u = begin; u < end; ++u) {
-      for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
-        const VertexId v = mesh.edgeTarget(e);
-        const double length = (mesh.point(v) - mesh.point(u)).norm() / L;
-        double w = 0.0;
-        switch (options.mode) {
-          case CostMode::Paper:
-            w = out.maxCost > 0.0f ? (out.maxCost - out.cost[e]) / out.maxCost : 0.0;
-            w += lambda * length;
-            break;
-          case CostMode::Length:
-            w = length;
-            break;
-          case CostMode::Default: {
-            const double strength = maxEdgeTerm > 0.0f ? edgeTerm[e] / maxEdgeTerm : 0.0;
-            w = defaultWeight(length, strength, bac[u], bac[v]) + lambda * length;
-            break;
-          }
+  if (options.mode == CostMode::Paper) {
+    parallelFor(n, [&](int begin, int end) {
+      for (VertexId u = begin; u < end; ++u) {
+        for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+          double w = out.maxCost > 0.0f ? (out.maxCost - out.cost[e]) / out.maxCost : 0.0;
+          if (lambda > 0.0) w += lambda * (mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm() / L;
+          out.weight[e] = static_cast<float>(w);
         }
-        out.weight[e] = static_cast<float>(w);
       }
-    }
-  });
+    });
+  }
   return out;
 }
 
