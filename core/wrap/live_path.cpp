@@ -219,7 +219,17 @@ bool LivePath::closeLoop() {
   if (seeds_.empty()) return fail(NoPathReason::NoSeed);
   if (closed_) return fail(NoPathReason::Finished);
   if (seeds_.size() < 2) return fail(NoPathReason::TooFewSeeds);
+  // The closing segment avoids the feature's own vertices, so a loop does not run back along
+  // itself (with two seeds it would otherwise be the first segment reversed). Where no such
+  // route exists, the plain shortest path closes the loop.
+  std::vector<uint8_t> blocked(mesh_.vertexCount(), 0);
+  for (const auto& segment : segments_)
+    for (VertexId v : segment) blocked[v] = 1;
+  blocked[seeds_.back().vertex] = blocked[seeds_.front().vertex] = 0;
+  routeTree_.setBlocked(blocked);
   auto path = route(seeds_.back().vertex, seeds_.front().vertex);
+  routeTree_.setBlocked({});
+  if (!path) path = route(seeds_.back().vertex, seeds_.front().vertex);
   if (!path) return false;
   segments_.push_back(std::move(*path));
   closed_ = true;

@@ -58,8 +58,11 @@ void ShortestPathTree::grow(VertexId target) {
       const float dv = du + w[e];
       if (nv.mark >= reached) {
         if (nv.mark == settled || dv >= nv.dist) continue;
-      } else if constexpr (kWindowed) {
-        if (!insideWindow(v)) continue;
+      } else {
+        if constexpr (kWindowed) {
+          if (!insideWindow(v)) continue;
+        }
+        if (!blocked_.empty() && blocked_[v]) continue;
       }
       nv = Node{dv, reached, u};
       heap_.push(dv, v);

@@ -36,6 +36,10 @@ class ShortestPathTree {
   // reached (the source is always inside). Throws InvalidArgument on a bad source or size.
   void reset(std::span<const float> weights, VertexId source,
              std::optional<SphereWindow> window = std::nullopt);
+  // Vertices v with blocked[v] != 0 are never reached (until the next reset). Closing a loop
+  // uses it so the closing segment does not run back along the feature. Must outlive the
+  // search; pass an empty span to clear.
+  void setBlocked(std::span<const uint8_t> blocked) { blocked_ = blocked; }
 
   // Settles every vertex reachable from the source (inside the window).
   void growAll();
@@ -80,6 +84,7 @@ class ShortestPathTree {
   std::vector<VertexId> settled_;
   std::span<const float> weights_;
   std::optional<SphereWindow> window_;
+  std::span<const uint8_t> blocked_;
   VertexId source_ = -1;
   uint32_t generation_ = 0;
 };

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <random>
 
@@ -328,12 +330,39 @@ TEST(LivePath, DeterministicWithTies) {
   TraceOptions o{.seeds = {0, 255, 17, 200}, .closed = true};
   TraceResult first = traceFeature(mesh, w, o);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(traceFeature(mesh, w, o).vertexPath, first.vertexPath);
-  // Every segment is the reference tree's path (ties: the lowest (distance, id) parent).
-  for (size_t i = 0; i < first.segments.size(); ++i) {
+  // Every open segment is the reference tree's path (ties: the lowest (distance, id) parent).
+  ASSERT_EQ(first.segments.size(), 4u);
+  for (size_t i = 0; i + 1 < first.segments.size(); ++i) {
     const Path& seg = first.segments[i];
     auto ref = test::referenceTree(mesh, w, seg.front());
     EXPECT_EQ(seg, test::referencePath(ref, seg.back()));
   }
+  // The closing segment avoids the feature's own vertices (a loop does not run back on itself).
+  std::set<VertexId> used;
+  for (size_t i = 0; i + 1 < first.segments.size(); ++i)
+    used.insert(first.segments[i].begin(), first.segments[i].end());
+  const Path& closing = first.segments.back();
+  for (size_t i = 1; i + 1 < closing.size(); ++i) EXPECT_EQ(used.count(closing[i]), 0u) << i;
+}
+
+// Two seeds and --closed: the closing segment is not the first one reversed but a second
+// route, so the loop encloses area; it cannot be shorter (in edges) than the first.
+TEST(LivePath, TwoSeedLoopIsARealLoop) {
+  Mesh mesh(grid(10, 10));
+  auto w = edgeWeights(mesh, [](int, int) { return 1.0f; });
+  TraceOptions o{.seeds = {0, 120}, .closed = true};  // (0,0) and (10,10)
+  const TraceResult r = traceFeature(mesh, w, o);
+  ASSERT_TRUE(r.found);
+  ASSERT_EQ(r.segments.size(), 2u);
+  std::set<VertexId> first(r.segments[0].begin() + 1, r.segments[0].end() - 1);
+  for (size_t i = 1; i + 1 < r.segments[1].size(); ++i)
+    EXPECT_EQ(first.count(r.segments[1][i]), 0u);
+  EXPECT_GE(r.segments[1].size(), r.segments[0].size());
+  EXPECT_GT(r.segments[1].size(), 2u);
+  // Where the only way back is the path itself (a strip one triangle wide), it is used.
+  Mesh strip(grid(5, 1));
+  auto ws = edgeWeights(strip, [](int, int) { return 1.0f; });
+  EXPECT_TRUE(traceFeature(strip, ws, TraceOptions{.seeds = {0, 5}, .closed = true}).found);
 }
 
 }  // namespace
