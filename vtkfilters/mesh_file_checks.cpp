@@ -3,7 +3,9 @@
 #include "vtkfilters/mesh_file_checks.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -133,6 +135,29 @@ class ByteStream {
     return true;
   }
   void setLine(int line) { line_ = line; }
+  int line() const { return line_; }
+  // Consumes everything up to and including the next newline; false at end of file.
+  bool skipLine() {
+    char c;
+    while (read(&c, 1))
+      if (c == '\n') {
+        ++line_;
+        return true;
+      }
+    return false;
+  }
+  // True when the unread bytes start with `prefix` (nothing is consumed).
+  bool startsWith(std::string_view prefix) {
+    if (end_ - pos_ < prefix.size()) {
+      std::memmove(buffer_.data(), buffer_.data() + pos_, end_ - pos_);
+      end_ -= pos_;
+      pos_ = 0;
+      in_.read(buffer_.data() + end_, static_cast<std::streamsize>(buffer_.size() - end_));
+      end_ += static_cast<size_t>(in_.gcount());
+    }
+    return end_ - pos_ >= prefix.size() &&
+           std::string_view(buffer_.data() + pos_, prefix.size()) == prefix;
+  }
 
  private:
   bool refill() {
@@ -238,12 +263,226 @@ void walkAsciiPly(const std::string& path, const std::vector<PlyElement>& elemen
   }
 }
 
+// ---- legacy VTK -----------------------------------------------------------------------------
+
+int legacyTypeSize(std::string_view type, bool& isFloat) {
+  isFloat = type == "float" || type == "double";
+  if (type == "char" || type == "unsigned_char") return 1;
+  if (type == "short" || type == "unsigned_short") return 2;
+  if (type == "int" || type == "unsigned_int" || type == "float") return 4;
+  if (type == "long" || type == "unsigned_long" || type == "double" || type == "vtktypeint64" ||
+      type == "vtktypeuint64" || type == "vtkidtype")
+    return 8;
+  return 0;
+}
+
+// Walks the geometry sections of a legacy VTK POLYDATA file (ASCII or BINARY) value by value,
+// without allocating for any count: vtkPolyDataReader trusts the counts and reads past the end
+// of short cell arrays (a truncated POLYGONS section crashed it), so every count, index and
+// coordinate is checked here first. Attribute sections (POINT_DATA, CELL_DATA, FIELD) are
+// left to VTK: the geometry is complete by then.
+class LegacyVtkWalker {
+ public:
+  LegacyVtkWalker(const std::string& path, bool binary)
+      : path_(path), in_(path, 0), binary_(binary) {}
+
+  void walk() {
+    for (int i = 0; i < 3; ++i) in_.skipLine();
+    while (in_.word(word_, line_)) {
+      const std::string keyword = word_;
+      if (keyword == "DATASET") {
+        next("the dataset type");
+      } else if (keyword == "POINTS") {
+        points_ = count("POINTS");
+        const std::string type = typeWord("POINTS");
+        values("POINTS", 3 * points_, type, true);
+      } else if (keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
+                 keyword == "TRIANGLE_STRIPS") {
+        cells(keyword);
+      } else if (keyword == "POINT_DATA" || keyword == "CELL_DATA" || keyword == "FIELD") {
+        break;
+      } else if (keyword == "METADATA") {
+        skipMetadata();
+      } else {
+        fail(line_, "unexpected '" + keyword.substr(0, 40) + "' (expected POINTS, POLYGONS, ...)");
+      }
+    }
+    if (points_ < 0) fail(in_.line(), "the file has no POINTS section");
+  }
+
+ private:
+  [[noreturn]] void fail(int line, const std::string& what) const {
+    invalid(path_, std::to_string(line) + ": " + what);
+  }
+  void next(const std::string& what) {
+    if (!in_.word(word_, line_)) fail(in_.line(), "the file ends before " + what);
+  }
+  uint64_t count(const std::string& section) {
+    next("the count of " + section);
+    uint64_t n = 0;
+    if (!parseCount(word_, n)) fail(line_, section + ": expected a count, found '" + word_ + "'");
+    return n;
+  }
+  std::string typeWord(const std::string& section) {
+    next("the data type of " + section);
+    std::string type = word_;
+    std::transform(type.begin(), type.end(), type.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    bool isFloat = false;
+    if (legacyTypeSize(type, isFloat) == 0)
+      fail(line_, section + ": unknown data type '" + word_ + "'");
+    if (binary_) in_.skipLine();  // the binary block starts on the next line
+    return type;
+  }
+  // Reads one value of `type`; false at end of file. Sets line_ (ASCII) for messages.
+  bool value(const std::string& type, double& out) {
+    if (!binary_) {
+      if (!in_.word(word_, line_)) return false;
+      auto [ptr, ec] = std::from_chars(word_.data(), word_.data() + word_.size(), out);
+      if (ec != std::errc() || ptr != word_.data() + word_.size()) {
+        // from_chars rejects "nan"/"inf" spellings it does not know; either way not a number.
+        fail(line_, "expected a number, found '" + word_.substr(0, 40) + "'");
+      }
+      return true;
+    }
+    bool isFloat = false;
+    const int size = legacyTypeSize(type, isFloat);
+    unsigned char b[8];
+    if (!in_.read(b, static_cast<size_t>(size))) return false;
+    uint64_t raw = 0;
+    for (int i = 0; i < size; ++i) raw = (raw << 8) | b[i];  // legacy binary is big-endian
+    if (type == "float") {
+      out = std::bit_cast<float>(static_cast<uint32_t>(raw));
+    } else if (type == "double") {
+      out = std::bit_cast<double>(raw);
+    } else {
+      const bool isSigned = type.rfind("unsigned", 0) != 0 && type != "vtktypeuint64";
+      out = static_cast<double>(decodeCount(b, size, isSigned, true));
+    }
+    return true;
+  }
+  void values(const std::string& section, uint64_t n, const std::string& type, bool coordinates) {
+    double v = 0;
+    for (uint64_t i = 0; i < n; ++i) {
+      if (!value(type, v))
+        fail(in_.line(), "the file ends inside " + section + " after " + std::to_string(i) +
+                             " of " + std::to_string(n) + " values");
+      if (coordinates && !std::isfinite(v))
+        fail(line_, "vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+    }
+  }
+  int64_t integer(const std::string& section, const std::string& type, const std::string& what) {
+    double v = 0;
+    if (!value(type, v)) fail(in_.line(), "the file ends inside " + section + " in " + what);
+    if (v != std::floor(v) || std::abs(v) > 9.0e15)
+      fail(line_, section + ": expected an integer in " + what);
+    return static_cast<int64_t>(v);
+  }
+  void checkId(const std::string& section, int64_t id, uint64_t cell) {
+    if (id < 0 || id >= points_)
+      fail(line_, section + " cell " + std::to_string(cell) + " refers to vertex " +
+                      std::to_string(id) + ", but there are " + std::to_string(points_) +
+                      " vertices");
+  }
+  void cells(const std::string& section) {
+    const int at = line_;
+    if (points_ < 0) fail(at, section + " before POINTS");
+    const uint64_t a = count(section), b = count(section);
+    const int64_t minSize = section == "VERTICES" ? 1 : section == "LINES" ? 2 : 3;
+    if (binary_) in_.skipLine();
+    // VTK 5.1 layout: "OFFSETS type" (a values) and "CONNECTIVITY type" (b values).
+    const bool modern =
+        binary_ ? in_.startsWith("OFFSETS") : (next(section + "'s cells"), word_ == "OFFSETS");
+    if (modern) {
+      if (binary_) next("OFFSETS");
+      const std::string offsetType = typeWord("OFFSETS");
+      int64_t previous = 0;
+      for (uint64_t i = 0; i < a; ++i) {
+        const int64_t offset = integer(section, offsetType, "OFFSETS");
+        if (i == 0 && offset != 0) fail(line_, section + ": the first offset must be 0");
+        if (i > 0 && offset - previous < minSize)
+          fail(line_, section + " cell " + std::to_string(i - 1) + " has " +
+                          std::to_string(offset - previous) + " vertices (at least " +
+                          std::to_string(minSize) + " needed)");
+        previous = offset;
+      }
+      if (a > 0 && static_cast<uint64_t>(previous) != b)
+        fail(line_, section + ": the last offset is " + std::to_string(previous) + ", but " +
+                        std::to_string(b) + " connectivity entries are declared on line " +
+                        std::to_string(at));
+      next("CONNECTIVITY");
+      if (word_ != "CONNECTIVITY")
+        fail(line_, section + ": expected CONNECTIVITY, found '" + word_ + "'");
+      const std::string idType = typeWord("CONNECTIVITY");
+      for (uint64_t i = 0; i < b; ++i)
+        checkId(section, integer(section, idType, "CONNECTIVITY"), i);
+      return;
+    }
+    // Classic layout: a cells "k id_1 .. id_k", b values in all.
+    const std::string type = "int";
+    uint64_t used = 0;
+    for (uint64_t cell = 0; cell < a; ++cell) {
+      const int64_t k = cell == 0 && !binary_
+                            ? firstInteger(section)
+                            : integer(section, type, "cell " + std::to_string(cell));
+      if (k < minSize)
+        fail(line_, section + " cell " + std::to_string(cell) + " has " + std::to_string(k) +
+                        " vertices (at least " + std::to_string(minSize) + " needed)");
+      used += static_cast<uint64_t>(k) + 1;
+      if (used > b)
+        fail(line_, section + " declares " + std::to_string(a) + " cells in " + std::to_string(b) +
+                        " values (line " + std::to_string(at) + "), but cell " +
+                        std::to_string(cell) + " runs past them");
+      for (int64_t j = 0; j < k; ++j)
+        checkId(section, integer(section, type, "cell " + std::to_string(cell)), cell);
+    }
+    if (used != b)
+      fail(at, section + " declares " + std::to_string(b) + " values, but its " +
+                   std::to_string(a) + " cells hold " + std::to_string(used));
+  }
+  // The word already read while looking for OFFSETS is the first cell's vertex count.
+  int64_t firstInteger(const std::string& section) {
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(word_.data(), word_.data() + word_.size(), v);
+    if (ec != std::errc() || ptr != word_.data() + word_.size() || v != std::floor(v) ||
+        std::abs(v) > 9.0e15)
+      fail(line_, section + ": expected a vertex count, found '" + word_.substr(0, 40) + "'");
+    return static_cast<int64_t>(v);
+  }
+  void skipMetadata() {
+    // METADATA blocks end at an empty line.
+    std::string text;
+    in_.skipLine();
+    while (true) {
+      char c;
+      if (!in_.read(&c, 1)) return;
+      if (c == '\n') {
+        in_.setLine(in_.line() + 1);
+        if (text.find_first_not_of(" \t\r") == std::string::npos) return;
+        text.clear();
+      } else {
+        text.push_back(c);
+      }
+    }
+  }
+
+  std::string path_;
+  ByteStream in_;
+  bool binary_;
+  std::string word_;
+  int line_ = 0;
+  int64_t points_ = -1;
+};
+
 }  // namespace
 
 uint64_t checkReadableFile(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::file_status status = fs::status(path, ec);
+  // ENOTDIR, ELOOP, EACCES on a parent...: say why rather than "no such file".
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw core::IoError(path + ": cannot be opened (" + ec.message() + ")");
   if (!fs::exists(status)) throw core::IoError(path + ": no such file");
   if (fs::is_directory(status)) throw core::IoError(path + ": is a directory, not a mesh file");
   if (!fs::is_regular_file(status)) throw core::IoError(path + ": is not a regular file");
@@ -388,6 +627,7 @@ void validateLegacyVtk(const std::string& path, uint64_t fileSize) {
                           std::to_string(fileSize) + " bytes can hold");
     }
   }
+  LegacyVtkWalker(path, words3[0] == "BINARY").walk();
 }
 
 bool validateStl(const std::string& path, uint64_t fileSize) {

@@ -73,6 +73,9 @@ void ScopedVtkErrorCapture::observe(vtkObject* object) {
 std::string ScopedVtkErrorCapture::errorText() const {
   std::string text;
   for (const std::string& e : errors_) {
+    // The executive's follow-up ("Algorithm vtkXReader(0x..) returned failure for request:
+    // <a dump of the request>") repeats that the reader failed; the reader's own error says why.
+    if (e.find("returned failure for request") != std::string::npos && errors_.size() > 1) continue;
     if (!text.empty()) text += "; ";
     text += e;
   }
