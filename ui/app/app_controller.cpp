@@ -73,7 +73,8 @@ bool AppController::guarded(const QString& what, F&& body) {
   return false;
 }
 
-AppController::AppController(MainWindow* window) : QObject(window), window_(window) {
+AppController::AppController(MainWindow* window)
+    : QObject(window), window_(window), view_(window->view()) {
   window_->setMeshReader([this](const QString& path) { return readMeshFile(path); });
   scene_ = std::make_unique<FeatureScene>(window_->view()->renderer());
   style_ = vtkSmartPointer<WireInteractorStyle>::New();
@@ -130,8 +131,12 @@ AppController::AppController(MainWindow* window) : QObject(window), window_(wind
 }
 
 AppController::~AppController() {
-  cancelFields();
-  window_->view()->setInteractorStyle(nullptr);
+  cancel_ = true;
+  if (worker_ != nullptr) worker_->wait();
+  if (view_) view_->setInteractorStyle(nullptr);
+  style_->setScene(nullptr);
+  style_->setPicker(nullptr);
+  style_->setDocument(nullptr);
   scene_.reset();
 }
 

@@ -6,6 +6,7 @@
 #include <vtkSmartPointer.h>
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 #include <atomic>
 #include <memory>
@@ -20,6 +21,7 @@ class vtkPolyData;
 namespace meshwire::ui {
 
 class FeatureScene;
+class VtkViewWidget;
 class FeaturesPanel;
 class MainWindow;
 class PipelinePanel;
@@ -92,6 +94,7 @@ class AppController : public QObject {
   bool guarded(const QString& what, F&& body);
 
   MainWindow* window_;
+  QPointer<VtkViewWidget> view_;  // gone first when the window destroys its children
   Document document_;
   std::unique_ptr<FeatureScene> scene_;
   vtkSmartPointer<WireInteractorStyle> style_;

@@ -61,6 +61,18 @@ std::vector<VertexId> Feature::path() const {
   return out;
 }
 
+bool Feature::operator==(const Feature& o) const {
+  auto sameSeeds = [](const std::vector<core::Seed>& a, const std::vector<core::Seed>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const core::Seed& x, const core::Seed& y) {
+                        return x.vertex == y.vertex && x.kind == y.kind;
+                      });
+  };
+  return name == o.name && color == o.color && method == o.method && sameSeeds(seeds, o.seeds) &&
+         segments == o.segments && closed == o.closed && finished == o.finished &&
+         visible == o.visible;
+}
+
 std::vector<int> Feature::seedPositions() const {
   std::vector<int> positions;
   if (seeds.empty()) return positions;

@@ -54,7 +54,7 @@ struct Feature {
   std::vector<VertexId> path() const;
   // Indices into path() of every seed (closed: without the repeated first).
   std::vector<int> seedPositions() const;
-  bool operator==(const Feature&) const = default;
+  bool operator==(const Feature& other) const;
 };
 
 // What changed, for observers (the view redraws, panels refresh, autosave writes).

@@ -5,6 +5,7 @@
 
 #include <vtkActor.h>
 #include <vtkPolyData.h>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include <vector>
@@ -48,7 +49,7 @@ class FeatureScene {
   vtkSmartPointer<vtkActor> lineActor(vtkPolyData* data, const double rgb[3], double width);
   double lift(const Document& document) const;
 
-  vtkRenderer* renderer_;
+  vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkActor> marker_, trajectory_, live_, window_, tree_, region_;
   vtkSmartPointer<vtkPolyData> liveData_, trajectoryData_, treeData_, regionData_;
   std::vector<vtkSmartPointer<vtkActor>> paths_, curves_, seeds_;
