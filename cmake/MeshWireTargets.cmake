@@ -32,6 +32,8 @@ function(meshwire_test name)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} meshwire_test_support GTest::gtest_main GTest::gmock)
   meshwire_warnings(${name})
+  # Tests name only the option fields they set (designated initializers) on purpose.
+  target_compile_options(${name} PRIVATE -Wno-missing-field-initializers)
   include(GoogleTest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "MESHWIRE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;MESHWIRE_CGAL_DATA=${CMAKE_BINARY_DIR}/cgal-data")
