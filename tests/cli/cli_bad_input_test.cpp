@@ -1,0 +1,331 @@
+// Bad input through the CLI (issue 7): for every format, each malformed file is generated here
+// and must give exit code 3, nothing on stdout, and a stderr message naming the file and the
+// line or element (or, for whole-file problems, what is wrong with the file).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include "tests/cli/cli_runner.h"
+
+namespace meshwire::test {
+namespace {
+
+struct BadCase {
+  std::string name;  // file name; the extension picks the reader
+  std::string content;
+  std::vector<std::string> expected;  // substrings of the message besides the path
+};
+
+std::string garbage(size_t n) {
+  std::string s;
+  for (size_t i = 0; i < n; ++i) s.push_back(static_cast<char>((i * 7919 + 13) % 256));
+  return s;
+}
+
+const char* kTriangle = "0 0 0\n1 0 0\n1 1 0\n";
+
+std::string plyHeader(const std::string& format, const std::string& nv, const std::string& nf) {
+  return "ply\nformat " + format + " 1.0\nelement vertex " + nv +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " + nf +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+template <typename T>
+std::string bytesOf(T value) {
+  return std::string(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+// Binary little-endian PLY: three vertices, then faces given as (count, ids...).
+std::string binaryPly(const std::string& nv, const std::vector<float>& xyz,
+                      const std::vector<std::vector<int>>& faces, size_t cut = 0) {
+  std::string s = plyHeader("binary_little_endian", nv, std::to_string(faces.size()));
+  for (float f : xyz) s += bytesOf(f);
+  for (const auto& face : faces) {
+    s += static_cast<char>(face.size());
+    for (int id : face) s += bytesOf(static_cast<int32_t>(id));
+  }
+  return cut ? s.substr(0, s.size() - cut) : s;
+}
+
+std::string asciiStl(const std::vector<std::string>& vertexLines, bool close = true) {
+  std::string s = "solid t\nfacet normal 0 0 1\nouter loop\n";
+  for (const auto& v : vertexLines) s += "vertex " + v + "\n";
+  if (close) s += "endloop\nendfacet\nendsolid t\n";
+  return s;
+}
+
+std::string binaryStl(uint32_t claimed, const std::vector<std::array<float, 9>>& triangles) {
+  std::string s(80, ' ');
+  s += bytesOf(claimed);
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) s += bytesOf(0.0f);
+    for (float f : t) s += bytesOf(f);
+    s += std::string(2, '\0');
+  }
+  return s;
+}
+
+std::string vtp(const std::string& nv, const std::string& np, const std::string& points,
+                const std::string& connectivity, const std::string& offsets) {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+         "byte_order=\"LittleEndian\"><PolyData><Piece NumberOfPoints=\"" +
+         nv + "\" NumberOfPolys=\"" + np +
+         "\"><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">" +
+         points +
+         "</DataArray></Points><Polys><DataArray type=\"Int64\" Name=\"connectivity\" "
+         "format=\"ascii\">" +
+         connectivity +
+         "</DataArray><DataArray type=\"Int64\" "
+         "Name=\"offsets\" format=\"ascii\">" +
+         offsets + "</DataArray></Polys></Piece></PolyData></VTKFile>\n";
+}
+
+const char* kVtkHeader = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n";
+
+std::vector<BadCase> badCases() {
+  const std::string tri = kTriangle;
+  const std::string ascii = "ascii";
+  const std::vector<float> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  return {
+      // ---- OFF (core reader) ----
+      {"empty.off", "", {"empty (0 bytes)"}},
+      {"header.off", "OFX\n3 1 0\n" + tri + "3 0 1 2\n", {":1:", "not an OFF file"}},
+      {"counts.off", "OFF\n4 1 0\n" + tri + "3 0 1 2\n", {":6:", "ends after 0 of 1 faces"}},
+      {"truncated.off", "OFF\n3 1 0\n" + tri + "3 0 1", {":6:", "face 0", "fewer than its 3"}},
+      {"truncated-vertices.off",
+       "OFF\n3 1 0\n0 0 0\n1 0",
+       {":2:", "claims 3 vertices", "19 bytes"}},
+      {"short-vertex.off",
+       "OFF\n3 1 0\n0 0 0\n1 0\n1 1 0\n3 0 1 2\n# padding the file\n",
+       {":4:", "vertex 1", "fewer than 3"}},
+      {"nan.off",
+       "OFF\n3 1 0\n0 0 0\nnan 0 0\n1 1 0\n3 0 1 2\n",
+       {":4:", "vertex 1", "non-finite"}},
+      {"inf.off",
+       "OFF\n3 1 0\n0 0 0\n1 0 inf\n1 1 0\n3 0 1 2\n",
+       {":4:", "vertex 1", "non-finite"}},
+      {"range.off", "OFF\n3 1 0\n" + tri + "3 0 1 3\n", {":6:", "face 0", "vertex 3"}},
+      {"negative.off", "OFF\n3 1 0\n" + tri + "3 0 -1 2\n", {":6:", "face 0", "vertex -1"}},
+      {"small-face.off", "OFF\n3 1 0\n" + tri + "2 0 1\n", {":6:", "face 0", "2 vertices"}},
+      {"huge.off", "OFF\n1000000000000 1 0\n" + tri + "3 0 1 2\n", {":2:", "1000000000000"}},
+      {"garbage.off", garbage(3000), {"binary data"}},
+      {"no-triangles.off", "OFF\n3 0 0\n" + tri, {"no faces with three or more vertices"}},
+      // ---- OBJ (own parser; no counts in the format) ----
+      {"empty.obj", "", {"empty (0 bytes)"}},
+      {"truncated.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 2", {":5:", "2 vertices"}},
+      {"short-vertex.obj",
+       "v 0 0 0\nv 1 0\nv 1 1 0\nf 1 2 3\n",
+       {":2:", "vertex 1", "fewer than 3"}},
+      {"nan.obj", "v 0 0 0\nv 1 0 nan\nv 1 1 0\nf 1 2 3\n", {":2:", "vertex 1", "non-finite"}},
+      {"inf.obj", "v 0 0 0\nv 1 0 inf\nv 1 1 0\nf 1 2 3\n", {":2:", "vertex 1", "non-finite"}},
+      {"range.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 4\n", {":4:", "vertex 4"}},
+      {"negative.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 -5\n", {":4:", "vertex -5"}},
+      {"zero-index.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 0\n", {":4:", "'0'"}},
+      {"huge-index.obj",
+       "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 1000000000000\n",
+       {":4:", "1000000000000"}},
+      {"small-face.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2\n", {":4:", "2 vertices"}},
+      {"garbage.obj", garbage(3000), {"binary data"}},
+      {"no-triangles.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\n", {"no triangles"}},
+      // ---- PLY ascii and binary ----
+      {"empty.ply", "", {"empty (0 bytes)"}},
+      {"header.ply", "plx\nformat ascii 1.0\nend_header\n", {"not a PLY file"}},
+      {"no-end-header.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", {"end_header"}},
+      {"counts.ply", plyHeader(ascii, "3", "2") + tri + "3 0 1 2\n", {"'face' number 1", "of 2"}},
+      {"truncated.ply",
+       plyHeader(ascii, "3", "1") + tri + "3 0",
+       {"ends inside", "'face' number 0"}},
+      {"word.ply",
+       plyHeader(ascii, "3", "1") + "0 0 0\n1 x 0\n1 1 0\n3 0 1 2\n",
+       {"11:", "'vertex' number 1", "'x'"}},
+      {"nan.ply",
+       plyHeader(ascii, "3", "1") + "0 0 0\n1 nan 0\n1 1 0\n3 0 1 2\n",
+       {"vertex 1", "non-finite"}},
+      {"inf.ply",
+       plyHeader(ascii, "3", "1") + "0 0 0\n1 inf 0\n1 1 0\n3 0 1 2\n",
+       {"vertex 1", "non-finite"}},
+      {"range.ply", plyHeader(ascii, "3", "1") + tri + "3 0 1 7\n", {"face 0", "vertex 7"}},
+      {"negative.ply", plyHeader(ascii, "3", "1") + tri + "3 0 -1 2\n", {"face 0", "vertex -1"}},
+      {"small-face.ply",
+       plyHeader(ascii, "3", "1") + tri + "2 0 1\n",
+       {"13:", "face 0", "2 vertices"}},
+      {"huge.ply",
+       plyHeader(ascii, "1000000000000", "1") + tri + "3 0 1 2\n",
+       {"3:", "1000000000000"}},
+      {"huge-fits-int.ply",
+       plyHeader("binary_little_endian", "100000000", "1") + "0000",
+       {"3:", "100000000", "can hold at most"}},
+      {"binary-truncated.ply",
+       binaryPly("3", xyz, {{0, 1, 2}}, 4),
+       {"ends inside", "'face' number 0"}},
+      {"binary-nan.ply",
+       binaryPly("3", {0, 0, 0, nan, 0, 0, 1, 1, 0}, {{0, 1, 2}}),
+       {"vertex 1", "non-finite"}},
+      {"binary-inf.ply",
+       binaryPly("3", {0, 0, 0, 1, inf, 0, 1, 1, 0}, {{0, 1, 2}}),
+       {"vertex 1", "non-finite"}},
+      {"binary-range.ply", binaryPly("3", xyz, {{0, 1, 9}}), {"face 0", "vertex 9"}},
+      {"binary-negative.ply", binaryPly("3", xyz, {{0, -1, 2}}), {"face 0", "vertex -1"}},
+      {"binary-small-face.ply", binaryPly("3", xyz, {{0, 1}}), {"face 0", "2 vertices"}},
+      {"binary-counts.ply", binaryPly("4", xyz, {{0, 1, 2}}), {"face 0", "0 vertices"}},
+      {"garbage.ply", garbage(3000), {"not a PLY file"}},
+      {"no-triangles.ply", plyHeader(ascii, "3", "0") + tri, {"no triangles"}},
+      // ---- STL ascii ----
+      {"empty.stl", "", {"empty (0 bytes)"}},
+      {"header.stl", "hello this is not an stl file at all", {"not an STL file"}},
+      {"truncated.stl", asciiStl({"0 0 0", "1 0"}, false), {"line 5"}},
+      {"word.stl", asciiStl({"0 0 x", "1 0 0", "1 1 0"}), {"line 4"}},
+      {"nan.stl", asciiStl({"0 0 0", "nan 0 0", "1 1 0"}), {"vertex 1", "non-finite"}},
+      {"inf.stl", asciiStl({"0 0 0", "inf 0 0", "1 1 0"}), {"vertex 1", "non-finite"}},
+      {"small-face.stl", asciiStl({"0 0 0", "1 0 0"}), {"line 6", "'endloop'"}},
+      {"no-triangles.stl", "solid t\nendsolid t\n", {"no vertices"}},
+      {"degenerate.stl", asciiStl({"0 0 0", "0 0 0", "0 0 0"}), {"no triangles"}},
+      // ---- STL binary ----
+      {"binary-counts.stl",
+       binaryStl(3, {{0, 0, 0, 1, 0, 0, 1, 1, 0}}),
+       {"claims 3 triangles", "but the file has"}},
+      {"binary-huge.stl",
+       binaryStl(4000000000u, {{0, 0, 0, 1, 0, 0, 1, 1, 0}}),
+       {"claims 4000000000 triangles"}},
+      {"binary-zero.stl", binaryStl(0, {}), {"no triangles"}},
+      {"binary-nan.stl", binaryStl(1, {{0, 0, 0, nan, 0, 0, 1, 1, 0}}), {"vertex 1", "non-finite"}},
+      {"binary-inf.stl", binaryStl(1, {{0, 0, 0, 1, 0, 0, 1, inf, 0}}), {"vertex 2", "non-finite"}},
+      {"binary-degenerate.stl", binaryStl(1, {{1, 1, 1, 1, 1, 1, 1, 1, 1}}), {"no triangles"}},
+      {"garbage.stl", garbage(3000), {"not an STL file"}},
+      // ---- VTP ----
+      {"empty.vtp", "", {"empty (0 bytes)"}},
+      {"header.vtp",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\"></VTKFile>\n",
+       {"PolyData"}},
+      {"counts.vtp", vtp("4", "1", "0 0 0 1 0 0 0 1 0", "0 1 2", "3"), {"piece 0", "too short"}},
+      {"counts-polys.vtp",
+       vtp("3", "2", "0 0 0 1 0 0 0 1 0", "0 1 2", "3"),
+       {"piece 0", "offsets"}},
+      {"truncated.vtp",
+       vtp("3", "1", "0 0 0 1 0 0 0 1 0", "0 1 2", "3").substr(0, 150),
+       {"line 2"}},
+      {"nan.vtp", vtp("3", "1", "0 0 0 nan 0 0 0 1 0", "0 1 2", "3"), {"vertex 1", "non-finite"}},
+      {"inf.vtp", vtp("3", "1", "0 0 0 1 inf 0 0 1 0", "0 1 2", "3"), {"vertex 1", "non-finite"}},
+      {"range.vtp", vtp("3", "1", "0 0 0 1 0 0 0 1 0", "0 1 7", "3"), {"face 0", "vertex 7"}},
+      {"negative.vtp", vtp("3", "1", "0 0 0 1 0 0 0 1 0", "0 -1 2", "3"), {"face 0", "vertex -1"}},
+      {"small-face.vtp", vtp("3", "1", "0 0 0 1 0 0 0 1 0", "0 1", "2"), {"face 0", "2 vertices"}},
+      {"huge.vtp",
+       vtp("1000000000000", "1", "0 0 0", "0 1 2", "3"),
+       {"piece 0", "NumberOfPoints", "1000000000000"}},
+      {"garbage.vtp", garbage(3000), {"VTKFile"}},
+      {"no-triangles.vtp", vtp("3", "0", "0 0 0 1 0 0 0 1 0", "", ""), {"no triangles"}},
+      // ---- legacy VTK ----
+      {"empty.vtk", "", {"empty (0 bytes)"}},
+      {"header.vtk", "# not vtk\ntitle\nASCII\nDATASET POLYDATA\n", {"1:", "legacy VTK"}},
+      {"grid.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\n",
+       {"4:", "STRUCTURED_POINTS"}},
+      {"counts.vtk",
+       std::string(kVtkHeader) + "POINTS 4 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n",
+       {"7:", "'POLYGONS'"}},
+      {"counts-polys.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 5\n3 0 1 2\n",
+       {"7:", "declares 5 values", "hold 4"}},
+      {"truncated.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1",
+       {"8:", "ends inside POLYGONS", "cell 0"}},
+      {"truncated-points.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1",
+       {"6:", "ends inside POINTS", "8 of 9"}},
+      {"binary-truncated.vtk",
+       "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n\x01\x02\x03",
+       {"6:", "ends inside POINTS"}},
+      {"nan.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 nan 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n",
+       {"6:", "vertex 1", "non-finite"}},
+      {"inf.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 inf 0\nPOLYGONS 1 4\n3 0 1 2\n",
+       {"6:", "vertex 2", "non-finite"}},
+      {"range.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 9\n",
+       {"8:", "cell 0", "vertex 9"}},
+      {"negative.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 -1 2\n",
+       {"8:", "cell 0", "vertex -1"}},
+      {"small-face.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 3\n2 0 1\n",
+       {"8:", "cell 0", "2 vertices"}},
+      {"huge.vtk",
+       "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000000 float\n",
+       {"5:", "POINTS", "1000000000000"}},
+      {"garbage.vtk", garbage(3000), {"legacy VTK"}},
+      {"no-triangles.vtk",
+       std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nLINES 1 3\n2 0 1\n",
+       {"no triangles"}},
+      // ---- unknown extension ----
+      {"mesh.xyz", "1 2 3\n", {"unknown mesh format"}},
+  };
+}
+
+void expectRejected(const CliRun& run, const std::string& path,
+                    const std::vector<std::string>& expected) {
+  EXPECT_EQ(run.code, 3) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find(path), std::string::npos) << "message does not name the file: " << run.err;
+  for (const std::string& e : expected)
+    EXPECT_NE(run.err.find(e), std::string::npos) << "missing '" << e << "' in: " << run.err;
+  // One message, not a VTK dump.
+  EXPECT_LE(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+TEST(CliBadInput, EveryFormatEveryCaseExitsThreeNamingFileAndElement) {
+  const std::string dir = cliScratch("bad");
+  for (const BadCase& c : badCases()) {
+    SCOPED_TRACE(c.name);
+    const std::string path = writeBytes(dir + "/" + c.name, c.content);
+    const CliRun run = runCli({"info", path});
+    expectRejected(run, path, c.expected);
+    // A claimed count is never allocated: the whole run stays small (ASan builds included).
+    EXPECT_LT(run.peakRssKb, 400 * 1024) << "peak RSS " << run.peakRssKb << " kB";
+  }
+}
+
+TEST(CliBadInput, EveryCommandRejectsABadMeshTheSameWay) {
+  const std::string path = writeBytes(cliScratch("commands") + "/range.off",
+                                      "OFF\n3 1 0\n0 0 0\n1 0 0\n1 1 0\n3 0 1 3\n");
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"info", path},
+                                             {"fields", path},
+                                             {"snap", path, "--vertex", "0"},
+                                             {"trace", path, "--seeds", "0,1"}}) {
+    SCOPED_TRACE(args[0]);
+    expectRejected(runCli(args), path, {"face 0", "vertex 3"});
+  }
+}
+
+TEST(CliBadInput, FileSystemProblemsForEveryFormat) {
+  const std::string dir = cliScratch("fs");
+  const std::string plain = writeBytes(dir + "/plain.txt", "x");
+  for (const std::string ext : {".off", ".obj", ".ply", ".stl", ".vtp", ".vtk"}) {
+    SCOPED_TRACE(ext);
+    const std::string directory = dir + "/adir" + ext;
+    std::filesystem::create_directories(directory);
+    expectRejected(runCli({"info", directory}), directory, {"is a directory"});
+    const std::string missing = dir + "/missing" + ext;
+    expectRejected(runCli({"info", missing}), missing, {"no such file"});
+    // Root ignores permission bits; a path through a regular file fails for everyone.
+    const std::string through = plain + "/mesh" + ext;
+    expectRejected(runCli({"info", through}), through, {"cannot be opened", "Not a directory"});
+    const std::string dangling = dir + "/dangling" + ext;
+    std::filesystem::create_symlink(dir + "/nowhere", dangling);
+    expectRejected(runCli({"info", dangling}), dangling, {"no such file"});
+    // A FIFO would block a reader forever; it is refused before opening.
+    const std::string fifo = dir + "/fifo" + ext;
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+    expectRejected(runCli({"info", fifo}), fifo, {"not a regular file"});
+  }
+}
+
+}  // namespace
+}  // namespace meshwire::test
