@@ -11,6 +11,11 @@ set_target_properties(meshwire_tests_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(meshwire_tests_ui PRIVATE meshwire_ui_test_support meshwire_ui Qt6::Test)
 meshwire_warnings(meshwire_tests_ui)
 vtk_module_autoinit(TARGETS meshwire_tests_ui MODULES ${VTK_LIBRARIES})
+# The crash-recovery test starts the real `meshwire` executable.
+if(TARGET meshwire)
+  add_dependencies(meshwire_tests_ui meshwire)
+  target_compile_definitions(meshwire_tests_ui PRIVATE MESHWIRE_GUI_EXE="$<TARGET_FILE:meshwire>")
+endif()
 add_test(NAME meshwire_tests_ui COMMAND meshwire_tests_ui)
 set_tests_properties(meshwire_tests_ui PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
