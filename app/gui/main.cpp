@@ -1,5 +1,8 @@
 // meshwire: the desktop application (issue 5). `meshwire [MESH] [--session FILE]
 // [--screenshot OUT.png]`; with no mesh it opens the bundled synthetic molar.
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include <CLI/CLI.hpp>
 #include <QApplication>
 #include <QDeadlineTimer>
@@ -29,14 +32,16 @@ struct Args {
   std::string session;
   std::string screenshot;
   std::string dumpSession;
-  std::string traceSeeds;
+  std::vector<std::string> traceSeeds;
   std::string method;
   std::string colorBy = "BAC";
   std::string size = "1200x760";
   bool recover = false;
   bool noRecover = false;
   bool finishTrace = false;
+  bool closeTrace = false;
   int benchHover = 0;
+  double zoom = 1.0;
   std::string benchOut;
 };
 
@@ -73,14 +78,18 @@ int run(int argc, char** argv) {
                "Accept a crash-recovery session without asking (also MESHWIRE_RECOVERY_ACCEPT=1)");
   cli.add_flag("--no-recover", args.noRecover, "Discard a crash-recovery session");
   cli.add_option("--trace-seeds", args.traceSeeds,
-                 "Place seeds at these file vertex ids as clicks would (tests and demos); the "
-                 "feature stays in progress unless --finish-trace");
-  cli.add_flag("--finish-trace", args.finishTrace, "Finish the --trace-seeds feature (Enter)");
+                 "Place seeds at these file vertex ids as clicks would (tests and demos); one "
+                 "feature per option; the last stays in progress unless --finish-trace or "
+                 "--close-trace");
+  cli.add_flag("--finish-trace", args.finishTrace, "Finish the --trace-seeds features (Enter)");
+  cli.add_flag("--close-trace", args.closeTrace, "Close the --trace-seeds features into loops (C)");
   cli.add_option("--method", args.method, "scissors, livewire or livelane");
   cli.add_option("--color-by", args.colorBy,
                  "Point array to colour by (AC, BAC, FeatureMask, "
                  "RGB, or empty for plain)");
   cli.add_option("--size", args.size, "Window size WxH");
+  cli.add_option("--zoom", args.zoom, "Camera zoom factor after fitting the mesh")
+      ->check(CLI::Range(0.1, 20.0));
   cli.add_option("--bench-hover", args.benchHover,
                  "Synthesise N mouse moves (livewire, livelane), print medians and exit");
   cli.add_option("--bench-out", args.benchOut, "Write the --bench-hover JSON here too");
@@ -173,18 +182,31 @@ int run(int argc, char** argv) {
   if (controller.document().fieldsReady())
     window.setColorArray(QString::fromStdString(args.colorBy));
 
+  if (args.zoom != 1.0) {
+    window.view()->renderer()->GetActiveCamera()->Zoom(args.zoom);
+    window.view()->requestRender();
+  }
   if (!args.traceSeeds.empty() && controller.document().fieldsReady()) {
     auto& doc = controller.document();
     try {
-      for (long long id : parseIds(args.traceSeeds)) {
-        const auto v = doc.loadedMesh().toVertex(id);
-        if (!v)
-          throw std::runtime_error("--trace-seeds: vertex " + std::to_string(id) + " out of range");
-        doc.hover(*v);
-        if (!doc.placeSeed()) throw std::runtime_error("--trace-seeds: " + doc.lastError());
-        QApplication::processEvents();
+      for (size_t f = 0; f < args.traceSeeds.size(); ++f) {
+        for (long long id : parseIds(args.traceSeeds[f])) {
+          const auto v = doc.loadedMesh().toVertex(id);
+          if (!v)
+            throw std::runtime_error("--trace-seeds: vertex " + std::to_string(id) +
+                                     " out of range");
+          doc.hover(*v);
+          if (!doc.placeSeed()) throw std::runtime_error("--trace-seeds: " + doc.lastError());
+          QApplication::processEvents();
+        }
+        const bool last = f + 1 == args.traceSeeds.size();
+        if (args.closeTrace) {
+          if (!doc.closeFeature()) throw std::runtime_error("--close-trace: " + doc.lastError());
+        } else if (args.finishTrace || !last) {
+          doc.finishFeature();
+        }
       }
-      if (args.finishTrace) doc.finishFeature();
+      doc.clearHover();
     } catch (const std::exception& e) {
       std::cerr << "meshwire: " << e.what() << "\n";
       return 2;

@@ -11,6 +11,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "core/wrap/shortest_path_tree.h"
@@ -140,6 +141,24 @@ vtkSmartPointer<vtkActor> FeatureScene::lineActor(vtkPolyData* data, const doubl
   return actor;
 }
 
+vtkSmartPointer<vtkActor> FeatureScene::tubeActor(vtkPolyData* data, const double rgb[3],
+                                                  double radius) {
+  vtkNew<vtkTubeFilter> tube;
+  tube->SetInputData(data);
+  tube->SetRadius(radius);
+  tube->SetNumberOfSides(8);
+  tube->CappingOn();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(tube->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetAmbient(0.35);
+  actor->PickableOff();
+  return actor;
+}
+
 double FeatureScene::lift(const Document& document) const {
   return 0.15 * document.mesh().meanEdgeLength();
 }
@@ -174,7 +193,8 @@ void FeatureScene::updateFeatures(const Document& document) {
                            feature.color[2] / 255.0};
     auto data = vtkSmartPointer<vtkPolyData>::New();
     setPolyline(data, mesh, feature.path(), up);
-    auto path = lineActor(data, rgb, 4.0);
+    // Tubes: wide GL lines are not available everywhere (Mesa's core profile draws 1 px).
+    auto path = tubeActor(data, rgb, 0.28 * L);
     path->SetVisibility(feature.visible);
     renderer_->AddActor(path);
     paths_.push_back(path);
@@ -191,7 +211,7 @@ void FeatureScene::updateFeatures(const Document& document) {
         pts.push_back(curve->points[i] + 1.5 * up * n);
       }
       const double light[3] = {0.5 + rgb[0] / 2, 0.5 + rgb[1] / 2, 0.5 + rgb[2] / 2};
-      auto smooth = lineActor(pointsPolyline(pts, curve->closed), light, 3.0);
+      auto smooth = tubeActor(pointsPolyline(pts, curve->closed), light, 0.2 * L);
       renderer_->AddActor(smooth);
       curves_.push_back(smooth);
     }

@@ -37,7 +37,7 @@ class FeatureScene {
   vtkActor* windowActor() const { return window_; }
   vtkActor* treeActor() const { return tree_; }
   vtkActor* regionActor() const { return region_; }
-  // One per feature: the raw path (line width 3, feature colour).
+  // One per feature: the raw path (a tube in the feature colour).
   const std::vector<vtkSmartPointer<vtkActor>>& featurePathActors() const { return paths_; }
 
   // Colours of user and automatic seeds.
@@ -47,6 +47,7 @@ class FeatureScene {
  private:
   void removeFeatureActors();
   vtkSmartPointer<vtkActor> lineActor(vtkPolyData* data, const double rgb[3], double width);
+  vtkSmartPointer<vtkActor> tubeActor(vtkPolyData* data, const double rgb[3], double radius);
   double lift(const Document& document) const;
 
   vtkSmartPointer<vtkRenderer> renderer_;
