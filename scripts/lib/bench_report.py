@@ -179,6 +179,15 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, Linux {platform.release()}"
 
 
+def load_average():
+    """The machine is shared: the 1/5/15-minute load averages when the report is written."""
+    try:
+        with open("/proc/loadavg") as f:
+            return " / ".join(f.read().split()[:3])
+    except OSError:
+        return "unknown"
+
+
 def commit():
     try:
         head = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
@@ -234,6 +243,8 @@ def write_markdown(results, meta, path, plot_name):
              "between figures of the same process.", "",
              f"- Date: {meta['date']}; commit {meta['commit']}",
              f"- Machine: {meta['machine']}; bench threads: {results[0].get('threads', '?')}",
+             f"- Load average (1/5/15 min) when the run ended: {meta.get('load_average', '?')} "
+             "(other work shares the cores; absolute times scale with it, ratios less so)",
              f"- Picking: `{results[0].get('pick_mode', '?')}`",
              f"- Whole `scripts/bench` run: {meta.get('total_seconds', '?')} s", "",
              "Meshes: CGAL's `bunny00.off` (Debian `libcgal-demo`) Loop-subdivided with",
@@ -325,7 +336,7 @@ def main():
             results.append(json.load(f))
     results.sort(key=lambda r: r["vertices"])
     meta = {"date": datetime.datetime.now().strftime("%Y-%m-%d %H:%M"), "commit": commit(),
-            "machine": machine(), "total_seconds": args.total_seconds}
+            "machine": machine(), "load_average": load_average(), "total_seconds": args.total_seconds}
     with open(args.results, "w") as f:
         json.dump({"schema": 1, "meta": meta, "sizes": results}, f, indent=1)
     if args.plot:
