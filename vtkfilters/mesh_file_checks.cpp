@@ -124,9 +124,11 @@ class ByteStream {
     }
     line = line_;
     out.push_back(c);
+    terminator_ = 0;
     while (read(&c, 1)) {
       if (std::isspace(static_cast<unsigned char>(c))) {
         if (c == '\n') ++line_;
+        terminator_ = c;
         break;
       }
       out.push_back(c);
@@ -146,6 +148,8 @@ class ByteStream {
       }
     return false;
   }
+  // Consumes the rest of the line of the last word (binary data starts on the next line).
+  bool endLine() { return terminator_ == '\n' || skipLine(); }
   // True when the unread bytes start with `prefix` (nothing is consumed).
   bool startsWith(std::string_view prefix) {
     if (end_ - pos_ < prefix.size()) {
@@ -170,6 +174,7 @@ class ByteStream {
   std::vector<char> buffer_ = std::vector<char>(1 << 20);
   size_t pos_ = 0, end_ = 0;
   int line_ = 1;
+  char terminator_ = 0;  // the whitespace that ended the last word (0: end of file or cut)
 };
 
 int64_t decodeCount(const unsigned char* bytes, int size, bool isSigned, bool bigEndian) {
@@ -331,7 +336,7 @@ class LegacyVtkWalker {
     bool isFloat = false;
     if (legacyTypeSize(type, isFloat) == 0)
       fail(line_, section + ": unknown data type '" + word_ + "'");
-    if (binary_) in_.skipLine();  // the binary block starts on the next line
+    if (binary_) in_.endLine();  // the binary block starts on the next line
     return type;
   }
   // Reads one value of `type`; false at end of file. Sets line_ (ASCII) for messages.
@@ -378,18 +383,25 @@ class LegacyVtkWalker {
       fail(line_, section + ": expected an integer in " + what);
     return static_cast<int64_t>(v);
   }
+  // The names readMesh's own cell checks use ("face 3"), so a message reads the same either way.
+  static std::string cellName(const std::string& section, uint64_t cell) {
+    const char* kind = section == "POLYGONS"          ? "face "
+                       : section == "TRIANGLE_STRIPS" ? "triangle strip "
+                       : section == "LINES"           ? "line "
+                                                      : "vertex cell ";
+    return kind + std::to_string(cell);
+  }
   void checkId(const std::string& section, int64_t id, uint64_t cell) {
     if (id < 0 || id >= points_)
-      fail(line_, section + " cell " + std::to_string(cell) + " refers to vertex " +
-                      std::to_string(id) + ", but there are " + std::to_string(points_) +
-                      " vertices");
+      fail(line_, cellName(section, cell) + " refers to vertex " + std::to_string(id) +
+                      ", but there are " + std::to_string(points_) + " vertices");
   }
   void cells(const std::string& section) {
     const int at = line_;
     if (points_ < 0) fail(at, section + " before POINTS");
     const uint64_t a = count(section), b = count(section);
     const int64_t minSize = section == "VERTICES" ? 1 : section == "LINES" ? 2 : 3;
-    if (binary_) in_.skipLine();
+    if (binary_) in_.endLine();
     // VTK 5.1 layout: "OFFSETS type" (a values) and "CONNECTIVITY type" (b values).
     const bool modern =
         binary_ ? in_.startsWith("OFFSETS") : (next(section + "'s cells"), word_ == "OFFSETS");
@@ -401,9 +413,8 @@ class LegacyVtkWalker {
         const int64_t offset = integer(section, offsetType, "OFFSETS");
         if (i == 0 && offset != 0) fail(line_, section + ": the first offset must be 0");
         if (i > 0 && offset - previous < minSize)
-          fail(line_, section + " cell " + std::to_string(i - 1) + " has " +
-                          std::to_string(offset - previous) + " vertices (at least " +
-                          std::to_string(minSize) + " needed)");
+          fail(line_, cellName(section, i - 1) + " has " + std::to_string(offset - previous) +
+                          " vertices (at least " + std::to_string(minSize) + " needed)");
         previous = offset;
       }
       if (a > 0 && static_cast<uint64_t>(previous) != b)
@@ -414,8 +425,13 @@ class LegacyVtkWalker {
       if (word_ != "CONNECTIVITY")
         fail(line_, section + ": expected CONNECTIVITY, found '" + word_ + "'");
       const std::string idType = typeWord("CONNECTIVITY");
-      for (uint64_t i = 0; i < b; ++i)
-        checkId(section, integer(section, idType, "CONNECTIVITY"), i);
+      for (uint64_t i = 0; i < b; ++i) {
+        const int64_t id = integer(section, idType, "CONNECTIVITY");
+        if (id < 0 || id >= points_)
+          fail(line_, section + " CONNECTIVITY entry " + std::to_string(i) + " refers to vertex " +
+                          std::to_string(id) + ", but there are " + std::to_string(points_) +
+                          " vertices");
+      }
       return;
     }
     // Classic layout: a cells "k id_1 .. id_k", b values in all.
@@ -426,8 +442,8 @@ class LegacyVtkWalker {
                             ? firstInteger(section)
                             : integer(section, type, "cell " + std::to_string(cell));
       if (k < minSize)
-        fail(line_, section + " cell " + std::to_string(cell) + " has " + std::to_string(k) +
-                        " vertices (at least " + std::to_string(minSize) + " needed)");
+        fail(line_, cellName(section, cell) + " has " + std::to_string(k) + " vertices (at least " +
+                        std::to_string(minSize) + " needed)");
       used += static_cast<uint64_t>(k) + 1;
       if (used > b)
         fail(line_, section + " declares " + std::to_string(a) + " cells in " + std::to_string(b) +

@@ -5,8 +5,10 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "tests/cli/cli_runner.h"
@@ -249,13 +251,13 @@ std::vector<BadCase> badCases() {
        {"6:", "vertex 2", "non-finite"}},
       {"range.vtk",
        std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 9\n",
-       {"8:", "cell 0", "vertex 9"}},
+       {"8:", "face 0", "vertex 9"}},
       {"negative.vtk",
        std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 -1 2\n",
-       {"8:", "cell 0", "vertex -1"}},
+       {"8:", "face 0", "vertex -1"}},
       {"small-face.vtk",
        std::string(kVtkHeader) + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 3\n2 0 1\n",
-       {"8:", "cell 0", "2 vertices"}},
+       {"8:", "face 0", "2 vertices"}},
       {"huge.vtk",
        "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000000 float\n",
        {"5:", "POINTS", "1000000000000"}},
@@ -281,11 +283,20 @@ void expectRejected(const CliRun& run, const std::string& path,
 
 TEST(CliBadInput, EveryFormatEveryCaseExitsThreeNamingFileAndElement) {
   const std::string dir = cliScratch("bad");
+  // MESHWIRE_ROBUSTNESS_TABLE=FILE writes the answers as markdown rows (docs/robustness.md).
+  std::ofstream table;
+  if (const char* file = std::getenv("MESHWIRE_ROBUSTNESS_TABLE")) table.open(file);
   for (const BadCase& c : badCases()) {
     SCOPED_TRACE(c.name);
     const std::string path = writeBytes(dir + "/" + c.name, c.content);
     const CliRun run = runCli({"info", path});
     expectRejected(run, path, c.expected);
+    if (table) {
+      std::string message = run.err.substr(0, run.err.find('\n'));
+      if (const size_t at = message.find(path); at != std::string::npos)
+        message.replace(at, path.size(), c.name);
+      table << "| `" << c.name << "` | " << run.code << " | `" << message << "` |\n";
+    }
     // A claimed count is never allocated: the whole run stays small (ASan builds included).
     EXPECT_LT(run.peakRssKb, 400 * 1024) << "peak RSS " << run.peakRssKb << " kB";
   }
