@@ -1,5 +1,5 @@
-// TracedFeature -> ExportFeature through the shared bridges of trace_export.h, so every
-// caller derives seed kinds and sample IsSeed values the same way.
+// TracedFeature -> ExportFeature: the feature's own seed positions and kinds (the GUI fills
+// them from its document, the CLI from the trace), the curve through the shared bridge.
 #include "vtkfilters/traced_feature_export.h"
 
 #include "vtkfilters/trace_export.h"
@@ -7,7 +7,12 @@
 namespace meshwire::vtk {
 
 ExportFeature toExportFeature(const core::TracedFeature& feature) {
-  ExportFeature out = exportFeatureOf(feature.trace, feature.method);
+  ExportFeature out;
+  out.path = feature.trace.vertexPath;
+  out.seedPositions = feature.seedPositions;
+  out.seedKinds = feature.seedKinds;
+  out.closed = feature.trace.closed;
+  out.method = static_cast<int>(feature.method);
   if (feature.smoothed) out.smoothed = exportCurveOf(*feature.smoothed, out);
   return out;
 }
