@@ -210,9 +210,9 @@ TEST(DifficultMeshes, MillionVertexGridWithOneIsolatedVertex) {
   ASSERT_EQ(g.points.size(), 1000001u);
   const Mesh mesh(g);
   EXPECT_EQ(mesh.isolatedVertexCount(), 1);
-  // Every field variant on the whole grid; traces over 300 rows and columns (a longer one
+  // Every field variant on the whole grid; traces over 100 rows and columns (a longer one
   // only costs CI time: the tree code is the same).
-  exercise(mesh, 0, 300 * 1000 + 300, true, false);
+  exercise(mesh, 0, 100 * 1000 + 100, true, false);
   MeshFields fields(mesh);
   const FieldSet& set = fields.update();
   EXPECT_EQ(set.ac[1000000], 0.0f);
