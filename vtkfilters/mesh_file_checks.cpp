@@ -17,6 +17,18 @@
 #include "core/mesh/errors.h"
 
 namespace meshwire::vtk {
+void splitWords(std::string_view line, std::vector<std::string_view>& words) {
+  words.clear();
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    size_t j = i;
+    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+    if (j > i) words.push_back(line.substr(i, j - i));
+    i = j;
+  }
+}
+
 namespace {
 
 [[noreturn]] void invalid(const std::string& path, const std::string& what) {
@@ -34,14 +46,7 @@ std::string readPrefix(const std::string& path, size_t bytes) {
 
 std::vector<std::string_view> splitWords(std::string_view line) {
   std::vector<std::string_view> words;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-    size_t j = i;
-    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
-    if (j > i) words.push_back(line.substr(i, j - i));
-    i = j;
-  }
+  vtk::splitWords(line, words);  // the shared one, not this overload
   return words;
 }
 

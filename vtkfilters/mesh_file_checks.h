@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace meshwire::vtk {
 
@@ -26,5 +28,8 @@ bool validateStl(const std::string& path, uint64_t fileSize);
 // VTP: an XML VTKFile of type PolyData whose NumberOfPoints/NumberOfPolys claims fit in the
 // file even at zlib's best compression ratio.
 void validateVtp(const std::string& path, uint64_t fileSize);
+
+// Whitespace-separated words of one text line (views into `line`), reusing `words`.
+void splitWords(std::string_view line, std::vector<std::string_view>& words);
 
 }  // namespace meshwire::vtk

@@ -12,22 +12,6 @@
 #include "vtkfilters/mesh_file_checks.h"
 
 namespace meshwire::vtk {
-namespace {
-
-void splitWords(std::string_view line, std::vector<std::string_view>& words) {
-  words.clear();
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-    size_t j = i;
-    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
-    if (j > i) words.push_back(line.substr(i, j - i));
-    i = j;
-  }
-}
-
-}  // namespace
-
 FileGeometry readObj(const std::string& path) {
   checkReadableFile(path);
   std::ifstream in(path, std::ios::binary);
