@@ -11,6 +11,7 @@
 #include "vtkfilters/region_export.h"
 #include "vtkfilters/traced_feature_export.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace meshwire::cli {
@@ -107,6 +108,10 @@ nlohmann::json runTrace(const TraceArgs& args) {
     if (group.size() < 2)
       throw CliError(kUsage, request.cursorMode ? "--cursor needs at least two vertices"
                                                 : "--seeds needs at least two vertices");
+    // A usage error rather than "no path": the ids themselves make the loop impossible.
+    if (request.closed && std::all_of(group.begin(), group.end(),
+                                      [&](core::VertexId v) { return v == group.front(); }))
+      throw CliError(kUsage, "--closed needs at least two distinct vertices");
   }
   std::optional<core::VertexId> inside;
   if (args.inside) inside = toVertex(loaded, *args.inside, "--inside");

@@ -155,6 +155,7 @@ TEST_F(CliContract, UsageErrorsExitTwo) {
       {"trace", block_, "--seeds", "0,1", "--method", "teleport"},
       {"trace", block_, "--cursor", "0,1"},  // --cursor is for livelane
       {"trace", block_},                     // no seeds
+      {"trace", block_, "--seeds", "3,3", "--closed"},  // a loop of one vertex
       {"sample", "teapot", "-o", dir_ + "/t.off"},
   };
   for (const auto& args : cases) {
