@@ -64,6 +64,9 @@ void addParameterFieldData(vtkFieldData* fieldData, const core::FieldOptions& op
   addString(fieldData, "param.blur", core::toString(options.blur.mode));
   addString(fieldData, "param.blur-rings", std::to_string(options.blur.rings));
   addString(fieldData, "param.sigma", options.blur.sigma ? number(*options.blur.sigma) : "table");
+  const core::SigmaTable& table = options.blur.sigmaTable;
+  addString(fieldData, "param.sigma-table", number(table[0]) + "," + number(table[1]) + "," +
+                                                number(table[2]) + "," + number(table[3]));
   addString(
       fieldData, "param.weights",
       number(options.cost.wz) + "," + number(options.cost.wd) + "," + number(options.cost.wg));

@@ -15,13 +15,8 @@
 namespace meshwire::vtk {
 namespace {
 
-bool sameBlur(const core::BlurOptions& a, const core::BlurOptions& b) {
-  return a.mode == b.mode && a.rings == b.rings && a.sigma == b.sigma;
-}
-bool sameCost(const core::CostOptions& a, const core::CostOptions& b) {
-  return a.mode == b.mode && a.wz == b.wz && a.wd == b.wd && a.wg == b.wg &&
-         a.threshold == b.threshold && a.lengthWeight == b.lengthWeight;
-}
+bool sameBlur(const core::BlurOptions& a, const core::BlurOptions& b) { return a == b; }
+bool sameCost(const core::CostOptions& a, const core::CostOptions& b) { return a == b; }
 
 }  // namespace
 

@@ -16,6 +16,10 @@ void FieldArgs::addTo(CLI::App& command) {
   command.add_option("--blur-rings", blurRings, "rings of the blur neighbourhood")
       ->capture_default_str();
   command.add_option("--sigma", sigma, "blur sigma (overrides Table 1; units of L when normalized)");
+  command.add_option("--sigma-table", sigmaTable, "Table 1 sigmas for k<=7, <=16, <=36, >36")
+      ->delimiter(',')
+      ->expected(4)
+      ->capture_default_str();
   command.add_option("--weights", weights, "WZ,WD,WG of eq. 5")
       ->delimiter(',')
       ->expected(3)
@@ -39,6 +43,10 @@ core::FieldOptions FieldArgs::toOptions() const {
   }
   if (blurRings < 1) throw CliError(kUsage, "--blur-rings must be at least 1");
   if (sigma && !(*sigma > 0)) throw CliError(kUsage, "--sigma must be positive");
+  if (sigmaTable.size() != 4 ||
+      std::any_of(sigmaTable.begin(), sigmaTable.end(), [](double s) { return !(s > 0); }))
+    throw CliError(kUsage, "--sigma-table takes four positive numbers");
+  std::copy(sigmaTable.begin(), sigmaTable.end(), options.blur.sigmaTable.begin());
   if (weights.size() != 3 || std::any_of(weights.begin(), weights.end(), [](double w) { return w < 0; }))
     throw CliError(kUsage, "--weights takes three non-negative numbers WZ,WD,WG");
   if (lengthWeight && *lengthWeight < 0) throw CliError(kUsage, "--length-weight must be >= 0");

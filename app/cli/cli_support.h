@@ -33,6 +33,7 @@ struct FieldArgs {
   std::string blur = "normalized";
   int blurRings = 1;
   std::optional<double> sigma;
+  std::vector<double> sigmaTable = {0.85, 1.7, 2.5, 3.5};
   std::vector<double> weights = {0.43, 0.43, 0.14};
   double threshold = 0.75;
   std::string cost = "default";

@@ -11,11 +11,11 @@
 
 namespace meshwire::core {
 
-double tableSigma(int k) {
-  if (k <= 7) return 0.85;
-  if (k <= 16) return 1.7;
-  if (k <= 36) return 2.5;
-  return 3.5;
+double tableSigma(int k, const SigmaTable& table) {
+  if (k <= 7) return table[0];
+  if (k <= 16) return table[1];
+  if (k <= 36) return table[2];
+  return table[3];
 }
 
 namespace {
@@ -48,6 +48,8 @@ std::vector<float> blurCurvature(const Mesh& mesh, const std::vector<float>& ac,
   if (options.mode == BlurMode::None) return ac;
   if (options.rings < 1) throw InvalidArgument("--blur-rings must be at least 1");
   if (options.sigma && !(*options.sigma > 0.0)) throw InvalidArgument("--sigma must be positive");
+  for (double s : options.sigmaTable)
+    if (!(s > 0.0)) throw InvalidArgument("--sigma-table values must be positive");
   const int n = mesh.vertexCount();
   const double L = mesh.meanEdgeLength() > 0.0 ? mesh.meanEdgeLength() : 1.0;
   const bool paper = options.mode == BlurMode::Paper;
@@ -65,7 +67,8 @@ std::vector<float> blurCurvature(const Mesh& mesh, const std::vector<float>& ac,
         gatherRing(mesh, v, options.rings, stamp, ring);
         neighbourhood = ring;
       }
-      const double sigma = options.sigma.value_or(tableSigma(static_cast<int>(neighbourhood.size())));
+      const double sigma = options.sigma.value_or(
+          tableSigma(static_cast<int>(neighbourhood.size()), options.sigmaTable));
       const Vec3& p = mesh.point(v);
       if (paper) {
         const double factor = 1.0 / (std::sqrt(2.0 * M_PI) * sigma);

@@ -9,8 +9,8 @@
 
 namespace meshwire::core {
 
-// Table 1: sigma by the neighbourhood size k.
-double tableSigma(int k);
+// Table 1: sigma by the neighbourhood size k (the paper's values unless a table is given).
+double tableSigma(int k, const SigmaTable& table = kPaperSigmaTable);
 
 // BAC from AC. `normalized`: weights exp(-d^2 / 2 (sigma L)^2) over ring + v, divided by their
 // sum, then rescaled to [0, 1]. `paper`: eq. 4 verbatim (ring without v, sigma in model units,

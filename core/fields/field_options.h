@@ -2,6 +2,7 @@
 // defaults fixed in ALGORITHMS.md sections 1-3. Parsed by the CLI, edited by the GUI panels.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -15,11 +16,18 @@ struct CurvatureOptions {
   CurvatureKind kind = CurvatureKind::Normal;
 };
 
+// Table 1 of the paper: sigma for k <= 7, 7 < k <= 16, 16 < k <= 36 and k > 36 neighbours.
+using SigmaTable = std::array<double, 4>;
+inline constexpr SigmaTable kPaperSigmaTable = {0.85, 1.7, 2.5, 3.5};
+
 struct BlurOptions {
   BlurMode mode = BlurMode::Normalized;
   int rings = 1;
-  // Overrides Table 1 (units of L in `normalized`, model units in `paper`).
+  // Overrides the table for every k (units of L in `normalized`, model units in `paper`).
   std::optional<double> sigma;
+  // The table itself, editable (--sigma-table); the paper's values by default.
+  SigmaTable sigmaTable = kPaperSigmaTable;
+  bool operator==(const BlurOptions&) const = default;
 };
 
 struct CostOptions {
@@ -28,6 +36,7 @@ struct CostOptions {
   double threshold = 0.75;                 // fz: BAC > threshold
   // Additive edge-length term lambda * |uv| / L; nullopt = the mode's own default.
   std::optional<double> lengthWeight;
+  bool operator==(const CostOptions&) const = default;
 };
 
 struct FieldOptions {

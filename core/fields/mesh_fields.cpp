@@ -18,12 +18,8 @@ MeshFields::MeshFields(const Mesh& mesh, FieldOptions options)
 
 void MeshFields::setOptions(const FieldOptions& next) {
   if (next.curvature.kind != options_.curvature.kind) curvatureValid_ = false;
-  const BlurOptions &a = next.blur, &b = options_.blur;
-  if (a.mode != b.mode || a.rings != b.rings || a.sigma != b.sigma) blurValid_ = false;
-  const CostOptions &c = next.cost, &d = options_.cost;
-  if (c.mode != d.mode || c.wz != d.wz || c.wd != d.wd || c.wg != d.wg ||
-      c.threshold != d.threshold || c.lengthWeight != d.lengthWeight)
-    costValid_ = false;
+  if (!(next.blur == options_.blur)) blurValid_ = false;
+  if (!(next.cost == options_.cost)) costValid_ = false;
   options_ = next;
 }
 

@@ -156,6 +156,7 @@ TEST(FeatureExport, ReadBackHasEveryArrayWithItsValues) {
   EXPECT_EQ(fieldString(data, "param.blur"), "normalized");
   EXPECT_EQ(fieldString(data, "param.blur-rings"), "1");
   EXPECT_EQ(fieldString(data, "param.sigma"), "1.25");
+  EXPECT_EQ(fieldString(data, "param.sigma-table"), "0.85,1.7,2.5,3.5");
   EXPECT_EQ(fieldString(data, "param.weights"), "0.5,0.43,0.14");
   EXPECT_EQ(fieldString(data, "param.threshold"), "0.75");
   EXPECT_EQ(fieldString(data, "param.cost"), "default");
@@ -227,8 +228,8 @@ TEST(FeatureExport, Python3VtkReadsTheExport) {
       out,
       "3\n['Closed', 'FeatureId', 'Kind', 'Method']\n['BAC', 'IsSeed', 'MeshVertexId']\n"
       "['MeshWireVersion', 'MethodNames', 'SchemaVersion', 'param.blur', 'param.blur-rings', "
-      "'param.cost', 'param.curvature', 'param.length-weight', 'param.sigma', 'param.smooth', "
-      "'param.threshold', 'param.weights', 'param.window']\n");
+      "'param.cost', 'param.curvature', 'param.length-weight', 'param.sigma', "
+      "'param.sigma-table', 'param.smooth', 'param.threshold', 'param.weights', 'param.window']\n");
 }
 
 size_t temporaryFilesIn(const std::string& dir) {

@@ -54,6 +54,15 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   sigmaRow->addWidget(sigmaOverride_);
   sigmaRow->addWidget(sigma_);
   form->addRow(tr("Sigma"), sigmaRow);
+  // Table 1, editable: sigma for neighbourhoods of k <= 7, <= 16, <= 36 and more vertices.
+  auto* tableRow = new QHBoxLayout;
+  const char* ranges[4] = {"k<=7", "k<=16", "k<=36", "k>36"};
+  for (int i = 0; i < 4; ++i) {
+    sigmaTable_[i] = spin(0.001, 1000.0, 0.05, 3);
+    sigmaTable_[i]->setToolTip(tr("Table 1 sigma for %1").arg(ranges[i]));
+    tableRow->addWidget(sigmaTable_[i]);
+  }
+  form->addRow(tr("Table 1"), tableRow);
   threshold_ = spin(0.0, 1.0, 0.05, 3);
   form->addRow(tr("Threshold"), threshold_);
   wz_ = spin(0.0, 10.0, 0.05, 3);
@@ -93,7 +102,8 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   for (QComboBox* box : {curvature_, blur_, cost_})
     connect(box, &QComboBox::currentIndexChanged, this, &PipelinePanel::emitChanged);
   connect(rings_, &QSpinBox::valueChanged, this, &PipelinePanel::emitChanged);
-  for (QDoubleSpinBox* box : {sigma_, threshold_, wz_, wd_, wg_, length_})
+  for (QDoubleSpinBox* box : {sigma_, threshold_, wz_, wd_, wg_, length_, sigmaTable_[0],
+                              sigmaTable_[1], sigmaTable_[2], sigmaTable_[3]})
     connect(box, &QDoubleSpinBox::valueChanged, this, &PipelinePanel::emitChanged);
   connect(sigmaOverride_, &QCheckBox::toggled, this, [this](bool on) {
     sigma_->setEnabled(on);
@@ -114,6 +124,7 @@ void PipelinePanel::setOptions(const core::FieldOptions& o) {
   sigmaOverride_->setChecked(o.blur.sigma.has_value());
   sigma_->setEnabled(o.blur.sigma.has_value());
   if (o.blur.sigma) sigma_->setValue(*o.blur.sigma);
+  for (int i = 0; i < 4; ++i) sigmaTable_[i]->setValue(o.blur.sigmaTable[i]);
   threshold_->setValue(o.cost.threshold);
   wz_->setValue(o.cost.wz);
   wd_->setValue(o.cost.wd);
@@ -131,6 +142,7 @@ core::FieldOptions PipelinePanel::options() const {
   o.blur.mode = static_cast<core::BlurMode>(blur_->currentData().toInt());
   o.blur.rings = rings_->value();
   if (sigmaOverride_->isChecked()) o.blur.sigma = sigma_->value();
+  for (int i = 0; i < 4; ++i) o.blur.sigmaTable[i] = sigmaTable_[i]->value();
   o.cost.threshold = threshold_->value();
   o.cost.wz = wz_->value();
   o.cost.wd = wd_->value();

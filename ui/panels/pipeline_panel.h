@@ -46,6 +46,7 @@ class PipelinePanel : public QWidget {
   QSpinBox* rings_;
   QCheckBox* sigmaOverride_;
   QDoubleSpinBox* sigma_;
+  QDoubleSpinBox* sigmaTable_[4];
   QDoubleSpinBox* threshold_;
   QDoubleSpinBox* wz_;
   QDoubleSpinBox* wd_;

@@ -44,6 +44,7 @@ json sessionToJson(const Document& document) {
                    {"blur", core::toString(f.blur.mode)},
                    {"blur_rings", f.blur.rings},
                    {"sigma", optionalNumber(f.blur.sigma)},
+                   {"sigma_table", f.blur.sigmaTable},
                    {"cost", core::toString(f.cost.mode)},
                    {"weights", {f.cost.wz, f.cost.wd, f.cost.wg}},
                    {"threshold", f.cost.threshold},
@@ -107,6 +108,11 @@ Session sessionFromJson(const json& j) {
       o.blur.mode = core::parseBlurMode(f.value("blur", "normalized"));
       o.blur.rings = f.value("blur_rings", 1);
       o.blur.sigma = readOptional(f, "sigma");
+      if (f.contains("sigma_table")) {
+        const auto t = f.at("sigma_table").get<std::vector<double>>();
+        if (t.size() != 4) throw core::InvalidArgument("fields.sigma_table needs 4 numbers");
+        std::copy(t.begin(), t.end(), o.blur.sigmaTable.begin());
+      }
       o.cost.mode = core::parseCostMode(f.value("cost", "default"));
       if (f.contains("weights")) {
         const auto w = f.at("weights").get<std::vector<double>>();

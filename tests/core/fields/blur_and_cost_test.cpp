@@ -173,3 +173,34 @@ TEST(MeshFields, OneAndTwoThreadsAgree) {
 
 }  // namespace
 }  // namespace meshwire::core
+
+namespace meshwire::core {
+namespace {
+
+// An edited Table 1 changes the blur exactly as the hand formula says: the 7-vertex fan's
+// centre has k = 6, so its sigma is the table's first entry.
+TEST(Blur, EditedSigmaTableIsUsed) {
+  Mesh mesh(test::fan(6, 1.0, 0.0));
+  std::vector<float> ac = {0.9f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
+  BlurOptions options{BlurMode::Paper, 1, {}};
+  options.sigmaTable = {0.5, 9.0, 9.0, 9.0};
+  const auto bac = blurCurvature(mesh, ac, options);
+  const double s = 0.5;
+  const double w = std::exp(-1.0 / (2 * s * s)) / (std::sqrt(2 * M_PI) * s);
+  EXPECT_NEAR(bac[0], 2.1 * w, 1e-6);
+  EXPECT_EQ(tableSigma(20, options.sigmaTable), 9.0);
+  options.sigmaTable[0] = 0.0;
+  EXPECT_THROW(blurCurvature(mesh, ac, options), InvalidArgument);
+  // A table edit invalidates the blur (and costs) but not the curvature.
+  MeshFields fields(mesh);
+  fields.update();
+  FieldOptions next = fields.options();
+  next.blur.sigmaTable[1] = 2.0;
+  fields.setOptions(next);
+  fields.update();
+  EXPECT_EQ(fields.curvatureRuns(), 1);
+  EXPECT_EQ(fields.blurRuns(), 2);
+}
+
+}  // namespace
+}  // namespace meshwire::core
