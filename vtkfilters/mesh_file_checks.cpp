@@ -257,9 +257,12 @@ void walkAsciiPly(const std::string& path, const std::vector<PlyElement>& elemen
         next(e, i);
         double value = number(e, i);
         if (p.countSize == 0) continue;
-        if (value < 0 || value != static_cast<double>(static_cast<int64_t>(value)))
-          invalid(path, std::to_string(line) + ": bad list length '" + word + "' in " +
-                            elementName(e, i));
+        // The length must be a whole number that fits the declared count type (255 for
+        // uchar); checking the range before the cast keeps 3e64 from overflowing int64.
+        const double largest = std::ldexp(1.0, 8 * p.countSize - (p.countSigned ? 1 : 0)) - 1;
+        if (!(value >= 0 && value <= largest) || value != std::floor(value))
+          invalid(path, std::to_string(line) + ": bad list length '" + word.substr(0, 40) +
+                            "' in " + elementName(e, i));
         const auto n = static_cast<int64_t>(value);
         if (e.name == "face" && n < 3)
           invalid(path, std::to_string(line) + ": face " + std::to_string(i) + " has " +

@@ -294,6 +294,17 @@ TEST(ReadMeshBadInput, EachCaseHasItsMessage) {
       {"small.ply",
        std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n2 0 2\n",
        {"face 1", "2 vertices"}},
+      // Found by fuzz_file_checks: a list length beyond int64 was cast before its range check.
+      {"hugelength.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n" +
+           std::string(70, '1') + " 0 1 2\n",
+       {"15: bad list length", "'face' number 1"}},
+      {"ucharlength.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n256 0 1 2\n",
+       {"bad list length '256'", "'face' number 1"}},
+      {"fractionlength.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3.5 0 1 2\n",
+       {"bad list length '3.5'"}},
       {"small.vtk",
        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
        "POLYGONS 1 3\n2 0 1\n",

@@ -33,7 +33,9 @@ void expectFiniteFields(const Mesh& mesh, const FieldSet& f) {
   for (size_t v = 0; v < f.ac.size(); ++v) {
     ASSERT_TRUE(std::isfinite(f.ac[v]) && f.ac[v] >= 0 && f.ac[v] <= 1) << "AC of " << v;
     ASSERT_TRUE(std::isfinite(f.bac[v])) << "BAC of " << v;
-    if (mesh.isIsolatedVertex(static_cast<VertexId>(v))) EXPECT_EQ(f.ac[v], 0.0f);
+    if (mesh.isIsolatedVertex(static_cast<VertexId>(v))) {
+      EXPECT_EQ(f.ac[v], 0.0f);
+    }
   }
   for (float w : f.weight) ASSERT_TRUE(std::isfinite(w) && w >= 0);
 }
