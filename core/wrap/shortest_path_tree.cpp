@@ -1,4 +1,5 @@
-// Dijkstra with generation stamps and a lazy radix heap (paper 3.4.2).
+// Dijkstra with generation stamps and a lazy radix heap, and delta-stepping for whole trees
+// (paper 3.4.2).
 #include "core/wrap/shortest_path_tree.h"
 
 #include <algorithm>
@@ -71,9 +72,101 @@ void ShortestPathTree::grow(VertexId target) {
   }
 }
 
+// A quarter to one mean weight worked equally well on the bunny at every size (measured);
+// half of the mean of a strided sample of the weights costs microseconds once per array.
+float ShortestPathTree::bucketWidth() {
+  if (weights_.data() == widthWeights_ && weights_.size() == widthWeightCount_) return width_;
+  const size_t stride = std::max<size_t>(1, weights_.size() / 4096);
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t e = 0; e < weights_.size(); e += stride, ++count) sum += weights_[e];
+  const double width = count > 0 ? 0.5 * sum / static_cast<double>(count) : 1.0;
+  width_ = width > 1e-30 && width < 1e30 ? static_cast<float>(width) : 1.0f;
+  widthWeights_ = weights_.data();
+  widthWeightCount_ = weights_.size();
+  return width_;
+}
+
+template <bool kWindowed>
+void ShortestPathTree::relaxInBuckets() {
+  const int* offsets = mesh_.edgeOffsets().data();
+  const VertexId* targets = mesh_.edgeTargets().data();
+  const float* w = weights_.data();
+  Node* nodes = nodes_.data();
+  const uint32_t reached = reachedMark(), settled = settledMark();
+  const float inverseWidth = 1.0f / bucketWidth();
+  // Far entries are clamped into a nearer bucket: any processing order is correct for a
+  // label-correcting search, and the clamp keeps a huge weight from sizing the bucket array.
+  constexpr float kMaxBucketsAhead = 1 << 20;
+  for (auto& bucket : buckets_) bucket.clear();
+  if (buckets_.empty()) buckets_.resize(1);
+  heap_.clear();  // the source's entry: the buckets take over
+  buckets_[0].push_back({source_, 0.0f});
+  for (size_t current = 0; current < buckets_.size(); ++current) {
+    while (!buckets_[current].empty()) {
+      bucketWork_.swap(buckets_[current]);
+      for (const QueuedVertex& queued : bucketWork_) {
+        const VertexId u = queued.v;
+        Node& nu = nodes[u];
+        if (nu.dist != queued.dist) continue;  // stale: queued again with a smaller distance
+        if (nu.mark != settled) {
+          nu.mark = settled;
+          settled_.push_back(u);
+        }
+        const float du = queued.dist;
+        for (int e = offsets[u], end = offsets[u + 1]; e < end; ++e) {
+          const VertexId v = targets[e];
+          Node& nv = nodes[v];
+          const float dv = du + w[e];
+          if (nv.mark >= reached) {
+            if (dv > nv.dist) continue;
+            if (dv == nv.dist) {
+              // A tie: Dijkstra keeps the predecessor it settles first, the one of smallest
+              // (distance, id). A zero step (du == dv) keeps the parent it has: on a plateau
+              // of equal distances that keeps the tree acyclic. The source has no parent.
+              const VertexId p = nv.parent;
+              if (du == dv || p < 0 || du > nodes[p].dist || (du == nodes[p].dist && u > p))
+                continue;
+              nv.parent = u;
+              continue;
+            }
+          } else {
+            if constexpr (kWindowed) {
+              if (!insideWindow(v)) continue;
+            }
+            if (!blocked_.empty() && blocked_[v]) continue;
+            // The first reach: v's edges are read when v is processed, a while later. The
+            // prefetch hides that memory latency, which dominates on meshes beyond the cache.
+            __builtin_prefetch(targets + offsets[v]);
+            __builtin_prefetch(w + offsets[v]);
+            nv.mark = reached;
+          }
+          nv.dist = dv;
+          nv.parent = u;
+          const float ahead = dv * inverseWidth - static_cast<float>(current);
+          const size_t bucket =
+              current + (ahead <= 0.0f              ? size_t{0}
+                         : ahead < kMaxBucketsAhead ? static_cast<size_t>(ahead)
+                                                    : static_cast<size_t>(kMaxBucketsAhead));
+          if (bucket >= buckets_.size()) buckets_.resize(bucket + 1 + buckets_.size() / 2);
+          buckets_[bucket].push_back({v, dv});
+        }
+      }
+      bucketWork_.clear();
+    }
+  }
+}
+
 void ShortestPathTree::growAll() {
   if (source_ < 0) return;
-  if (window_)
+  // Fresh from reset(): no prefix order to keep, so the faster search builds the whole tree.
+  // After growUntilSettled, Dijkstra continues so the settled prefix stays in order.
+  const bool fresh = settled_.empty();
+  if (fresh && window_)
+    relaxInBuckets<true>();
+  else if (fresh)
+    relaxInBuckets<false>();
+  else if (window_)
     grow<true>(-1);
   else
     grow<false>(-1);

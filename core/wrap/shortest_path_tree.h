@@ -41,7 +41,15 @@ class ShortestPathTree {
   // search; pass an empty span to clear.
   void setBlocked(std::span<const uint8_t> blocked) { blocked_ = blocked; }
 
-  // Settles every vertex reachable from the source (inside the window).
+  // Settles every vertex reachable from the source (inside the window). On a fresh tree it
+  // runs a bucketed label-correcting search (delta-stepping, Meyer & Sanders 2003) instead of
+  // Dijkstra: distances and parents are identical (both are the unique fixpoint of
+  // d(v) = min_u fl(d(u) + w(u, v)), ties to the predecessor of smallest (distance, id)), but
+  // no priority order is kept, which makes it about twice as fast on scan-sized meshes.
+  // settledVertices() then lists the vertices in bucket order, not in distance order. Where
+  // zero weights make plateaus of equal distance, the parents there form a shortest-path tree
+  // (deterministic, acyclic) that may differ from Dijkstra's, whose order on a plateau
+  // depends on discovery.
   void growAll();
   // Settles vertices until `target` is settled or nothing is left; returns isSettled(target).
   // Resumes where the previous call stopped; costs nothing if the target is already settled.
@@ -74,6 +82,9 @@ class ShortestPathTree {
   uint32_t settledMark() const { return 2 * generation_ + 1; }
   template <bool kWindowed>
   void grow(VertexId target);
+  template <bool kWindowed>
+  void relaxInBuckets();
+  float bucketWidth();
   bool insideWindow(VertexId v) const;
 
   const Mesh& mesh_;
@@ -82,6 +93,20 @@ class ShortestPathTree {
   // Measured on the 603k-vertex bunny: 1.35x faster than the binary heap it replaced.
   RadixHeap heap_;
   std::vector<VertexId> settled_;
+  // Delta-stepping's buckets, by absolute index floor(distance / width); an entry is stale
+  // once its vertex's distance dropped below the one it was queued with. Kept across searches
+  // so the GUI's repeated trees do not reallocate.
+  struct QueuedVertex {
+    VertexId v;
+    float dist;
+  };
+  std::vector<std::vector<QueuedVertex>> buckets_;
+  std::vector<QueuedVertex> bucketWork_;
+  // The bucket width belongs to one weight array: a stale width only costs time, never
+  // correctness, so it is recomputed only when the array itself changes.
+  const float* widthWeights_ = nullptr;
+  size_t widthWeightCount_ = 0;
+  float width_ = 1.0f;
   std::span<const float> weights_;
   std::optional<SphereWindow> window_;
   std::span<const uint8_t> blocked_;

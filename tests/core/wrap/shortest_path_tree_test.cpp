@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
 #include <random>
+#include <span>
 
+#include "core/fields/mesh_fields.h"
 #include "core/mesh/errors.h"
+#include "core/sample/molar_generator.h"
 #include "tests/core/wrap/wrap_test_util.h"
 #include "tests/support/test_meshes.h"
 
@@ -152,6 +157,118 @@ TEST(ShortestPathTree, DisconnectedAndBadInput) {
   EXPECT_THROW(tree.reset(w, 6), InvalidArgument);
   std::vector<float> shortWeights(3, 1.0f);
   EXPECT_THROW(tree.reset(shortWeights, 0), InvalidArgument);
+}
+
+// Dijkstra over the whole mesh: settling the source first makes growAll continue Dijkstra
+// instead of starting the bucketed search.
+void growByDijkstra(ShortestPathTree& tree, std::span<const float> w, VertexId source,
+                    std::optional<SphereWindow> window = std::nullopt) {
+  tree.reset(w, source, window);
+  ASSERT_TRUE(tree.growUntilSettled(source));
+  tree.growAll();
+}
+
+void expectSameTree(const ShortestPathTree& buckets, const ShortestPathTree& dijkstra) {
+  const Mesh& mesh = buckets.mesh();
+  int reached = 0;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    ASSERT_EQ(buckets.isSettled(v), dijkstra.isSettled(v)) << "vertex " << v;
+    // Bit-identical floats, not nearly equal: both searches reach the same fixpoint.
+    ASSERT_EQ(buckets.distance(v), dijkstra.distance(v)) << "vertex " << v;
+    ASSERT_EQ(buckets.parent(v), dijkstra.parent(v)) << "vertex " << v;
+    reached += buckets.isSettled(v);
+  }
+  EXPECT_EQ(static_cast<int>(buckets.settledVertices().size()), reached);
+  EXPECT_EQ(buckets.settledVertices().front(), buckets.source());
+}
+
+TEST(ShortestPathTree, WholeTreeEqualsDijkstraOnTheMolarsCosts) {
+  const Mesh mesh(generateMolar({.resolution = 60}).geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  ShortestPathTree buckets(mesh), dijkstra(mesh);
+  for (VertexId source : {0, 1830, mesh.vertexCount() - 1}) {
+    SCOPED_TRACE(source);
+    buckets.reset(set.weight, source);
+    buckets.growAll();
+    growByDijkstra(dijkstra, set.weight, source);
+    expectSameTree(buckets, dijkstra);
+    EXPECT_TRUE(buckets.exhausted());
+    EXPECT_EQ(static_cast<int>(buckets.settledVertices().size()), mesh.vertexCount());
+  }
+}
+
+// Rare weights of 10^7 put entries far beyond the bucket array and exercise its clamp: they
+// sit off the stride (3 here) of the sample that sets the bucket width, so the width stays
+// about 1 and they land 10^7 buckets ahead. The sums stay exact below 2^24.
+TEST(ShortestPathTree, WholeTreeEqualsDijkstraWithFarOutlierWeights) {
+  const Mesh mesh(test::icosphere(1.0, 4));
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> small(1, 3);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (size_t e = 0; e < w.size(); ++e)
+    w[e] = e % 3 == 1 && e % 11 == 5 ? 1.0e7f : static_cast<float>(small(rng));
+  ShortestPathTree buckets(mesh), dijkstra(mesh);
+  for (VertexId source : {0, 77, 2000}) {
+    SCOPED_TRACE(source);
+    buckets.reset(w, source);
+    buckets.growAll();
+    growByDijkstra(dijkstra, w, source);
+    expectSameTree(buckets, dijkstra);
+  }
+}
+
+// Zero weights make plateaus of equal distance: the distances still equal Dijkstra's, and
+// the parents form a shortest-path tree (tight and acyclic) there.
+TEST(ShortestPathTree, WholeTreeOnZeroWeightPlateausIsAShortestPathTree) {
+  const Mesh mesh(test::icosphere(1.0, 3));
+  std::mt19937 rng(13);
+  std::uniform_int_distribution<int> small(0, 2);  // a third of the edges weigh nothing
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = static_cast<float>(small(rng));
+  ShortestPathTree buckets(mesh), dijkstra(mesh);
+  for (VertexId source : {0, 77, 500}) {
+    SCOPED_TRACE(source);
+    buckets.reset(w, source);
+    buckets.growAll();
+    growByDijkstra(dijkstra, w, source);
+    for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+      ASSERT_EQ(buckets.distance(v), dijkstra.distance(v)) << "vertex " << v;
+      // Walked by hand with a bound: pathTo would never return on a cycle.
+      VertexId root = v;
+      for (int steps = 0; steps < mesh.vertexCount() && buckets.parent(root) >= 0; ++steps)
+        root = buckets.parent(root);
+      ASSERT_EQ(root, source) << "a cycle above vertex " << v;
+      if (v == source) continue;
+      const VertexId p = buckets.parent(v);
+      ASSERT_EQ(buckets.distance(p) + w[mesh.findEdge(p, v)], buckets.distance(v));
+    }
+  }
+}
+
+TEST(ShortestPathTree, WholeTreeEqualsDijkstraInsideWindowAndAroundBlockedVertices) {
+  Mesh mesh(grid(30, 30, true));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.1f, 3.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = u(rng);
+  std::vector<uint8_t> blocked(mesh.vertexCount(), 0);
+  for (int j = 0; j < 25; ++j) blocked[31 * j + 15] = 1;  // a wall with a gap at the top
+  const VertexId s = 31 * 10 + 5;
+  const SphereWindow window{mesh.point(s), 12.0};
+  ShortestPathTree buckets(mesh), dijkstra(mesh);
+  buckets.setBlocked(blocked);
+  dijkstra.setBlocked(blocked);
+  buckets.reset(w, s, window);
+  buckets.growAll();
+  growByDijkstra(dijkstra, w, s, window);
+  expectSameTree(buckets, dijkstra);
+  EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));  // on the wall
+  EXPECT_FALSE(buckets.isSettled(31 * 10 + 20));  // beyond the wall: the gap is outside
+  buckets.reset(w, s);
+  buckets.growAll();
+  EXPECT_TRUE(buckets.isSettled(31 * 10 + 20));  // unwindowed, round the wall's end
+  EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));
 }
 
 }  // namespace
