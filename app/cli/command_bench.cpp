@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numeric>
 #include <optional>
 #include <random>
 
@@ -236,7 +237,7 @@ nlohmann::json runBench(const BenchArgs& args) {
 
   // Livewire on-the-fly hovers and livelane updates along the walk.
   auto walkFigures = [&](core::LivePathOptions options, const std::string& key) {
-    std::vector<double> medians, p90s, maxima;
+    std::vector<double> medians, p90s, maxima, totals;
     int failures = 0;
     size_t autoSeeds = 0;
     for (int i = 0; i < n; ++i) {
@@ -245,10 +246,14 @@ nlohmann::json runBench(const BenchArgs& args) {
       medians.push_back(median(hovers));
       p90s.push_back(quantile(hovers, 0.9));
       maxima.push_back(quantile(hovers, 1.0));
+      totals.push_back(std::accumulate(hovers.begin(), hovers.end(), 0.0));
     }
     timings[key + "_median"] = samples.add(key + "_median", medians);
     timings[key + "_p90"] = samples.add(key + "_p90", p90s);
     timings[key + "_max"] = samples.add(key + "_max", maxima);
+    // The whole walk: the stage's work, whose growth with n is what n log n bounds (the
+    // median hover changes regime: on small meshes most moves need no growth at all).
+    timings[key + "_walk_total"] = samples.add(key + "_walk_total", totals);
     checks[key + "_no_path"] = failures / n;
     checks[key + "_auto_seeds"] = autoSeeds;
   };

@@ -31,6 +31,8 @@ void ShortestPathTree::reset(std::span<const float> weights, VertexId source,
   source_ = source;
   heap_.clear();
   settled_.clear();
+  lastPath_.clear();
+  pathQueries_ = 0;
   nodes_[source] = Node{0.0f, reachedMark(), -1};
   heap_.push(0.0f, source);
 }
@@ -64,6 +66,9 @@ void ShortestPathTree::grow(VertexId target) {
           if (!insideWindow(v)) continue;
         }
         if (!blocked_.empty() && blocked_[v]) continue;
+        // v's edges are read when it is settled: fetch them now, as relaxInBuckets does.
+        __builtin_prefetch(targets + offsets[v]);
+        __builtin_prefetch(w + offsets[v]);
       }
       nv = Node{dv, reached, u};
       heap_.push(dv, v);
@@ -183,11 +188,35 @@ bool ShortestPathTree::growUntilSettled(VertexId target) {
 }
 
 std::vector<VertexId> ShortestPathTree::pathTo(VertexId v) const {
-  std::vector<VertexId> path;
-  if (v < 0 || v >= mesh_.vertexCount() || !isSettled(v)) return path;
-  for (VertexId x = v; x >= 0; x = nodes_[x].parent) path.push_back(x);
-  std::reverse(path.begin(), path.end());
-  return path;
+  if (v < 0 || v >= mesh_.vertexCount() || !isSettled(v)) return {};
+  if (++pathQueries_ == 1) {
+    lastPath_.clear();
+    for (VertexId x = v; x >= 0; x = nodes_[x].parent) lastPath_.push_back(x);
+    std::reverse(lastPath_.begin(), lastPath_.end());
+    return lastPath_;
+  }
+  if (pathPosition_.empty()) pathPosition_.assign(nodes_.size(), 0u);
+  if (pathQueries_ == 2)  // the first path was walked without recording positions
+    for (size_t i = 0; i < lastPath_.size(); ++i)
+      pathPosition_[lastPath_[i]] = static_cast<uint32_t>(i);
+  // Settled parents never change, so the previous path's prefix up to the first vertex
+  // met is also the prefix of this one.
+  climb_.clear();
+  size_t keep = 0;
+  for (VertexId x = v; x >= 0; x = nodes_[x].parent) {
+    const uint32_t p = pathPosition_[x];
+    if (p < lastPath_.size() && lastPath_[p] == x) {
+      keep = p + 1;
+      break;
+    }
+    climb_.push_back(x);
+  }
+  lastPath_.resize(keep);
+  for (auto it = climb_.rbegin(); it != climb_.rend(); ++it) {
+    pathPosition_[*it] = static_cast<uint32_t>(lastPath_.size());
+    lastPath_.push_back(*it);
+  }
+  return lastPath_;
 }
 
 }  // namespace meshwire::core

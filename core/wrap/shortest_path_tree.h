@@ -65,7 +65,9 @@ class ShortestPathTree {
   float distance(VertexId v) const { return isSettled(v) ? nodes_[v].dist : kInfinity; }
   // Tree parent of a settled vertex (-1 for the source and for unsettled vertices).
   VertexId parent(VertexId v) const { return isSettled(v) ? nodes_[v].parent : -1; }
-  // The tree path source -> v (source first); empty if v is not settled.
+  // The tree path source -> v (source first); empty if v is not settled. Repeated queries on
+  // one tree (a hover moving along the surface) climb only until they meet the previous
+  // path, whose prefix they reuse: the parent walk is a chain of cache misses on big meshes.
   std::vector<VertexId> pathTo(VertexId v) const;
   // Vertices in settling order (the source first).
   std::span<const VertexId> settledVertices() const { return settled_; }
@@ -104,6 +106,13 @@ class ShortestPathTree {
   std::vector<QueuedVertex> bucketWork_;
   // The bucket width belongs to one weight array: a stale width only costs time, never
   // correctness, so it is recomputed only when the array itself changes.
+  // pathTo's memory of the last path: pathPosition_[x] is x's index in lastPath_ when
+  // lastPath_ holds x there (entries are checked, never cleared). Allocated at the second
+  // query on one tree, so one-off paths (the CLI's trace) do not pay 4 bytes a vertex.
+  mutable std::vector<VertexId> lastPath_;
+  mutable std::vector<uint32_t> pathPosition_;
+  mutable std::vector<VertexId> climb_;
+  mutable int pathQueries_ = 0;
   const float* widthWeights_ = nullptr;
   size_t widthWeightCount_ = 0;
   float width_ = 1.0f;

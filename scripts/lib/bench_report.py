@@ -23,6 +23,7 @@ SERIES = [
     ("fields", "timings_ms", "fields (AC+blur+cost)", 1, "#1a9850"),
     ("full_tree", "timings_ms", "full tree", 1, "#2166ac"),
     ("livewire_hover_median", "timings_ms", "livewire hover (median)", 1, "#e08214"),
+    ("livewire_hover_walk_total", "timings_ms", "livewire walk (total)", 3, "#e08214"),
     ("livelane_update_median", "timings_ms", "livelane update (median)", 1, "#b2182b"),
     ("snap_median", "timings_ms", "snap (median)", 1, "#4d4d4d"),
     ("pick_median", "timings_ms", "pick, static locator (median)", 1, "#c51b7d"),
@@ -33,8 +34,12 @@ SERIES = [
 ]
 
 # Stages whose growth is checked against n log n.
-GROWTH = ["load", "fields", "full_tree", "livewire_hover_median", "livelane_update_median",
-          "snap_median", "pick_median"]
+# The walks are checked by their whole walk's time: that is the stage's work. Their medians
+# change regime with size (on small meshes most moves need no tree growth at all, so the
+# median is a bare path lookup) and are listed for information only.
+GROWTH = ["load", "fields", "full_tree", "livewire_hover_walk_total",
+          "livelane_update_walk_total", "snap_median", "pick_median"]
+GROWTH_INFO = ["livewire_hover_median", "livelane_update_median"]
 GROWTH_SLACK = 1.25  # timer noise and cache effects: 25% over the n log n factor still passes
 
 
@@ -107,6 +112,8 @@ def rows_for(r):
         add("livewire hover median", lw)
     add("livewire hover p90 / max",
         f"{ms(t['livewire_hover_p90'])} / {ms(t['livewire_hover_max'])}")
+    if "livewire_hover_walk_total" in t:
+        add("livewire walk total", t["livewire_hover_walk_total"], target="growth only")
     ll = t["livelane_update_median"]
     if level in (2, 3):
         add("livelane update median", ll, target=f"<= 2 ms (issue {3 if level == 2 else 6})",
@@ -115,6 +122,8 @@ def rows_for(r):
         add("livelane update median", ll)
     add("livelane update p90 / max",
         f"{ms(t['livelane_update_p90'])} / {ms(t['livelane_update_max'])}")
+    if "livelane_update_walk_total" in t:
+        add("livelane walk total", t["livelane_update_walk_total"], target="growth only")
     sn = t["snap_median"]
     if level == 2:
         add("snap median", sn, target="<= 0.5 ms (issue 3)", ok=sn <= 0.5)
@@ -146,7 +155,7 @@ def growth_rows(results):
     lo, hi = results[0], results[-1]
     n0, n1 = lo["vertices"], hi["vertices"]
     nlogn = (n1 * math.log(n1)) / (n0 * math.log(n0))
-    for key in GROWTH:
+    for key in GROWTH + GROWTH_INFO:
         t0, t1 = lo["timings_ms"].get(key), hi["timings_ms"].get(key)
         if not t0 or not t1:
             continue
@@ -155,8 +164,9 @@ def growth_rows(results):
         for a, b in zip(results, results[1:]):
             ta, tb = a["timings_ms"][key], b["timings_ms"][key]
             slopes.append(math.log(tb / ta) / math.log(b["vertices"] / a["vertices"]))
+        result = verdict(g <= GROWTH_SLACK * nlogn) if key in GROWTH else "- (information)"
         rows.append((key, ms(t0), ms(t1), f"{g:.1f}x", f"{nlogn:.1f}x",
-                     ", ".join(f"{s:.2f}" for s in slopes), verdict(g <= GROWTH_SLACK * nlogn)))
+                     ", ".join(f"{s:.2f}" for s in slopes), result))
     return rows
 
 
@@ -309,7 +319,9 @@ def write_markdown(results, meta, path, plot_name):
               "- **livewire hover / livelane update**: a `core::LivePath` started at the walk's first "
               "vertex, `hover()` timed at each vertex of the walk (the length-only path between two "
               "far-apart vertices from a fixed seed, walked back and forth to at least 200 moves); "
-              "livelane window 8 L. The median of the per-run medians; p90 and max beside them.",
+              "livelane window 8 L. The median of the per-run medians; p90 and max beside them. "
+              "The walk total is the sum of a run's hover times (median over runs): the stage's "
+              "whole work, whose growth is checked against n log n.",
               "- **snap**: `core::snapVertex` from 1000 random vertices per run (fixed seed).",
               "- **pick**: `vtkCellPicker` with a `vtkStaticCellLocator` built once, at the screen "
               "positions of 200 random surface points per run in an 800x600 offscreen render window "

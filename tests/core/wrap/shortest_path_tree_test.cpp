@@ -271,5 +271,44 @@ TEST(ShortestPathTree, WholeTreeEqualsDijkstraInsideWindowAndAroundBlockedVertic
   EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));
 }
 
+// pathTo reuses the previous path's prefix; every answer must still be the parent walk.
+TEST(ShortestPathTree, RepeatedPathQueriesEqualTheParentWalk) {
+  const Mesh mesh(grid(25, 25, true));
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(0.5f, 2.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = u(rng);
+  auto parentWalk = [](const ShortestPathTree& tree, VertexId v) {
+    std::vector<VertexId> path;
+    for (VertexId x = v; x >= 0; x = tree.parent(x)) path.insert(path.begin(), x);
+    return path;
+  };
+  ShortestPathTree tree(mesh);
+  std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
+  for (VertexId source : {0, 300, 675}) {
+    tree.reset(w, source);
+    tree.growAll();
+    // A walk of neighbouring cursors (shared prefixes), then random jumps, then repeats.
+    VertexId cursor = vertex(rng);
+    for (int k = 0; k < 300; ++k) {
+      if (k % 50 == 49) {
+        cursor = vertex(rng);
+      } else {
+        const auto ring = mesh.neighbors(cursor);
+        cursor = ring[k % ring.size()];
+      }
+      ASSERT_EQ(tree.pathTo(cursor), parentWalk(tree, cursor)) << "query " << k;
+      ASSERT_EQ(tree.pathTo(cursor), parentWalk(tree, cursor)) << "repeat " << k;
+    }
+    EXPECT_EQ(tree.pathTo(source), std::vector<VertexId>{source});
+  }
+  // A resumed search answers from its growing prefix, and a reset forgets the old tree.
+  tree.reset(w, 600);
+  for (VertexId t : {601, 550, 4, 601, 100}) {
+    ASSERT_TRUE(tree.growUntilSettled(t));
+    ASSERT_EQ(tree.pathTo(t), parentWalk(tree, t));
+  }
+}
+
 }  // namespace
 }  // namespace meshwire::core
