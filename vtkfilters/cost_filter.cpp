@@ -13,6 +13,7 @@
 
 #include <limits>
 
+#include "core/fields/edge_costs.h"
 #include "vtkfilters/polydata_convert.h"
 
 namespace meshwire::vtk {
@@ -62,17 +63,19 @@ void vtkMeshWireCostFilter::Execute(MeshState& state, const core::FieldOptions& 
   };
   auto costForward = array("CostForward"), costBackward = array("CostBackward");
   auto weightForward = array("WeightForward"), weightBackward = array("WeightBackward");
+  // Eq. 5 is not kept by the fields; evaluated here, for the arrays this view shows.
+  const std::vector<float> cost = core::edgeCostArray(mesh, fields);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (core::VertexId u = 0; u < mesh.vertexCount(); ++u) {
     for (core::EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
       const core::VertexId v = mesh.edgeTarget(e);
       if (v <= u) continue;
-      const core::EdgeId back = mesh.reverseEdge(e);
+      const core::EdgeId back = mesh.findEdge(v, u);
       const vtkIdType ids[2] = {u, v};
       lines->InsertNextCell(2, ids);
-      costForward->InsertNextValue(fields.cost[e]);
+      costForward->InsertNextValue(cost[e]);
       weightForward->InsertNextValue(fields.weight[e]);
-      costBackward->InsertNextValue(back >= 0 ? fields.cost[back] : nan);
+      costBackward->InsertNextValue(back >= 0 ? cost[back] : nan);
       weightBackward->InsertNextValue(back >= 0 ? fields.weight[back] : nan);
     }
   }

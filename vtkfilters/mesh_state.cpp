@@ -67,14 +67,12 @@ const core::FieldSet& MeshState::updateBlur(const core::FieldOptions& options) {
 const core::FieldSet& MeshState::updateCosts(const core::FieldOptions& options) {
   updateBlur(options);
   if (!costDone_ || !sameCost(*costDone_, options.cost)) {
-    if (options.cost.mode == core::CostMode::Default && edgeTerm_.empty())
-      edgeTerm_ = core::edgeDihedralTerm(mesh_);
-    core::EdgeCosts costs = core::computeEdgeCosts(mesh_, fields_.bac, edgeTerm_, options.cost);
+    core::EdgeCosts costs = core::computeEdgeCosts(mesh_, fields_.bac, options.cost);
     fields_.featureMask = std::move(costs.featureMask);
-    fields_.cost = std::move(costs.cost);
     fields_.weight = std::move(costs.weight);
     fields_.maxCost = costs.maxCost;
     fields_.wz = options.cost.wz;
+    fields_.wd = options.cost.wd;
     fields_.wg = options.cost.wg;
     ++costRuns_;
     costDone_ = options.cost;

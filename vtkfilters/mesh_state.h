@@ -45,7 +45,7 @@ class MeshState {
   // Progress in [0, 1] between stages; returning false throws core::Cancelled.
   void setProgress(core::ProgressCallback progress) { progress_ = std::move(progress); }
   // Up to date for `options` through the named stage; the returned set has valid ac (1),
-  // + bac (2), + featureMask, cost, weight (3).
+  // + bac (2), + featureMask, weight (3). Eq. 5 itself is evaluated on demand (edgeCost()).
   const core::FieldSet& updateCurvature(const core::FieldOptions& options);
   const core::FieldSet& updateBlur(const core::FieldOptions& options);
   const core::FieldSet& updateCosts(const core::FieldOptions& options);
@@ -60,7 +60,6 @@ class MeshState {
   core::Mesh mesh_;
   GeometryKey key_;
   core::FieldSet fields_;
-  std::vector<float> edgeTerm_;
   std::optional<core::CurvatureOptions> curvatureDone_;
   std::optional<core::BlurOptions> blurDone_;
   std::optional<core::CostOptions> costDone_;

@@ -2,26 +2,33 @@
 // one-ring (and its neighbours' rings for the circle kinds), so the loops run in parallel.
 #include "core/fields/approximate_curvature.h"
 
-#include "core/mesh/parallel_for.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "core/mesh/parallel_for.h"
 
 namespace meshwire::core {
 namespace {
 
+// Unit normals of v's ring faces in ring order (the mesh stores none: computed once per
+// vertex here, each face three times over the mesh, instead of 48 bytes a vertex resident).
+void ringNormals(const Mesh& mesh, VertexId v, std::vector<Vec3>& out) {
+  const auto faces = mesh.ringFaces(v);
+  out.resize(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) out[i] = mesh.faceNormal(faces[i]);
+}
+
 // Eq. 1: 1 - min over consecutive face pairs of f_i . f_{i+1}. Non-orientable parts use the
 // absolute product, since a face flipped against its neighbour would read as a fold.
-double normalCurvature(const Mesh& mesh, VertexId v) {
-  const auto faces = mesh.ringFaces(v);
-  const auto& normals = mesh.faceNormals();
+double normalCurvature(const Mesh& mesh, VertexId v, std::vector<Vec3>& normals) {
+  ringNormals(mesh, v, normals);
   const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
   double minDot = 2.0;
-  const int k = static_cast<int>(faces.size());
+  const int k = static_cast<int>(normals.size());
   for (int i = 0; i < k; ++i) {
     if (!mesh.ringFaceLinked(v, i) || k < 2) continue;
-    const Vec3& a = normals[faces[i]];
-    const Vec3& b = normals[faces[(i + 1) % k]];
+    const Vec3& a = normals[i];
+    const Vec3& b = normals[(i + 1) % k];
     if (a.isZero() || b.isZero()) continue;  // a degenerate face has no direction to compare
     double d = a.dot(b);
     if (!orientable) d = std::abs(d);
@@ -47,7 +54,7 @@ std::vector<Vec3> maxVertexNormals(const Mesh& mesh) {
         if (d > 0.0) sum += a.cross(b) / d;
       }
       const double norm = sum.norm();
-      normals[v] = norm > 0.0 ? Vec3(sum / norm) : mesh.vertexNormals()[v];
+      normals[v] = norm > 0.0 ? Vec3(sum / norm) : mesh.vertexNormal(v);
     }
   });
   return normals;
@@ -103,8 +110,8 @@ double circlePaperCurvature(const Mesh& mesh, VertexId v) {
   if (k == 0) return 0.0;
   double sum = 0.0;
   for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
-    const EdgeId back = mesh.reverseEdge(e);
     const VertexId u = mesh.edgeTarget(e);
+    const EdgeId back = mesh.findEdge(u, v);
     const double atV = spokeMidpointCurvature(mesh, v, e - mesh.edgeBegin(v));
     const double atU = back >= 0 ? spokeMidpointCurvature(mesh, u, back - mesh.edgeBegin(u)) : 0.0;
     sum += 0.5 * (atV + atU);
@@ -132,7 +139,6 @@ double gaussCurvature(const Mesh& mesh, VertexId v) {
 double meanCurvature(const Mesh& mesh, VertexId v) {
   double sum = 0.0;
   int count = 0;
-  const auto& normals = mesh.faceNormals();
   for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
     if (mesh.edgeFaceCount(e) != 2) continue;
     const VertexId u = mesh.edgeTarget(e);
@@ -149,8 +155,9 @@ double meanCurvature(const Mesh& mesh, VertexId v) {
     const Vec3 edge = mesh.point(u) - mesh.point(v);
     const double length = edge.norm();
     if (length <= 0.0) continue;
-    const double cs = normals[fWith].dot(normals[fAgainst]);
-    const double sn = normals[fWith].cross(normals[fAgainst]).dot(edge / length);
+    const Vec3 nWith = mesh.faceNormal(fWith), nAgainst = mesh.faceNormal(fAgainst);
+    const double cs = nWith.dot(nAgainst);
+    const double sn = nWith.cross(nAgainst).dot(edge / length);
     const double angle = (sn != 0.0 || cs != 0.0) ? std::atan2(sn, cs) : 0.0;
     const double area = mesh.faceArea(fWith) + mesh.faceArea(fAgainst);
     sum += area > 0.0 ? 3.0 * length * angle / area : length * angle;
@@ -169,15 +176,26 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind) {
     });
   };
   switch (kind) {
-    case CurvatureKind::Normal: compute(normalCurvature); break;
+    case CurvatureKind::Normal:
+      parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+        std::vector<Vec3> normals;
+        for (int v = begin; v < end; ++v) values[v] = normalCurvature(mesh, v, normals);
+      });
+      break;
     case CurvatureKind::Circle: {
       const std::vector<Vec3> normals = maxVertexNormals(mesh);
       compute([&](const Mesh& m, VertexId v) { return circleCurvature(m, normals, v); });
       break;
     }
-    case CurvatureKind::CirclePaper: compute(circlePaperCurvature); break;
-    case CurvatureKind::Mean: compute(meanCurvature); break;
-    case CurvatureKind::Gauss: compute(gaussCurvature); break;
+    case CurvatureKind::CirclePaper:
+      compute(circlePaperCurvature);
+      break;
+    case CurvatureKind::Mean:
+      compute(meanCurvature);
+      break;
+    case CurvatureKind::Gauss:
+      compute(gaussCurvature);
+      break;
   }
   return values;
 }
@@ -194,7 +212,6 @@ std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind) {
 
 std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
   std::vector<float> term(mesh.directedEdgeCount(), 0.0f);
-  const auto& normals = mesh.faceNormals();
   auto faceTerm = [&](const Vec3& a, const Vec3& b, bool orientable) {
     if (a.isZero() || b.isZero()) return 0.0;  // a degenerate face has no direction
     const double d = a.dot(b);
@@ -202,10 +219,12 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
   };
   parallelFor(mesh.vertexCount(), [&](int begin, int end) {
     std::vector<int> shared;
+    std::vector<Vec3> normals;
     for (VertexId v = begin; v < end; ++v) {
       const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
       const auto faces = mesh.ringFaces(v);
       const int k = static_cast<int>(faces.size());
+      ringNormals(mesh, v, normals);
       if (!mesh.isNonManifoldVertex(v)) {
         // Consecutive linked ring faces (v, a, b) and (v, b, c) share the edge v -> b.
         for (int i = 0; i < k; ++i) {
@@ -213,8 +232,7 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
           const Triangle& t = mesh.triangle(faces[i]);
           const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
           const EdgeId e = mesh.findEdge(v, t[(c + 2) % 3]);
-          term[e] = static_cast<float>(
-              faceTerm(normals[faces[i]], normals[faces[(i + 1) % k]], orientable));
+          term[e] = static_cast<float>(faceTerm(normals[i], normals[(i + 1) % k], orientable));
         }
         continue;
       }
@@ -222,9 +240,9 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
       for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
         const VertexId u = mesh.edgeTarget(e);
         shared.clear();
-        for (int f : faces) {
-          const Triangle& t = mesh.triangle(f);
-          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(f);
+        for (int i = 0; i < k; ++i) {
+          const Triangle& t = mesh.triangle(faces[i]);
+          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(i);
         }
         double worst = 0.0;
         for (size_t i = 0; i < shared.size(); ++i)

@@ -2,11 +2,14 @@
 // `length` is VTK's geodesic weight, `default` is MeshWire's measured design (see README).
 #include "core/fields/edge_costs.h"
 
-#include "core/mesh/errors.h"
-#include "core/mesh/parallel_for.h"
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "core/fields/approximate_curvature.h"
+#include "core/mesh/errors.h"
+#include "core/mesh/parallel_for.h"
 
 namespace meshwire::core {
 namespace {
@@ -18,6 +21,35 @@ double cosine(const Vec3& a, const Vec3& b) {
   const double d = a.norm() * b.norm();
   return d > 0.0 ? a.dot(b) / d : 0.0;
 }
+
+// The one formula of eq. 5 every reader shares, so stored and on-demand costs agree bit for
+// bit. fd = 1 + cos(a, b) toward a stronger vertex, 1 + cos(a, -b) otherwise.
+inline float eq5(double wz, double wd, double wg, const std::vector<float>& bac,
+                 const std::vector<uint8_t>& featureMask, VertexId u, VertexId v, const Vec3& a,
+                 double aNorm, const Vec3& b, double bNorm) {
+  const double cosAB = aNorm * bNorm > 0.0 ? a.dot(b) / (aNorm * bNorm) : 0.0;
+  const double fd = bac[v] > bac[u] ? 1.0 + cosAB : 1.0 - cosAB;
+  return static_cast<float>(wz * featureMask[v] + wd * fd + wg * bac[v]);
+}
+
+Vec3 strongestDirection(const Mesh& mesh, const std::vector<float>& bac, VertexId u) {
+  const VertexId o = strongestNeighbour(mesh, bac, u);
+  return o >= 0 ? Vec3(mesh.point(o) - mesh.point(u)) : Vec3::Zero();
+}
+
+// Largest value of per-chunk maxima (parallelFor chunks report once each).
+class SharedMax {
+ public:
+  void offer(float x) {
+    std::lock_guard lock(mutex_);
+    value_ = std::max(value_, x);
+  }
+  float value() const { return value_; }
+
+ private:
+  std::mutex mutex_;
+  float value_ = -std::numeric_limits<float>::infinity();
+};
 
 }  // namespace
 
@@ -46,8 +78,27 @@ double defaultWeight(double lengthInL, double edgeStrength, double bacU, double 
   return lengthInL / (s * s);
 }
 
+float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3& a, EdgeId e) {
+  const VertexId v = mesh.edgeTarget(e);
+  const Vec3 b = mesh.point(v) - mesh.point(u);
+  return eq5(fields.wz, fields.wd, fields.wg, fields.bac, fields.featureMask, u, v, a, a.norm(), b,
+             b.norm());
+}
+
+std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields) {
+  std::vector<float> cost(mesh.directedEdgeCount());
+  parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+    for (VertexId u = begin; u < end; ++u) {
+      const Vec3 a = strongestDirection(mesh, fields.bac, u);
+      for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e)
+        cost[e] = edgeCost(mesh, fields, u, a, e);
+    }
+  });
+  return cost;
+}
+
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
-                           const std::vector<float>& edgeTerm, const CostOptions& options) {
+                           const CostOptions& options) {
   if (options.wz < 0 || options.wd < 0 || options.wg < 0)
     throw InvalidArgument("--weights must be non-negative");
   const int n = mesh.vertexCount();
@@ -57,49 +108,58 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   EdgeCosts out;
   out.featureMask.resize(n);
   for (VertexId v = 0; v < n; ++v) out.featureMask[v] = bac[v] > options.threshold ? 1 : 0;
-  out.cost.resize(mesh.directedEdgeCount());
-  out.weight.resize(mesh.directedEdgeCount());
+  // The weight array doubles as scratch: the default mode first holds the dihedral term
+  // there, `paper` holds eq. 5 until MAX_COST is known. No second per-edge array.
+  std::vector<float>& weight = out.weight;
+  double inverseEdgeTerm = 0.0;
+  if (options.mode == CostMode::Default) {
+    weight = edgeDihedralTerm(mesh);
+    float maxEdgeTerm = 0.0f;
+    for (float x : weight) maxEdgeTerm = std::max(maxEdgeTerm, x);
+    inverseEdgeTerm = maxEdgeTerm > 0.0f ? 1.0 / maxEdgeTerm : 0.0;
+  } else {
+    weight.resize(mesh.directedEdgeCount());
+  }
 
-  float maxEdgeTerm = 0.0f;
-  if (options.mode == CostMode::Default)
-    for (float x : edgeTerm) maxEdgeTerm = std::max(maxEdgeTerm, x);
-  const double inverseEdgeTerm = maxEdgeTerm > 0.0f ? 1.0 / maxEdgeTerm : 0.0;
-
-  // One pass per vertex: eq. 5 and, except for `paper` (which needs MAX_COST first), W.
+  // One pass per vertex: eq. 5 (for MAX_COST) and, except for `paper`, W.
+  SharedMax maxCost;
   parallelFor(n, [&](int begin, int end) {
+    float chunkMax = -std::numeric_limits<float>::infinity();
     for (VertexId u = begin; u < end; ++u) {
-      const VertexId o = strongestNeighbour(mesh, bac, u);
       const Vec3& pu = mesh.point(u);
-      const Vec3 a = o >= 0 ? Vec3(mesh.point(o) - pu) : Vec3::Zero();
+      const Vec3 a = strongestDirection(mesh, bac, u);
       const double aNorm = a.norm();
       for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
         const VertexId v = mesh.edgeTarget(e);
         const Vec3 b = mesh.point(v) - pu;
         const double bNorm = b.norm();
-        // fd = 1 + cos(a, b) toward a stronger vertex, 1 + cos(a, -b) otherwise.
-        const double cosAB = aNorm * bNorm > 0.0 ? a.dot(b) / (aNorm * bNorm) : 0.0;
-        const double fd = bac[v] > bac[u] ? 1.0 + cosAB : 1.0 - cosAB;
-        out.cost[e] = static_cast<float>(options.wz * out.featureMask[v] + options.wd * fd +
-                                         options.wg * bac[v]);
+        const float cost =
+            eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a, aNorm, b, bNorm);
+        chunkMax = std::max(chunkMax, cost);
         const double length = bNorm / L;
         if (options.mode == CostMode::Length) {
-          out.weight[e] = static_cast<float>(length);
+          weight[e] = static_cast<float>(length);
         } else if (options.mode == CostMode::Default) {
-          out.weight[e] = static_cast<float>(
-              defaultWeight(length, edgeTerm[e] * inverseEdgeTerm, bac[u], bac[v]) +
-              lambda * length);
+          weight[e] = static_cast<float>(
+              defaultWeight(length, weight[e] * inverseEdgeTerm, bac[u], bac[v]) + lambda * length);
+        } else {
+          weight[e] = cost;
         }
       }
     }
+    maxCost.offer(chunkMax);
   });
-  out.maxCost = out.cost.empty() ? 0.0f : *std::max_element(out.cost.begin(), out.cost.end());
+  out.maxCost = mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
   if (options.mode == CostMode::Paper) {
+    const float maxValue = out.maxCost;
     parallelFor(n, [&](int begin, int end) {
       for (VertexId u = begin; u < end; ++u) {
         for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
-          double w = out.maxCost > 0.0f ? (out.maxCost - out.cost[e]) / out.maxCost : 0.0;
-          if (lambda > 0.0) w += lambda * (mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm() / L;
-          out.weight[e] = static_cast<float>(w);
+          const float cost = weight[e];
+          double w = maxValue > 0.0f ? (maxValue - cost) / maxValue : 0.0;
+          if (lambda > 0.0)
+            w += lambda * (mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm() / L;
+          weight[e] = static_cast<float>(w);
         }
       }
     });

@@ -2,19 +2,19 @@
 // each --cost mode derives from them (ALGORITHMS.md section 3).
 #pragma once
 
-#include "core/fields/field_options.h"
-#include "core/mesh/mesh.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "core/fields/field_options.h"
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/mesh.h"
 
 namespace meshwire::core {
 
 struct EdgeCosts {
   std::vector<uint8_t> featureMask;  // fz per vertex
-  std::vector<float> cost;           // eq. 5 per directed edge
   std::vector<float> weight;         // W per directed edge, for the chosen mode
-  float maxCost = 0.0f;
+  float maxCost = 0.0f;              // MAX_COST: the largest eq. 5 cost over all edges
 };
 
 // fd(u, v) for the directed edge e = u -> v (o = u's neighbour of largest BAC, lowest id).
@@ -23,9 +23,19 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // The neighbour of u with the largest BAC, lowest id on ties; -1 for an isolated vertex.
 VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, VertexId u);
 
-// `edgeTerm` is edgeDihedralTerm(mesh) (only read by the default mode; may be empty otherwise).
+// The weights, the feature mask and MAX_COST. Eq. 5 itself is not stored (24 bytes a vertex
+// on a scan): edgeCost() and edgeCostArray() evaluate it where it is read. The default mode's
+// dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one pass.
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
-                           const std::vector<float>& edgeTerm, const CostOptions& options);
+                           const CostOptions& options);
+
+// Eq. 5 of the directed edge e leaving u, bit for bit the value the cost pass uses:
+// wz fz(v) + wd fd(u, v) + wg fg(v) with the weights FieldSet carries. `a` is o - u for
+// o = strongestNeighbour(mesh, fields.bac, u), zero when u has none.
+float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3& a, EdgeId e);
+
+// Eq. 5 of every directed edge (for exports and views that show the raw cost).
+std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields);
 
 // MeshWire's default weight of one edge: length (in L) over (strength + 0.05)^2, where the
 // strength is 3/4 the edge's normalised dihedral term plus 1/4 its endpoints' mean BAC.

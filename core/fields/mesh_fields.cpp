@@ -44,14 +44,12 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   }
   report(0.6);
   if (!costValid_) {
-    if (options_.cost.mode == CostMode::Default && edgeTerm_.empty())
-      edgeTerm_ = edgeDihedralTerm(mesh_);
-    EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, edgeTerm_, options_.cost);
+    EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, options_.cost);
     fields_.featureMask = std::move(costs.featureMask);
-    fields_.cost = std::move(costs.cost);
     fields_.weight = std::move(costs.weight);
     fields_.maxCost = costs.maxCost;
     fields_.wz = options_.cost.wz;
+    fields_.wd = options_.cost.wd;
     fields_.wg = options_.cost.wg;
     ++costRuns_;
     costValid_ = true;

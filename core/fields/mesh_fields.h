@@ -2,27 +2,30 @@
 // Changing a weight recomputes the costs only; changing the curvature kind recomputes all.
 #pragma once
 
-#include "core/fields/field_options.h"
-#include "core/mesh/mesh.h"
-
 #include <cstdint>
 #include <functional>
 #include <vector>
+
+#include "core/fields/field_options.h"
+#include "core/mesh/mesh.h"
 
 namespace meshwire::core {
 
 // Everything wrapping and snapping read. Arrays are indexed by VertexId or EdgeId (CSR).
 struct FieldSet {
-  std::vector<float> ac;           // normalised approximate curvature, [0, 1]
-  std::vector<float> bac;          // blurred AC ([0, 1] except in paper blur mode)
-  std::vector<float> snapGuide;    // wide smoothing of AC that guides snapping coarse-to-fine
+  std::vector<float> ac;             // normalised approximate curvature, [0, 1]
+  std::vector<float> bac;            // blurred AC ([0, 1] except in paper blur mode)
+  std::vector<float> snapGuide;      // wide smoothing of AC that guides snapping coarse-to-fine
   std::vector<uint8_t> featureMask;  // fz: BAC > threshold
-  std::vector<float> cost;         // eq. 5 cost(u, v) per directed edge (paper reading)
-  std::vector<float> weight;       // wrapping weight W per directed edge (the chosen --cost)
-  float maxCost = 0.0f;
+  // Eq. 5 cost(u, v) per directed edge, only when someone stores it: MeshFields leaves it
+  // empty (24 bytes a vertex on a scan) and readers evaluate edgeCost() (edge_costs.h) with the
+  // weights below; a caller may fill it to impose its own costs (snapping then reads it).
+  std::vector<float> cost;
+  std::vector<float> weight;  // wrapping weight W per directed edge (the chosen --cost)
+  float maxCost = 0.0f;       // the largest eq. 5 cost over all edges
   // Snapping potential F(v) = wz fz(v) + wg fg(v) (ALGORITHMS.md section 4).
   float potential(VertexId v) const;
-  double wz = 0.43, wg = 0.14;
+  double wz = 0.43, wd = 0.43, wg = 0.14;  // eq. 5 weights the fields were computed with
 };
 
 // Progress in [0, 1]; return false to cancel (the computation then throws Cancelled).
@@ -52,7 +55,6 @@ class MeshFields {
   const Mesh& mesh_;
   FieldOptions options_;
   FieldSet fields_;
-  std::vector<float> edgeTerm_;  // geometry only: computed once per mesh, when first needed
   bool curvatureValid_ = false, blurValid_ = false, costValid_ = false;
   int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0;
 };

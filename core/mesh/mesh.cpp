@@ -2,12 +2,12 @@
 // edge data, components and per-face/per-vertex geometry. Everything is O(n * valence).
 #include "core/mesh/mesh.h"
 
-#include "core/mesh/errors.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
+
+#include "core/mesh/errors.h"
 
 namespace meshwire::core {
 namespace {
@@ -56,7 +56,13 @@ Mesh::Mesh(MeshGeometry geometry)
   buildRings(vfOffsets, vfFaces);
   buildEdgeData();
   buildComponents(faceOrientable);
-  buildGeometry();
+  buildBoundingBox();
+}
+
+VertexId Mesh::edgeSource(EdgeId e) const {
+  // The last vertex whose range starts at or before e (empty ranges start after it).
+  const auto it = std::upper_bound(edgeOffsets_.begin(), edgeOffsets_.end(), e);
+  return static_cast<VertexId>(it - edgeOffsets_.begin()) - 1;
 }
 
 EdgeId Mesh::findEdge(VertexId u, VertexId v) const {
@@ -211,15 +217,11 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
 void Mesh::buildEdgeData() {
   const int n = vertexCount();
   const int m = directedEdgeCount();
-  edgeSources_.resize(m);
-  edgeReverse_.resize(m);
   edgeFaceCounts_.resize(m);
   double lengthSum = 0.0;
   for (int u = 0; u < n; ++u) {
     for (EdgeId e = edgeBegin(u); e < edgeEnd(u); ++e) {
       const int v = edgeTargets_[e];
-      edgeSources_[e] = u;
-      edgeReverse_[e] = findEdge(v, u);
       int faces = 0;
       for (int f : ringFaces(u))
         if (cornerOf(triangles_[f], v) >= 0) ++faces;
@@ -272,23 +274,42 @@ void Mesh::buildComponents(const std::vector<uint8_t>& faceOrientable) {
   componentOrientable_.resize(next, 1);
 }
 
-void Mesh::buildGeometry() {
-  const int faceCount = triangleCount();
-  faceNormals_.resize(faceCount);
-  faceAreas_.resize(faceCount);
-  vertexNormals_.assign(vertexCount(), Vec3::Zero());
-  for (int f = 0; f < faceCount; ++f) {
-    const Triangle& t = triangles_[f];
-    const Vec3 cross = (points_[t[1]] - points_[t[0]]).cross(points_[t[2]] - points_[t[0]]);
-    const double norm = cross.norm();
-    faceAreas_[f] = 0.5 * norm;
-    faceNormals_[f] = norm > 0.0 ? Vec3(cross / norm) : Vec3::Zero();
-    for (int v : t) vertexNormals_[v] += cross;  // |cross| = 2 area: area weighting
+namespace {
+
+Vec3 faceCross(const std::vector<Vec3>& points, const Triangle& t) {
+  return (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+}
+
+}  // namespace
+
+Vec3 Mesh::faceNormal(int f) const {
+  const Vec3 cross = faceCross(points_, triangles_[f]);
+  const double norm = cross.norm();
+  return norm > 0.0 ? Vec3(cross / norm) : Vec3::Zero();
+}
+
+double Mesh::faceArea(int f) const { return 0.5 * faceCross(points_, triangles_[f]).norm(); }
+
+Vec3 Mesh::vertexNormal(VertexId v) const {
+  // Summed in face id order, so the bits do not depend on the ring order.
+  const auto ring = ringFaces(v);
+  int stackFaces[32];
+  std::vector<int> heapFaces;
+  int* faces = stackFaces;
+  if (ring.size() > std::size(stackFaces)) {
+    heapFaces.resize(ring.size());
+    faces = heapFaces.data();
   }
-  for (Vec3& nrm : vertexNormals_) {
-    const double norm = nrm.norm();
-    nrm = norm > 0.0 ? Vec3(nrm / norm) : Vec3::Zero();
-  }
+  std::copy(ring.begin(), ring.end(), faces);
+  std::sort(faces, faces + ring.size());
+  Vec3 sum = Vec3::Zero();
+  for (size_t i = 0; i < ring.size(); ++i)
+    sum += faceCross(points_, triangles_[faces[i]]);  // |cross| = 2 area
+  const double norm = sum.norm();
+  return norm > 0.0 ? Vec3(sum / norm) : Vec3::Zero();
+}
+
+void Mesh::buildBoundingBox() {
   if (!points_.empty()) {
     bbox_.min = bbox_.max = points_[0];
     for (const Vec3& p : points_) {

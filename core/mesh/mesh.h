@@ -2,12 +2,12 @@
 // half-edge role): consistently oriented faces, CSR directed edges, CCW one-rings, components.
 #pragma once
 
-#include "core/mesh/mesh_types.h"
-
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "core/mesh/mesh_types.h"
 
 namespace meshwire::core {
 
@@ -39,8 +39,11 @@ class Mesh {
   EdgeId edgeBegin(VertexId v) const { return edgeOffsets_[v]; }
   EdgeId edgeEnd(VertexId v) const { return edgeOffsets_[v + 1]; }
   VertexId edgeTarget(EdgeId e) const { return edgeTargets_[e]; }
-  VertexId edgeSource(EdgeId e) const { return edgeSources_[e]; }
-  EdgeId reverseEdge(EdgeId e) const { return edgeReverse_[e]; }
+  // Derived, not stored (memory: 24 bytes a vertex each at scan scale). The source is a binary
+  // search in edgeOffsets, O(log n): a loop over all edges should walk the vertices instead.
+  VertexId edgeSource(EdgeId e) const;
+  // The directed edge v -> u for e = u -> v, or -1; O(log n + valence).
+  EdgeId reverseEdge(EdgeId e) const { return findEdge(edgeTarget(e), edgeSource(e)); }
   // Number of triangles on the undirected edge: 1 boundary, 2 manifold, >2 non-manifold.
   int edgeFaceCount(EdgeId e) const { return edgeFaceCounts_[e]; }
   std::span<const VertexId> neighbors(VertexId v) const {
@@ -70,9 +73,33 @@ class Mesh {
   // False where orientation could not be made consistent (Moebius-like or non-manifold parts).
   bool isComponentOrientable(int c) const { return componentOrientable_[c] != 0; }
 
-  const std::vector<Vec3>& faceNormals() const { return faceNormals_; }    // unit, 0 if degenerate
-  const std::vector<Vec3>& vertexNormals() const { return vertexNormals_; }  // area-weighted, unit
-  double faceArea(int f) const { return faceAreas_[f]; }
+  // Per-face and per-vertex geometry, computed on demand from the points (storing them cost
+  // 88 bytes a vertex). Every call returns the same bits, so fields stay reproducible.
+  Vec3 faceNormal(int f) const;         // unit, 0 if degenerate
+  double faceArea(int f) const;         // half |(p1 - p0) x (p2 - p0)|
+  Vec3 vertexNormal(VertexId v) const;  // area-weighted, unit; 0 for an isolated vertex
+
+  // Indexable views for code that reads normals like arrays: view[i] computes the value.
+  class FaceNormalView {
+   public:
+    explicit FaceNormalView(const Mesh& mesh) : mesh_(&mesh) {}
+    Vec3 operator[](size_t f) const { return mesh_->faceNormal(static_cast<int>(f)); }
+    size_t size() const { return static_cast<size_t>(mesh_->triangleCount()); }
+
+   private:
+    const Mesh* mesh_;
+  };
+  class VertexNormalView {
+   public:
+    explicit VertexNormalView(const Mesh& mesh) : mesh_(&mesh) {}
+    Vec3 operator[](size_t v) const { return mesh_->vertexNormal(static_cast<VertexId>(v)); }
+    size_t size() const { return static_cast<size_t>(mesh_->vertexCount()); }
+
+   private:
+    const Mesh* mesh_;
+  };
+  FaceNormalView faceNormals() const { return FaceNormalView(*this); }
+  VertexNormalView vertexNormals() const { return VertexNormalView(*this); }
 
   double meanEdgeLength() const { return meanEdgeLength_; }
   const BoundingBox& bbox() const { return bbox_; }
@@ -89,14 +116,12 @@ class Mesh {
   void buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces);
   void buildEdgeData();
   void buildComponents(const std::vector<uint8_t>& faceOrientable);
-  void buildGeometry();
+  void buildBoundingBox();
 
   std::vector<Vec3> points_;
   std::vector<Triangle> triangles_;
   std::vector<int> edgeOffsets_;
   std::vector<VertexId> edgeTargets_;
-  std::vector<VertexId> edgeSources_;
-  std::vector<EdgeId> edgeReverse_;
   std::vector<uint8_t> edgeFaceCounts_;
   std::vector<int> ringOffsets_;
   std::vector<int> ringFaces_;
@@ -105,9 +130,6 @@ class Mesh {
   std::vector<int> component_;
   std::vector<uint8_t> componentOrientable_;
   int componentCount_ = 0;
-  std::vector<Vec3> faceNormals_;
-  std::vector<Vec3> vertexNormals_;
-  std::vector<double> faceAreas_;
   double meanEdgeLength_ = 0.0;
   BoundingBox bbox_;
   int boundaryEdges_ = 0;

@@ -184,6 +184,8 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
       double cost;
       if (c.edge >= 0 && edgeCosts) {
         cost = fields.cost[c.edge];
+      } else if (c.edge >= 0) {
+        cost = edgeCost(mesh, fields, u, a, c.edge);  // what a stored cost array would hold
       } else {
         const Vec3 b = mesh.point(c.v) - mesh.point(u);
         const double fd =

@@ -28,8 +28,8 @@ struct SnapOptions {
   // 1-ring BAC is exactly 0 a few rings off a crease on flat faces, and weak curvature
   // elsewhere then pulls the climb away; the guide field reaches those starts.
   bool coarseToFine = true;
-  // eq. 5's direction weight for candidates that are not neighbours of u (FieldSet carries
-  // wz and wg but not wd); neighbours use FieldSet::cost as computed by the fields.
+  // eq. 5's direction weight for candidates that are not neighbours of u; neighbours use
+  // eq. 5 of their edge as the fields define it (FieldSet::cost if stored, else edgeCost()).
   double wd = 0.43;
 };
 
@@ -43,8 +43,9 @@ struct SnapResult {
 // Throws InvalidArgument on a start out of range, fields of the wrong size, hops < 1 or a
 // non-positive radius. Work is local: a candidate search touches only the vertices it visits.
 //
-// cost(u, v) for a candidate v: FieldSet::cost of the directed edge u -> v when v is a
-// neighbour of u; otherwise eq. 5 evaluated on the pair, cost = wz fz(v) + wd fd(u, v) +
+// cost(u, v) for a candidate v: eq. 5 of the directed edge u -> v when v is a neighbour of u
+// (FieldSet::cost when the caller stored one, else edgeCost() with the fields' weights);
+// otherwise eq. 5 evaluated on the pair, cost = wz fz(v) + wd fd(u, v) +
 // wg fg(v) = F(v) + wd fd(u, v), with fd's b = v - u and o = u's neighbour of largest BAC
 // (lowest id on ties), exactly as for an edge.
 SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,

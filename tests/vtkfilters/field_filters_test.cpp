@@ -19,6 +19,7 @@
 #include <limits>
 
 #include "core/fields/approximate_curvature.h"
+#include "core/fields/edge_costs.h"
 #include "core/fields/mesh_fields.h"
 #include "tests/support/test_meshes.h"
 #include "tests/vtkfilters/vtk_test_util.h"
@@ -89,6 +90,8 @@ TEST(FieldFilters, ArraysEqualCoreDirectComputation) {
   auto* wf = edges->GetCellData()->GetArray("WeightForward");
   auto* wb = edges->GetCellData()->GetArray("WeightBackward");
   ASSERT_TRUE(cf && cb && wf && wb);
+  // The fields keep no eq. 5 array; the filter evaluates it (core tests check the values).
+  const std::vector<float> expectedCost = core::edgeCostArray(mesh, expected);
   int asymmetric = 0;
   vtkIdType cell = 0;
   auto it = ::vtk::TakeSmartPointer(edges->GetLines()->NewIterator());
@@ -100,8 +103,8 @@ TEST(FieldFilters, ArraysEqualCoreDirectComputation) {
     const int u = static_cast<int>(ids[0]), v = static_cast<int>(ids[1]);
     EXPECT_LT(u, v);
     const core::EdgeId e = mesh.findEdge(u, v), r = mesh.findEdge(v, u);
-    EXPECT_EQ(cf->GetTuple1(cell), expected.cost[e]);
-    EXPECT_EQ(cb->GetTuple1(cell), expected.cost[r]);
+    EXPECT_EQ(cf->GetTuple1(cell), expectedCost[e]);
+    EXPECT_EQ(cb->GetTuple1(cell), expectedCost[r]);
     EXPECT_EQ(wf->GetTuple1(cell), expected.weight[e]);
     EXPECT_EQ(wb->GetTuple1(cell), expected.weight[r]);
     if (expected.weight[e] != expected.weight[r]) ++asymmetric;

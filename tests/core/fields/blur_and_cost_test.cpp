@@ -1,17 +1,17 @@
 // Blur (eq. 4, Table 1) and costs (eq. 5) against hand computations on tiny meshes, and
 // the change tracking of MeshFields.
-#include "core/fields/curvature_blur.h"
-#include "core/fields/edge_costs.h"
-#include "core/fields/mesh_fields.h"
-#include "core/mesh/errors.h"
-
-#include "tests/support/test_meshes.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+
+#include "core/fields/curvature_blur.h"
+#include "core/fields/edge_costs.h"
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/errors.h"
+#include "core/mesh/off_reader.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -90,15 +90,59 @@ TEST(Cost, DirectionTermAndCostByHand) {
   CostOptions options;
   options.mode = CostMode::Paper;
   options.threshold = 0.75;
-  const EdgeCosts costs = computeEdgeCosts(mesh, bac, {}, options);
+  const EdgeCosts costs = computeEdgeCosts(mesh, bac, options);
   EXPECT_EQ(costs.featureMask, (std::vector<uint8_t>{0, 1, 0, 0}));
+  FieldSet fields;
+  fields.bac = bac;
+  fields.featureMask = costs.featureMask;
+  const std::vector<float> cost = edgeCostArray(mesh, fields);
   // cost(0 -> 1) = 0.43 * 1 + 0.43 * 2 + 0.14 * 0.9; cost(0 -> 2) = 0.43 * 1 + 0.14 * 0.5.
-  EXPECT_NEAR(costs.cost[e01], 0.43 + 0.86 + 0.126, 1e-6);
-  EXPECT_NEAR(costs.cost[e02], 0.43 + 0.07, 1e-6);
-  EXPECT_NEAR(costs.cost[e12], 0.14 * 0.5, 1e-6);
+  EXPECT_NEAR(cost[e01], 0.43 + 0.86 + 0.126, 1e-6);
+  EXPECT_NEAR(cost[e02], 0.43 + 0.07, 1e-6);
+  EXPECT_NEAR(cost[e12], 0.14 * 0.5, 1e-6);
   // W = (MAX - cost) / MAX, directed.
-  EXPECT_NEAR(costs.weight[e01], (costs.maxCost - costs.cost[e01]) / costs.maxCost, 1e-6);
+  EXPECT_NEAR(costs.weight[e01], (costs.maxCost - cost[e01]) / costs.maxCost, 1e-6);
+  EXPECT_NEAR(costs.weight[e12], (costs.maxCost - cost[e12]) / costs.maxCost, 1e-6);
   EXPECT_NEAR(costs.maxCost, 0.43 + 0.86 + 0.126, 1e-6);
+  // The weights eq. 5 enters with: only `paper` reads them through W.
+  fields.wz = 0.1;
+  fields.wd = 0.2;
+  fields.wg = 0.3;
+  EXPECT_NEAR(edgeCostArray(mesh, fields)[e01], 0.1 * 1 + 0.2 * 2 + 0.3 * 0.9, 1e-6);
+}
+
+// Eq. 5 on demand agrees with the definition on every edge of a real mesh, and the paper
+// weights and MAX_COST are exactly the ones it implies.
+TEST(Cost, OnDemandCostMatchesEquationFiveAndPaperWeights) {
+  const std::string path = test::cgalMesh("fandisk.off");
+  if (path.empty()) GTEST_SKIP() << "libcgal-demo not installed";
+  Mesh mesh(readOff(path).geometry);
+  FieldOptions options;
+  options.cost.mode = CostMode::Paper;
+  options.cost.wz = 0.3;
+  options.cost.wd = 0.5;
+  options.cost.wg = 0.2;
+  MeshFields fields(mesh, options);
+  const FieldSet& f = fields.update();
+  EXPECT_TRUE(f.cost.empty());  // not resident: 24 bytes a vertex on a scan
+  const std::vector<float> cost = edgeCostArray(mesh, f);
+  float maxCost = 0.0f;
+  for (VertexId u = 0; u < mesh.vertexCount(); ++u) {
+    if (mesh.valence(u) == 0) continue;
+    const VertexId o = strongestNeighbour(mesh, f.bac, u);
+    const Vec3 a = mesh.point(o) - mesh.point(u);
+    for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+      const VertexId v = mesh.edgeTarget(e);
+      const double expected =
+          0.3 * f.featureMask[v] + 0.5 * directionTerm(mesh, f.bac, o, e) + 0.2 * f.bac[v];
+      ASSERT_NEAR(cost[e], expected, 1e-6) << e;
+      ASSERT_EQ(edgeCost(mesh, f, u, a, e), cost[e]);
+      maxCost = std::max(maxCost, cost[e]);
+    }
+  }
+  EXPECT_EQ(f.maxCost, maxCost);
+  for (EdgeId e = 0; e < mesh.directedEdgeCount(); ++e)
+    ASSERT_EQ(f.weight[e], (maxCost - cost[e]) / maxCost) << e;
 }
 
 // Per unit length, every crease edge is cheaper than every face edge, and edges far from

@@ -1,12 +1,12 @@
 // Mesh topology: CSR edges, CCW one-rings, orientation repair, boundaries, components.
 #include "core/mesh/mesh.h"
 
-#include "core/mesh/errors.h"
-#include "tests/support/test_meshes.h"
-
 #include <gtest/gtest.h>
 
 #include <set>
+
+#include "core/mesh/errors.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -53,7 +53,8 @@ TEST(Mesh, OneRingsAreCounterClockwise) {
 
 TEST(Mesh, FlippedFacesAreReoriented) {
   MeshGeometry g = test::icosphere(1.0, 1);
-  for (size_t f = 0; f < g.triangles.size(); f += 3) std::swap(g.triangles[f][1], g.triangles[f][2]);
+  for (size_t f = 0; f < g.triangles.size(); f += 3)
+    std::swap(g.triangles[f][1], g.triangles[f][2]);
   Mesh mesh(g);
   EXPECT_GT(mesh.flippedFaceCount(), 0);
   // Every face normal now points the same way relative to the sphere: all outward or all inward.
@@ -90,7 +91,7 @@ TEST(Mesh, NonManifoldEdgeAndComponents) {
   // Three triangles on edge 0-1 (a "book"), plus a separate triangle and an isolated vertex.
   MeshGeometry g;
   g.points = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1},
-              {5, 5, 5}, {6, 5, 5}, {5, 6, 5}, {9, 9, 9}};
+              {5, 5, 5}, {6, 5, 5}, {5, 6, 5},   {9, 9, 9}};
   g.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {5, 6, 7}};
   Mesh mesh(g);
   EXPECT_EQ(mesh.nonManifoldEdgeCount(), 1);
@@ -112,6 +113,54 @@ TEST(Mesh, BowtieVertexHasTwoFans) {
   EXPECT_EQ(mesh.valence(0), 4);
   std::set<int> ring(mesh.neighbors(0).begin(), mesh.neighbors(0).end());
   EXPECT_EQ(ring, (std::set<int>{1, 2, 3, 4}));
+}
+
+// Sources and reverse edges are derived (not stored): isolated vertices leave empty CSR
+// ranges in front of, between and after the others, and a boundary edge has no reverse.
+TEST(Mesh, DerivedSourcesSkipEmptyRanges) {
+  MeshGeometry g;
+  g.points = {{7, 7, 7}, {0, 0, 0}, {8, 8, 8}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {9, 9, 9}};
+  g.triangles = {{1, 3, 4}, {3, 5, 4}};
+  Mesh mesh(g);
+  int checked = 0;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e, ++checked)
+      ASSERT_EQ(mesh.edgeSource(e), v) << e;
+  EXPECT_EQ(checked, mesh.directedEdgeCount());
+  EXPECT_EQ(checked, 10);
+  EXPECT_EQ(mesh.reverseEdge(mesh.findEdge(1, 3)), mesh.findEdge(3, 1));
+  EXPECT_EQ(mesh.reverseEdge(mesh.findEdge(3, 4)), mesh.findEdge(4, 3));
+  EXPECT_EQ(mesh.edgeSource(mesh.directedEdgeCount() - 1), 5);
+}
+
+// Normals and areas are computed on demand; by hand on a tent of two faces meeting at 90
+// degrees: faces of area 1 and 2 around the shared vertices.
+TEST(Mesh, OnDemandNormalsAndAreas) {
+  MeshGeometry g;
+  // Face 0 in the plane z = 0 (legs 1 and 2), face 1 in the plane x = 0 (legs 2 and 2).
+  g.points = {{0, 0, 0}, {0, 2, 0}, {1, 0, 0}, {0, 0, 2}, {5, 5, 5}};
+  g.triangles = {{0, 1, 2}, {0, 3, 1}};
+  Mesh mesh(g);
+  EXPECT_DOUBLE_EQ(mesh.faceArea(0), 1.0);
+  EXPECT_DOUBLE_EQ(mesh.faceArea(1), 2.0);
+  EXPECT_TRUE(mesh.faceNormal(0).isApprox(Vec3(0, 0, -1)));
+  EXPECT_TRUE(mesh.faceNormal(1).isApprox(Vec3(-1, 0, 0)));
+  EXPECT_TRUE(mesh.faceNormals()[1].isApprox(mesh.faceNormal(1)));
+  EXPECT_EQ(mesh.faceNormals().size(), 2u);
+  // Area-weighted: (0, 0, -2) + (-4, 0, 0) normalised at the shared vertices 0 and 1.
+  const Vec3 shared = Vec3(-4, 0, -2).normalized();
+  EXPECT_TRUE(mesh.vertexNormal(0).isApprox(shared));
+  EXPECT_TRUE(mesh.vertexNormals()[1].isApprox(shared));
+  EXPECT_TRUE(mesh.vertexNormal(2).isApprox(Vec3(0, 0, -1)));
+  EXPECT_EQ(mesh.vertexNormal(4), Vec3::Zero());  // isolated
+  // A degenerate (collinear) face: zero normal and area.
+  MeshGeometry d;
+  d.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  d.triangles = {{0, 1, 2}};
+  Mesh flat(d);
+  EXPECT_EQ(flat.faceNormal(0), Vec3::Zero());
+  EXPECT_EQ(flat.faceArea(0), 0.0);
+  EXPECT_EQ(flat.vertexNormal(1), Vec3::Zero());
 }
 
 TEST(Mesh, RejectsBadIndicesAndNonFinitePoints) {
