@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 
 namespace meshwire::vtk {
@@ -380,8 +381,9 @@ class LegacyVtkWalker {
       if (!value(type, v))
         fail(in_.line(), "the file ends inside " + section + " after " + std::to_string(i) +
                              " of " + std::to_string(n) + " values");
-      if (coordinates && !std::isfinite(v))
-        fail(line_, "vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+      if (!coordinates) continue;
+      if (auto problem = core::coordinateProblem(v))
+        fail(line_, "vertex " + std::to_string(i / 3) + " has " + *problem);
     }
   }
   int64_t integer(const std::string& section, const std::string& type, const std::string& what) {

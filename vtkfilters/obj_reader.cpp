@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string_view>
 
+#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 #include "vtkfilters/mesh_file_checks.h"
 
@@ -54,8 +55,8 @@ FileGeometry readObj(const std::string& path) {
       core::Vec3 p;
       for (int k = 0; k < 3; ++k) {
         p[k] = parseDouble(words[1 + k]);
-        if (!std::isfinite(p[k]))
-          fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
+        if (auto problem = core::coordinateProblem(p[k]))
+          fail("vertex " + std::to_string(v) + " has " + *problem);
       }
       geometry.points.push_back(p);
       if (words.size() >= 7 && allColoured) {

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 
 namespace meshwire::vtk {
@@ -77,8 +78,8 @@ core::Mesh toCoreMesh(vtkPolyData* data) {
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     data->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw core::InvalidMesh("point " + std::to_string(i) + " has a non-finite coordinate");
+    if (auto problem = core::pointProblem(p))
+      throw core::InvalidMesh("point " + std::to_string(i) + " has " + *problem);
     geometry.points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
   }
   vtkCellArray* polys = data->GetPolys();

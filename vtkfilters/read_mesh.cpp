@@ -2,8 +2,6 @@
 // exact coincident-point merge that keeps the file-id map of the CLI contract.
 #include "vtkfilters/read_mesh.h"
 
-#include "core/mesh/vertex_order.h"
-
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -24,8 +22,10 @@
 #include <cstring>
 #include <numeric>
 
+#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/off_reader.h"
+#include "core/mesh/vertex_order.h"
 #include "vtkfilters/mesh_file_checks.h"
 #include "vtkfilters/obj_reader.h"
 #include "vtkfilters/vtk_error_capture.h"
@@ -91,9 +91,8 @@ FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> 
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     data->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw core::InvalidMesh(path + ": vertex " + std::to_string(i) +
-                              " has a non-finite coordinate");
+    if (auto problem = core::pointProblem(p))
+      throw core::InvalidMesh(path + ": vertex " + std::to_string(i) + " has " + *problem);
     geometry.points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
   }
   validateCells(path, data->GetPolys(), n, "face");
@@ -220,11 +219,13 @@ core::LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
   for (auto& v : loaded.vertexOfFileId) v = newOfOld[static_cast<size_t>(v)];
   {
     std::vector<int64_t> fileIds(loaded.fileIdOfVertex.size());
-    for (size_t old = 0; old < fileIds.size(); ++old) fileIds[newOfOld[old]] = loaded.fileIdOfVertex[old];
+    for (size_t old = 0; old < fileIds.size(); ++old)
+      fileIds[newOfOld[old]] = loaded.fileIdOfVertex[old];
     loaded.fileIdOfVertex.swap(fileIds);
     if (!loaded.vertexColors.empty()) {
       std::vector<std::array<uint8_t, 3>> colors(loaded.vertexColors.size());
-      for (size_t old = 0; old < colors.size(); ++old) colors[newOfOld[old]] = loaded.vertexColors[old];
+      for (size_t old = 0; old < colors.size(); ++old)
+        colors[newOfOld[old]] = loaded.vertexColors[old];
       loaded.vertexColors.swap(colors);
     }
   }

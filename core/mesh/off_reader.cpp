@@ -2,14 +2,15 @@
 // so a malformed scan never yields a crash or a partial mesh.
 #include "core/mesh/off_reader.h"
 
-#include "core/mesh/errors.h"
-
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
+
+#include "core/mesh/coordinate_check.h"
+#include "core/mesh/errors.h"
 
 namespace meshwire::core {
 namespace {
@@ -109,7 +110,8 @@ class OffParser {
       Vec3 p;
       for (int k = 0; k < 3; ++k) {
         p[k] = number<double>(tokens[k], "a coordinate");
-        if (!std::isfinite(p[k])) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
+        if (auto problem = coordinateProblem(p[k]))
+          fail("vertex " + std::to_string(v) + " has " + *problem);
       }
       data.geometry.points.push_back(p);
       size_t colorAt = 3 + (hasNormals_ ? 3 : 0);
@@ -138,9 +140,12 @@ class OffParser {
         fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount_) +
              " faces");
       const long long k = number<long long>(tokens[0], "a face's vertex count");
-      if (k < 3) fail("face " + std::to_string(f) + " has " + std::to_string(k) + " vertices (at least 3 needed)");
+      if (k < 3)
+        fail("face " + std::to_string(f) + " has " + std::to_string(k) +
+             " vertices (at least 3 needed)");
       if (static_cast<long long>(tokens.size()) < k + 1)
-        fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(k) + " vertices");
+        fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(k) +
+             " vertices");
       polygon.clear();
       for (long long i = 0; i < k; ++i) {
         const long long id = number<long long>(tokens[1 + i], "a vertex index");

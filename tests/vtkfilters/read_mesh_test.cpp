@@ -278,6 +278,16 @@ TEST(ReadMeshBadInput, EachCaseHasItsMessage) {
        {"vertex 1", "non-finite"}},
       {"inf.obj", "v 0 0 0\nv 1 0 inf\nv 1 1 0\nf 1 2 3\n", {":2:", "vertex 1", "non-finite"}},
       {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n1 1 0\n3 0 1 2\n", {":4:", "non-finite"}},
+      // Found by fuzz_off_reader: finite but so large that the mean edge length overflowed.
+      {"hugecoord.off", "OFF\n3 1 0\n0 0 0\n1e190 0 0\n1 1 0\n3 0 1 2\n", {":4:", "beyond +-1e15"}},
+      {"hugecoord.obj", "v 0 0 0\nv 1 0 -2e15\nv 1 1 0\nf 1 2 3\n", {":2:", "vertex 1", "beyond"}},
+      {"hugecoord.ply",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1e30 0\n0 1 0\n3 0 1 2\n3 0 2 3\n",
+       {"vertex 2", "beyond +-1e15"}},
+      {"hugecoord.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1e20 0 0 "
+       "0 1 0\nPOLYGONS 1 4\n3 0 1 2\n",
+       {"vertex 1", "beyond +-1e15"}},
       {"range.ply",
        std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 7\n",
        {"face 1", "vertex 7"}},
@@ -296,8 +306,8 @@ TEST(ReadMeshBadInput, EachCaseHasItsMessage) {
        {"face 1", "2 vertices"}},
       // Found by fuzz_file_checks: a list length beyond int64 was cast before its range check.
       {"hugelength.ply",
-       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n" +
-           std::string(70, '1') + " 0 1 2\n",
+       std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n" + std::string(70, '1') +
+           " 0 1 2\n",
        {"15: bad list length", "'face' number 1"}},
       {"ucharlength.ply",
        std::string(kPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n256 0 1 2\n",
