@@ -5,36 +5,38 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 
 namespace meshwire::core {
 namespace {
 
-// Unit normals of v's ring faces in ring order (the mesh stores none: computed once per
-// vertex here, each face three times over the mesh, instead of 48 bytes a vertex resident).
-void ringNormals(const Mesh& mesh, VertexId v, std::vector<Vec3>& out) {
-  const auto faces = mesh.ringFaces(v);
-  out.resize(faces.size());
-  for (size_t i = 0; i < faces.size(); ++i) out[i] = mesh.faceNormal(faces[i]);
-}
+using Normals = std::span<const Vec3>;
 
 // Eq. 1: 1 - min over consecutive face pairs of f_i . f_{i+1}. Non-orientable parts use the
 // absolute product, since a face flipped against its neighbour would read as a fold.
-double normalCurvature(const Mesh& mesh, VertexId v, std::vector<Vec3>& normals) {
-  ringNormals(mesh, v, normals);
+double normalCurvature(const Mesh& mesh, Normals normals, VertexId v) {
+  const auto faces = mesh.ringFaces(v);
   const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
   double minDot = 2.0;
-  const int k = static_cast<int>(normals.size());
+  const int k = static_cast<int>(faces.size());
   for (int i = 0; i < k; ++i) {
     if (!mesh.ringFaceLinked(v, i) || k < 2) continue;
-    const Vec3& a = normals[i];
-    const Vec3& b = normals[(i + 1) % k];
+    const Vec3& a = normals[faces[i]];
+    const Vec3& b = normals[faces[(i + 1) % k]];
     if (a.isZero() || b.isZero()) continue;  // a degenerate face has no direction to compare
     double d = a.dot(b);
     if (!orientable) d = std::abs(d);
     minDot = std::min(minDot, d);
   }
   return minDot > 1.5 ? 0.0 : 1.0 - minDot;
+}
+
+// The caller's normals, or the mesh's computed into `storage` when the caller has none.
+Normals normalsOrOwn(const Mesh& mesh, Normals given, std::vector<Vec3>& storage) {
+  if (!given.empty() || mesh.triangleCount() == 0) return given;
+  storage = faceNormalArray(mesh);
+  return storage;
 }
 
 // Max's vertex normal (N. Max, 1999): face normals weighted by sin(angle) / (|a| |b|), i.e.
@@ -136,7 +138,7 @@ double gaussCurvature(const Mesh& mesh, VertexId v) {
 
 // vtkCurvatures' mean curvature: over manifold edges, H(e) = 3 |e| angle / (A_f + A_n),
 // averaged over v's edges and halved. The angle is signed by the orientation.
-double meanCurvature(const Mesh& mesh, VertexId v) {
+double meanCurvature(const Mesh& mesh, Normals normals, VertexId v) {
   double sum = 0.0;
   int count = 0;
   for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
@@ -155,7 +157,7 @@ double meanCurvature(const Mesh& mesh, VertexId v) {
     const Vec3 edge = mesh.point(u) - mesh.point(v);
     const double length = edge.norm();
     if (length <= 0.0) continue;
-    const Vec3 nWith = mesh.faceNormal(fWith), nAgainst = mesh.faceNormal(fAgainst);
+    const Vec3 &nWith = normals[fWith], &nAgainst = normals[fAgainst];
     const double cs = nWith.dot(nAgainst);
     const double sn = nWith.cross(nAgainst).dot(edge / length);
     const double angle = (sn != 0.0 || cs != 0.0) ? std::atan2(sn, cs) : 0.0;
@@ -168,20 +170,34 @@ double meanCurvature(const Mesh& mesh, VertexId v) {
 
 }  // namespace
 
-std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind) {
-  std::vector<double> values(mesh.vertexCount(), 0.0);
+bool curvatureReadsFaceNormals(CurvatureKind kind) {
+  return kind == CurvatureKind::Normal || kind == CurvatureKind::Mean;
+}
+
+std::vector<Vec3> faceNormalArray(const Mesh& mesh) {
+  std::vector<Vec3> normals;
+  assignLarge(normals, mesh.triangleCount(), Vec3(Vec3::Zero()));
+  parallelFor(mesh.triangleCount(), [&](int begin, int end) {
+    for (int f = begin; f < end; ++f) normals[f] = mesh.faceNormal(f);
+  });
+  return normals;
+}
+
+std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind, Normals faceNormals) {
+  std::vector<double> values;
+  assignLarge(values, mesh.vertexCount(), 0.0);
   auto compute = [&](auto&& perVertex) {
     parallelFor(mesh.vertexCount(), [&](int begin, int end) {
       for (int v = begin; v < end; ++v) values[v] = perVertex(mesh, v);
     });
   };
+  std::vector<Vec3> own;
   switch (kind) {
-    case CurvatureKind::Normal:
-      parallelFor(mesh.vertexCount(), [&](int begin, int end) {
-        std::vector<Vec3> normals;
-        for (int v = begin; v < end; ++v) values[v] = normalCurvature(mesh, v, normals);
-      });
+    case CurvatureKind::Normal: {
+      const Normals normals = normalsOrOwn(mesh, faceNormals, own);
+      compute([&](const Mesh& m, VertexId v) { return normalCurvature(m, normals, v); });
       break;
+    }
     case CurvatureKind::Circle: {
       const std::vector<Vec3> normals = maxVertexNormals(mesh);
       compute([&](const Mesh& m, VertexId v) { return circleCurvature(m, normals, v); });
@@ -190,9 +206,11 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind) {
     case CurvatureKind::CirclePaper:
       compute(circlePaperCurvature);
       break;
-    case CurvatureKind::Mean:
-      compute(meanCurvature);
+    case CurvatureKind::Mean: {
+      const Normals normals = normalsOrOwn(mesh, faceNormals, own);
+      compute([&](const Mesh& m, VertexId v) { return meanCurvature(m, normals, v); });
       break;
+    }
     case CurvatureKind::Gauss:
       compute(gaussCurvature);
       break;
@@ -200,18 +218,22 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind) {
   return values;
 }
 
-std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind) {
-  const std::vector<double> raw = rawCurvature(mesh, kind);
+std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind, Normals faceNormals) {
+  const std::vector<double> raw = rawCurvature(mesh, kind, faceNormals);
   double maxAbs = 0.0;
   for (double x : raw) maxAbs = std::max(maxAbs, std::abs(x));
-  std::vector<float> ac(raw.size(), 0.0f);
+  std::vector<float> ac;
+  assignLarge(ac, raw.size(), 0.0f);
   if (maxAbs > 0.0)
     for (size_t v = 0; v < raw.size(); ++v) ac[v] = static_cast<float>(std::abs(raw[v]) / maxAbs);
   return ac;
 }
 
-std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
-  std::vector<float> term(mesh.directedEdgeCount(), 0.0f);
+std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
+  std::vector<Vec3> own;
+  const Normals normals = normalsOrOwn(mesh, faceNormals, own);
+  std::vector<float> term;
+  assignLarge(term, mesh.directedEdgeCount(), 0.0f);
   auto faceTerm = [&](const Vec3& a, const Vec3& b, bool orientable) {
     if (a.isZero() || b.isZero()) return 0.0;  // a degenerate face has no direction
     const double d = a.dot(b);
@@ -219,12 +241,10 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
   };
   parallelFor(mesh.vertexCount(), [&](int begin, int end) {
     std::vector<int> shared;
-    std::vector<Vec3> normals;
     for (VertexId v = begin; v < end; ++v) {
       const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
       const auto faces = mesh.ringFaces(v);
       const int k = static_cast<int>(faces.size());
-      ringNormals(mesh, v, normals);
       if (!mesh.isNonManifoldVertex(v)) {
         // Consecutive linked ring faces (v, a, b) and (v, b, c) share the edge v -> b.
         for (int i = 0; i < k; ++i) {
@@ -232,7 +252,8 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
           const Triangle& t = mesh.triangle(faces[i]);
           const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
           const EdgeId e = mesh.findEdge(v, t[(c + 2) % 3]);
-          term[e] = static_cast<float>(faceTerm(normals[i], normals[(i + 1) % k], orientable));
+          term[e] = static_cast<float>(
+              faceTerm(normals[faces[i]], normals[faces[(i + 1) % k]], orientable));
         }
         continue;
       }
@@ -240,9 +261,9 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh) {
       for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
         const VertexId u = mesh.edgeTarget(e);
         shared.clear();
-        for (int i = 0; i < k; ++i) {
-          const Triangle& t = mesh.triangle(faces[i]);
-          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(i);
+        for (int f : faces) {
+          const Triangle& t = mesh.triangle(f);
+          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(f);
         }
         double worst = 0.0;
         for (size_t i = 0; i < shared.size(); ++i)

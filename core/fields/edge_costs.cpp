@@ -9,6 +9,7 @@
 
 #include "core/fields/approximate_curvature.h"
 #include "core/mesh/errors.h"
+#include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 
 namespace meshwire::core {
@@ -86,7 +87,8 @@ float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3&
 }
 
 std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields) {
-  std::vector<float> cost(mesh.directedEdgeCount());
+  std::vector<float> cost;
+  assignLarge(cost, mesh.directedEdgeCount(), 0.0f);
   parallelFor(mesh.vertexCount(), [&](int begin, int end) {
     for (VertexId u = begin; u < end; ++u) {
       const Vec3 a = strongestDirection(mesh, fields.bac, u);
@@ -98,7 +100,7 @@ std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields) {
 }
 
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
-                           const CostOptions& options) {
+                           const CostOptions& options, std::span<const Vec3> faceNormals) {
   if (options.wz < 0 || options.wd < 0 || options.wg < 0)
     throw InvalidArgument("--weights must be non-negative");
   const int n = mesh.vertexCount();
@@ -113,12 +115,12 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   std::vector<float>& weight = out.weight;
   double inverseEdgeTerm = 0.0;
   if (options.mode == CostMode::Default) {
-    weight = edgeDihedralTerm(mesh);
+    weight = edgeDihedralTerm(mesh, faceNormals);
     float maxEdgeTerm = 0.0f;
     for (float x : weight) maxEdgeTerm = std::max(maxEdgeTerm, x);
     inverseEdgeTerm = maxEdgeTerm > 0.0f ? 1.0 / maxEdgeTerm : 0.0;
   } else {
-    weight.resize(mesh.directedEdgeCount());
+    assignLarge(weight, mesh.directedEdgeCount(), 0.0f);
   }
 
   // One pass per vertex: eq. 5 (for MAX_COST) and, except for `paper`, W.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/fields/field_options.h"
@@ -26,8 +27,9 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 // The weights, the feature mask and MAX_COST. Eq. 5 itself is not stored (24 bytes a vertex
 // on a scan): edgeCost() and edgeCostArray() evaluate it where it is read. The default mode's
 // dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one pass.
+// `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode only).
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
-                           const CostOptions& options);
+                           const CostOptions& options, std::span<const Vec3> faceNormals = {});
 
 // Eq. 5 of the directed edge e leaving u, bit for bit the value the cost pass uses:
 // wz fz(v) + wd fd(u, v) + wg fg(v) with the weights FieldSet carries. `a` is o - u for

@@ -28,8 +28,17 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
     if (progress && !progress(fraction)) throw Cancelled();
   };
   report(0.0);
+  // Face normals are computed once for the stages that read them and dropped after: the mesh
+  // keeps none (48 bytes a vertex), and each stage would otherwise compute its own.
+  const bool costWillRun = !costValid_ || !blurValid_ || !curvatureValid_;
+  const bool curvatureNeedsNormals =
+      !curvatureValid_ && curvatureReadsFaceNormals(options_.curvature.kind);
+  const bool costNeedsNormals = costWillRun && options_.cost.mode == CostMode::Default;
+  std::vector<Vec3> normals;
+  if (curvatureNeedsNormals) normals = faceNormalArray(mesh_);
   if (!curvatureValid_) {
-    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind);
+    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
+    if (!costNeedsNormals) std::vector<Vec3>().swap(normals);
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     ++curvatureRuns_;
     curvatureValid_ = true;
@@ -44,7 +53,9 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   }
   report(0.6);
   if (!costValid_) {
-    EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, options_.cost);
+    if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
+    EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals);
+    std::vector<Vec3>().swap(normals);
     fields_.featureMask = std::move(costs.featureMask);
     fields_.weight = std::move(costs.weight);
     fields_.maxCost = costs.maxCost;

@@ -1,13 +1,12 @@
 // AC kinds against analytic answers: 1/R on spheres, 2/L for the paper's midpoint circles,
 // eq. 1 on cubes and icosahedra, finite values on boundaries and non-manifold vertices.
-#include "core/fields/approximate_curvature.h"
-
-#include "tests/support/test_meshes.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/fields/approximate_curvature.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -114,6 +113,29 @@ TEST(Curvature, EdgeDihedralTermOnCube) {
       if (std::abs(mid[k]) < 1e-9 || std::abs(mid[k] - 1.0) < 1e-9) ++planes;
     EXPECT_NEAR(term[e], planes >= 2 ? 1.0 : 0.0, 1e-6) << e;  // 90 degrees: 1 - cos = 1
   }
+}
+
+// The shared face-normal array is an optimisation only: with or without it every kind and
+// the dihedral term give the same bits (a bumpy, non-manifold, flipped input exercises all
+// branches), and the array holds exactly Mesh::faceNormal.
+TEST(Curvature, SharedFaceNormalsGiveTheSameBits) {
+  MeshGeometry g = test::icosphere(1.0, 3);
+  for (size_t v = 0; v < g.points.size(); ++v) g.points[v] *= 1.0 + 0.05 * std::sin(7.0 * v);
+  g.points.push_back({3, 3, 3});  // a fin on an existing edge makes it non-manifold
+  g.triangles.push_back(
+      {g.triangles[0][0], g.triangles[0][1], static_cast<int>(g.points.size()) - 1});
+  Mesh mesh(g);
+  ASSERT_GT(mesh.nonManifoldEdgeCount(), 0);
+  const std::vector<Vec3> normals = faceNormalArray(mesh);
+  ASSERT_EQ(static_cast<int>(normals.size()), mesh.triangleCount());
+  for (int f = 0; f < mesh.triangleCount(); ++f) ASSERT_EQ(normals[f], mesh.faceNormal(f));
+  for (CurvatureKind kind : {CurvatureKind::Normal, CurvatureKind::Circle,
+                             CurvatureKind::CirclePaper, CurvatureKind::Mean, CurvatureKind::Gauss})
+    EXPECT_EQ(approximateCurvature(mesh, kind, normals), approximateCurvature(mesh, kind))
+        << toString(kind);
+  const std::vector<float> term = edgeDihedralTerm(mesh, normals);
+  EXPECT_EQ(term, edgeDihedralTerm(mesh));
+  EXPECT_GT(*std::max_element(term.begin(), term.end()), 0.0f);
 }
 
 }  // namespace

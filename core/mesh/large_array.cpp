@@ -1,0 +1,30 @@
+// madvise(MADV_HUGEPAGE) on the page-aligned interior of a large range (Linux only; the
+// kernel then maps 2 MiB pages on first touch when THP is in `madvise` or `always` mode).
+#include "core/mesh/large_array.h"
+
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+namespace meshwire::core {
+
+void adviseHugePages(const void* data, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr size_t kMinBytes = size_t{4} << 20;  // below two huge pages there is nothing to gain
+  if (!data || bytes < kMinBytes) return;
+  const uintptr_t page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(page - 1);
+  if (end > begin)
+    madvise(reinterpret_cast<void*>(begin), end - begin,
+            MADV_HUGEPAGE);  // advice only: failure is harmless
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+}  // namespace meshwire::core
