@@ -88,8 +88,9 @@ void LivePath::rootLiveTree() {
   const VertexId s = seeds_.back().vertex;
   switch (options_.method) {
     case WrapMethod::Scissors:
+      // Grown whole at the first hover: the last seed of a trace is never hovered from, and
+      // its tree (a full shortest-path tree) would be wasted.
       liveTree_.reset(weights_, s);
-      liveTree_.growAll();
       break;
     case WrapMethod::Livewire:
       liveTree_.reset(weights_, s);  // grown on demand by hover()
@@ -140,6 +141,7 @@ std::optional<std::vector<VertexId>> LivePath::hover(VertexId cursor) {
   if (mesh_.componentOf(s) != mesh_.componentOf(cursor))
     return noPath(NoPathReason::DifferentComponent);
   if (options_.method == WrapMethod::Livelane) return hoverLane(cursor);
+  if (options_.method == WrapMethod::Scissors && !liveTree_.exhausted()) liveTree_.growAll();
   if (!liveTree_.growUntilSettled(cursor)) return noPath(NoPathReason::DifferentComponent);
   live_ = liveTree_.pathTo(cursor);
   hovered_ = cursor;

@@ -103,17 +103,15 @@ void ShortestPathTree::relaxInBuckets() {
   // Far entries are clamped into a nearer bucket: any processing order is correct for a
   // label-correcting search, and the clamp keeps a huge weight from sizing the bucket array.
   constexpr float kMaxBucketsAhead = 1 << 20;
-  for (auto& bucket : buckets_) bucket.clear();
-  if (buckets_.empty()) buckets_.resize(1);
+  buckets_.clear();
   heap_.clear();  // the source's entry: the buckets take over
-  buckets_[0].push_back({source_, 0.0f});
-  for (size_t current = 0; current < buckets_.size(); ++current) {
-    while (!buckets_[current].empty()) {
-      bucketWork_.swap(buckets_[current]);
-      for (const QueuedVertex& queued : bucketWork_) {
+  buckets_.push(0, {source_, 0.0f});
+  for (size_t current = 0; current < buckets_.bucketCount(); ++current) {
+    while (!buckets_.empty(current)) {
+      buckets_.drain(current, [&](const QueuedVertex& queued) {
         const VertexId u = queued.v;
         Node& nu = nodes[u];
-        if (nu.dist != queued.dist) continue;  // stale: queued again with a smaller distance
+        if (nu.dist != queued.dist) return;  // stale: queued again with a smaller distance
         if (nu.mark != settled) {
           nu.mark = settled;
           settled_.push_back(u);
@@ -149,15 +147,13 @@ void ShortestPathTree::relaxInBuckets() {
           nv.dist = dv;
           nv.parent = u;
           const float ahead = dv * inverseWidth - static_cast<float>(current);
-          const size_t bucket =
+          buckets_.push(
               current + (ahead <= 0.0f              ? size_t{0}
                          : ahead < kMaxBucketsAhead ? static_cast<size_t>(ahead)
-                                                    : static_cast<size_t>(kMaxBucketsAhead));
-          if (bucket >= buckets_.size()) buckets_.resize(bucket + 1 + buckets_.size() / 2);
-          buckets_[bucket].push_back({v, dv});
+                                                    : static_cast<size_t>(kMaxBucketsAhead)),
+              {v, dv});
         }
-      }
-      bucketWork_.clear();
+      });
     }
   }
 }

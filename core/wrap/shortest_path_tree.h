@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/wrap/bucket_queue.h"
 #include "core/wrap/radix_heap.h"
 
 namespace meshwire::core {
@@ -95,15 +96,8 @@ class ShortestPathTree {
   // Measured on the 603k-vertex bunny: 1.35x faster than the binary heap it replaced.
   RadixHeap heap_;
   std::vector<VertexId> settled_;
-  // Delta-stepping's buckets, by absolute index floor(distance / width); an entry is stale
-  // once its vertex's distance dropped below the one it was queued with. Kept across searches
-  // so the GUI's repeated trees do not reallocate.
-  struct QueuedVertex {
-    VertexId v;
-    float dist;
-  };
-  std::vector<std::vector<QueuedVertex>> buckets_;
-  std::vector<QueuedVertex> bucketWork_;
+  // Delta-stepping's buckets, by absolute index floor(distance / width).
+  BucketQueue buckets_;
   // The bucket width belongs to one weight array: a stale width only costs time, never
   // correctness, so it is recomputed only when the array itself changes.
   // pathTo's memory of the last path: pathPosition_[x] is x's index in lastPath_ when
