@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -28,8 +29,20 @@ std::string writeBytes(const std::string& path, const std::string& bytes) {
 }
 
 std::string cliScratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("meshwire-cli-test-" + std::to_string(getpid())) / name;
+  const auto root =
+      std::filesystem::temp_directory_path() / ("meshwire-cli-test-" + std::to_string(getpid()));
+  // One scratch tree per test process, removed when it exits (hundreds piled up in /tmp).
+  static const bool cleanupRegistered = [] {
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                      ("meshwire-cli-test-" + std::to_string(getpid())),
+                                  ignored);
+    });
+    return true;
+  }();
+  (void)cleanupRegistered;
+  const auto dir = root / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
