@@ -14,6 +14,8 @@
 
 #include <QApplication>
 #include <QMouseEvent>
+#include <QPushButton>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
@@ -26,6 +28,7 @@
 #include "gui_test_registry.h"
 #include "gui_test_support.h"
 #include "ui/interaction/feature_scene.h"
+#include "ui/panels/features_panel.h"
 #include "ui/session/session_file.h"
 #include "ui/view/cell_pick.h"
 #include "ui/view/vtk_view_widget.h"
@@ -346,6 +349,45 @@ class AppControllerTest : public QObject {
     QCOMPARE(doc().features().size(), size_t{2});
     key(Qt::Key_Escape);
     QCOMPARE(doc().features().size(), size_t{1});
+  }
+
+  void rerouteAfterAWeightChangeFollowsTheNewCosts() {
+    setTools([](ui::ToolSettings& t) {
+      t.snap = false;
+      t.method = core::WrapMethod::Livewire;
+    });
+    const auto seeds = onFissure("central", {0.1, 0.5, 0.9});
+    for (VertexId v : seeds) clickAt(v);
+    key(Qt::Key_Return);
+    const std::vector<VertexId> before = doc().features()[0].path();
+    // Edge lengths alone: the shortest geodesic, no longer held in the fissure.
+    const core::FieldOptions original = doc().fieldOptions();
+    core::FieldOptions lengthOnly = original;
+    lengthOnly.cost.mode = core::CostMode::Length;
+    doc().setFieldOptions(lengthOnly);
+    doc().updateFields();
+    doc().fieldsUpdated();
+    QCOMPARE(doc().features()[0].path(), before);  // committed features keep their route
+    // The features panel's button re-routes the selected feature on the new weights.
+    auto* panel = window_->findChild<ui::FeaturesPanel*>();
+    QVERIFY(panel != nullptr);
+    panel->findChild<QTableWidget*>()->selectRow(0);
+    QPushButton* reroute = nullptr;
+    for (QPushButton* b : panel->findChildren<QPushButton*>())
+      if (b->text() == QStringLiteral("Re-route")) reroute = b;
+    QVERIFY(reroute != nullptr);
+    reroute->click();
+    core::TraceOptions trace;
+    trace.method = core::WrapMethod::Livewire;
+    trace.seeds = seeds;
+    const auto expected = core::traceFeature(doc().mesh(), doc().fields(), trace).vertexPath;
+    QCOMPARE(doc().features()[0].path(), expected);
+    QVERIFY(expected != before);
+    QVERIFY(doc().undo());
+    QCOMPARE(doc().features()[0].path(), before);
+    doc().setFieldOptions(original);
+    doc().updateFields();
+    doc().fieldsUpdated();
   }
 
   void undoRedoAndSessionRoundTrip() {

@@ -377,17 +377,39 @@ bool Document::moveSeed(int featureIndex, int seedIndex, VertexId vertex) {
   if (vertex < 0 || vertex >= mesh().vertexCount()) return fail("vertex out of range");
   if (feature.seeds[static_cast<size_t>(seedIndex)].vertex == vertex) return true;
   feature.seeds[static_cast<size_t>(seedIndex)] = core::Seed{vertex, core::SeedKind::User};
-  for (int i = 0; i < static_cast<int>(feature.segments.size()); ++i) {
-    const int a = i, b = (i + 1) % n;
-    if (a != seedIndex && b != seedIndex) continue;
-    auto path = route(feature.seeds[static_cast<size_t>(a)].vertex,
-                      feature.seeds[static_cast<size_t>(b)].vertex, feature.method);
-    if (!path) return fail("no path to the moved seed");
-    feature.segments[static_cast<size_t>(i)] = std::move(*path);
-  }
+  const bool routed =
+      routeSegments(feature, [&](int i) { return i == seedIndex || (i + 1) % n == seedIndex; });
+  if (!routed) return fail("no path to the moved seed");
   pushUndo();
   features_[static_cast<size_t>(featureIndex)] = std::move(feature);
   engine_.reset();
+  featuresChanged();
+  return true;
+}
+
+bool Document::routeSegments(Feature& feature, const std::function<bool(int)>& which) {
+  const int n = static_cast<int>(feature.seeds.size());
+  for (int i = 0; i < static_cast<int>(feature.segments.size()); ++i) {
+    if (!which(i)) continue;
+    auto path = route(feature.seeds[static_cast<size_t>(i)].vertex,
+                      feature.seeds[static_cast<size_t>((i + 1) % n)].vertex, feature.method);
+    if (!path) return false;
+    feature.segments[static_cast<size_t>(i)] = std::move(*path);
+  }
+  return true;
+}
+
+bool Document::rerouteFeature(int featureIndex) {
+  if (featureIndex < 0 || featureIndex >= static_cast<int>(features_.size()))
+    return fail("no such feature");
+  if (!fieldsReady_) return fail("the fields are not ready");
+  if (active_ == featureIndex) return fail("finish the feature in progress first");
+  Feature feature = features_[static_cast<size_t>(featureIndex)];
+  if (!routeSegments(feature, [](int) { return true; }))
+    return fail("no path between two seeds of '" + feature.name + "'");
+  if (feature == features_[static_cast<size_t>(featureIndex)]) return true;  // nothing moved
+  pushUndo();
+  features_[static_cast<size_t>(featureIndex)] = std::move(feature);
   featuresChanged();
   return true;
 }

@@ -121,6 +121,10 @@ class Document {
   bool moveSeed(int feature, int seed, VertexId vertex);
   std::optional<int> insertSeed(int feature, VertexId onPath);
   bool deleteSeed(int feature, int seed);
+  // Routes every segment of a feature again between its seeds (automatic ones included) on
+  // the current weights: after a weight change, committed features keep their old paths
+  // until asked. Undoable; false (feature unchanged) when a segment has no path.
+  bool rerouteFeature(int feature);
 
   // ---- feature list ----
   const std::vector<Feature>& features() const { return features_; }
@@ -187,6 +191,9 @@ class Document {
   // Path a -> b as the engine would route an edit (livelane: a's window if b is reached inside
   // it, else unrestricted).
   std::optional<std::vector<VertexId>> route(VertexId a, VertexId b, core::WrapMethod method);
+  // Re-routes the segments i of `feature` for which which(i) holds; false on the first
+  // segment without a path (the feature is then partly re-routed: callers work on a copy).
+  bool routeSegments(Feature& feature, const std::function<bool(int)>& which);
   const core::TriangleClosestPoint& surface() const;
   std::string nextFeatureName() const;
 

@@ -19,10 +19,14 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   delete_ = new QPushButton(tr("Delete"));
+  reroute_ = new QPushButton(tr("Re-route"));
+  reroute_->setToolTip(
+      tr("Route the selected feature again through its seeds with the current weights"));
   region_ = new QPushButton(tr("Export region..."));
   region_->setToolTip(tr("Alt+click inside a closed feature selects its region"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(delete_);
+  buttons->addWidget(reroute_);
   buttons->addWidget(region_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -51,6 +55,9 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   });
   connect(delete_, &QPushButton::clicked, this, [this] {
     if (const int row = selectedFeature(); row >= 0) document_->deleteFeature(row);
+  });
+  connect(reroute_, &QPushButton::clicked, this, [this] {
+    if (const int row = selectedFeature(); row >= 0) document_->rerouteFeature(row);
   });
   connect(region_, &QPushButton::clicked, this, &FeaturesPanel::exportRegionRequested);
   refresh();

@@ -31,6 +31,7 @@ class FeaturesPanel : public QWidget {
   Document* document_;
   QTableWidget* table_;
   QPushButton* delete_;
+  QPushButton* reroute_;
   QPushButton* region_;
   bool refreshing_ = false;
 };
