@@ -7,6 +7,7 @@
 #include <numeric>
 #include <string>
 
+#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 
 namespace meshwire::core {
@@ -36,8 +37,8 @@ Mesh::Mesh(MeshGeometry geometry)
     : points_(std::move(geometry.points)), triangles_(std::move(geometry.triangles)) {
   const int n = vertexCount();
   for (int v = 0; v < n; ++v) {
-    if (!points_[v].allFinite())
-      throw InvalidMesh("vertex " + std::to_string(v) + " has a non-finite coordinate");
+    if (auto problem = pointProblem(points_[v]))
+      throw InvalidMesh("vertex " + std::to_string(v) + " has " + *problem);
   }
   for (int f = 0; f < triangleCount(); ++f) {
     const Triangle& t = triangles_[f];

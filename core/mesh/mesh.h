@@ -22,7 +22,8 @@ class Mesh {
  public:
   Mesh() = default;
   // Takes the geometry as given (no merging); faces are re-oriented consistently per component.
-  // Throws InvalidMesh on an index out of range, a repeated index in a face, or a non-finite point.
+  // Throws InvalidMesh on an index out of range, a repeated index in a face, or a point that
+  // is non-finite or beyond kMaxCoordinate (core/mesh/coordinate_check.h).
   explicit Mesh(MeshGeometry geometry);
 
   int vertexCount() const { return static_cast<int>(points_.size()); }

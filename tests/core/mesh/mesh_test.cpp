@@ -5,6 +5,7 @@
 
 #include <set>
 
+#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 #include "tests/support/test_meshes.h"
 
@@ -178,6 +179,19 @@ TEST(Mesh, RejectsBadIndicesAndNonFinitePoints) {
   } catch (const InvalidMesh& e) {
     EXPECT_NE(std::string(e.what()).find("vertex 2"), std::string::npos);
   }
+  // Finite but so large that squared lengths would overflow: rejected as well; the limit
+  // itself is accepted.
+  MeshGeometry big = test::fan(4, 1.0, 0.0);
+  big.points[3].y() = -1e190;
+  try {
+    Mesh{big};
+    FAIL();
+  } catch (const InvalidMesh& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 3 has a coordinate beyond"), std::string::npos);
+  }
+  MeshGeometry limit = test::fan(4, 1.0, 0.0);
+  limit.points[3].z() = kMaxCoordinate;
+  EXPECT_NO_THROW(Mesh{limit});
 }
 
 }  // namespace
