@@ -33,7 +33,7 @@ double normalCurvature(const Mesh& mesh, Normals normals, VertexId v) {
 }
 
 // The caller's normals, or the mesh's computed into `storage` when the caller has none.
-Normals normalsOrOwn(const Mesh& mesh, Normals given, std::vector<Vec3>& storage) {
+Normals normalsOrOwn(const Mesh& mesh, Normals given, HugePageVector<Vec3>& storage) {
   if (!given.empty() || mesh.triangleCount() == 0) return given;
   storage = faceNormalArray(mesh);
   return storage;
@@ -174,9 +174,8 @@ bool curvatureReadsFaceNormals(CurvatureKind kind) {
   return kind == CurvatureKind::Normal || kind == CurvatureKind::Mean;
 }
 
-std::vector<Vec3> faceNormalArray(const Mesh& mesh) {
-  std::vector<Vec3> normals;
-  assignLarge(normals, mesh.triangleCount(), Vec3(Vec3::Zero()));
+HugePageVector<Vec3> faceNormalArray(const Mesh& mesh) {
+  HugePageVector<Vec3> normals(mesh.triangleCount(), Vec3::Zero());
   parallelFor(mesh.triangleCount(), [&](int begin, int end) {
     for (int f = begin; f < end; ++f) normals[f] = mesh.faceNormal(f);
   });
@@ -191,7 +190,7 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind, Normals f
       for (int v = begin; v < end; ++v) values[v] = perVertex(mesh, v);
     });
   };
-  std::vector<Vec3> own;
+  HugePageVector<Vec3> own;
   switch (kind) {
     case CurvatureKind::Normal: {
       const Normals normals = normalsOrOwn(mesh, faceNormals, own);
@@ -230,7 +229,7 @@ std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind, No
 }
 
 std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
-  std::vector<Vec3> own;
+  HugePageVector<Vec3> own;
   const Normals normals = normalsOrOwn(mesh, faceNormals, own);
   std::vector<float> term;
   assignLarge(term, mesh.directedEdgeCount(), 0.0f);

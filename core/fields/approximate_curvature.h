@@ -6,13 +6,14 @@
 #include <vector>
 
 #include "core/fields/field_options.h"
+#include "core/mesh/large_array.h"
 #include "core/mesh/mesh.h"
 
 namespace meshwire::core {
 
 // Unit face normals (Mesh::faceNormal of every face, computed in parallel). The mesh keeps
 // none resident; a field update computes them once and hands them to every stage below.
-std::vector<Vec3> faceNormalArray(const Mesh& mesh);
+HugePageVector<Vec3> faceNormalArray(const Mesh& mesh);
 
 // The functions below read face normals from `faceNormals` (faceNormalArray(mesh)) when
 // given and compute them for the call otherwise; the results are the same bits either way.

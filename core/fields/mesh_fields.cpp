@@ -34,11 +34,11 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   const bool curvatureNeedsNormals =
       !curvatureValid_ && curvatureReadsFaceNormals(options_.curvature.kind);
   const bool costNeedsNormals = costWillRun && options_.cost.mode == CostMode::Default;
-  std::vector<Vec3> normals;
+  HugePageVector<Vec3> normals;
   if (curvatureNeedsNormals) normals = faceNormalArray(mesh_);
   if (!curvatureValid_) {
     fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
-    if (!costNeedsNormals) std::vector<Vec3>().swap(normals);
+    if (!costNeedsNormals) HugePageVector<Vec3>().swap(normals);
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     ++curvatureRuns_;
     curvatureValid_ = true;
@@ -55,7 +55,7 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   if (!costValid_) {
     if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
     EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals);
-    std::vector<Vec3>().swap(normals);
+    HugePageVector<Vec3>().swap(normals);
     fields_.featureMask = std::move(costs.featureMask);
     fields_.weight = std::move(costs.weight);
     fields_.maxCost = costs.maxCost;

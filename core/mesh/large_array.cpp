@@ -3,6 +3,7 @@
 #include "core/mesh/large_array.h"
 
 #include <cstdint>
+#include <cstdlib>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -26,5 +27,18 @@ void adviseHugePages(const void* data, size_t bytes) {
   (void)bytes;
 #endif
 }
+
+void* allocateHugeAligned(size_t bytes) {
+  constexpr size_t kHugePage = size_t{2} << 20;
+  const size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* data = std::aligned_alloc(kHugePage, rounded);
+  if (!data) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(data, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+#endif
+  return data;
+}
+
+void freeHugeAligned(void* data) { std::free(data); }
 
 }  // namespace meshwire::core

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <vector>
 
 namespace meshwire::core {
@@ -22,5 +23,37 @@ void assignLarge(std::vector<T>& v, size_t n, const T& value = T()) {
   fresh.assign(n, value);
   v.swap(fresh);
 }
+
+// Memory for a transient array of `bytes` (at least 1 MiB): 2 MiB aligned and advised, so
+// even a 1-2 MB array costs one huge-page fault instead of hundreds of 4 KiB ones.
+void* allocateHugeAligned(size_t bytes);
+void freeHugeAligned(void* data);
+
+// Allocator of HugePageVector: huge-page memory from 1 MiB on, the ordinary heap below.
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr size_t kMinBytes = size_t{1} << 20;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(size_t n) {
+    if (n * sizeof(T) < kMinBytes) return std::allocator<T>().allocate(n);
+    return static_cast<T*>(allocateHugeAligned(n * sizeof(T)));
+  }
+  void deallocate(T* p, size_t n) {
+    if (n * sizeof(T) < kMinBytes)
+      std::allocator<T>().deallocate(p, n);
+    else
+      freeHugeAligned(p);
+  }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+};
+
+template <typename T>
+using HugePageVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace meshwire::core

@@ -23,16 +23,17 @@ void parallelFor(int n, Body&& body, int minChunk = 4096) {
   std::vector<std::thread> threads;
   std::vector<std::exception_ptr> errors(workers);
   const int chunk = (n + workers - 1) / workers;
-  for (int w = 0; w < workers; ++w) {
+  auto run = [&](int w) {
     const int begin = w * chunk, end = std::min(n, begin + chunk);
-    threads.emplace_back([&, w, begin, end] {
-      try {
-        if (begin < end) body(begin, end);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  }
+    try {
+      if (begin < end) body(begin, end);
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  // The caller takes the first chunk itself: one thread start fewer (~30 us here) per loop.
+  for (int w = 1; w < workers; ++w) threads.emplace_back(run, w);
+  run(0);
   for (auto& t : threads) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);

@@ -126,7 +126,7 @@ TEST(Curvature, SharedFaceNormalsGiveTheSameBits) {
       {g.triangles[0][0], g.triangles[0][1], static_cast<int>(g.points.size()) - 1});
   Mesh mesh(g);
   ASSERT_GT(mesh.nonManifoldEdgeCount(), 0);
-  const std::vector<Vec3> normals = faceNormalArray(mesh);
+  const HugePageVector<Vec3> normals = faceNormalArray(mesh);
   ASSERT_EQ(static_cast<int>(normals.size()), mesh.triangleCount());
   for (int f = 0; f < mesh.triangleCount(); ++f) ASSERT_EQ(normals[f], mesh.faceNormal(f));
   for (CurvatureKind kind : {CurvatureKind::Normal, CurvatureKind::Circle,
