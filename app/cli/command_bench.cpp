@@ -62,10 +62,11 @@ struct Walk {
 };
 
 std::vector<float> lengthWeights(const core::Mesh& mesh) {
+  // By vertex, not by edge: the mesh derives an edge's source by binary search.
   std::vector<float> w(static_cast<size_t>(mesh.directedEdgeCount()));
-  for (core::EdgeId e = 0; e < mesh.directedEdgeCount(); ++e)
-    w[e] = static_cast<float>(
-        (mesh.point(mesh.edgeTarget(e)) - mesh.point(mesh.edgeSource(e))).norm());
+  for (core::VertexId u = 0; u < mesh.vertexCount(); ++u)
+    for (core::EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e)
+      w[e] = static_cast<float>((mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm());
   return w;
 }
 

@@ -77,10 +77,12 @@ nlohmann::json runHoverBench(ui::AppController& controller, int moves) {
     out["error"] = "no two visible vertices";
     return out;
   }
+  // By vertex, not by edge: the mesh derives an edge's source by binary search.
   std::vector<float> lengths(static_cast<size_t>(mesh.directedEdgeCount()));
-  for (core::EdgeId e = 0; e < mesh.directedEdgeCount(); ++e)
-    lengths[static_cast<size_t>(e)] = static_cast<float>(
-        (mesh.point(mesh.edgeTarget(e)) - mesh.point(mesh.edgeSource(e))).norm());
+  for (core::VertexId u = 0; u < mesh.vertexCount(); ++u)
+    for (core::EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e)
+      lengths[static_cast<size_t>(e)] =
+          static_cast<float>((mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm());
   core::ShortestPathTree tree(mesh);
   tree.reset(lengths, a);
   tree.growUntilSettled(b);

@@ -87,6 +87,9 @@ class ShortestPathTree {
   void grow(VertexId target);
   template <bool kWindowed>
   void relaxInBuckets();
+  // Whether a vertex reached for the first time may enter the search (window, blocked).
+  template <bool kWindowed>
+  bool entersOnFirstReach(VertexId v) const;
   float bucketWidth();
   bool insideWindow(VertexId v) const;
 

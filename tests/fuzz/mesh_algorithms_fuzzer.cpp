@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/feature/feature_tracer.h"
+#include "core/fields/edge_costs.h"
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/mesh.h"
@@ -41,7 +42,8 @@ void checkFields(const core::Mesh& mesh, const core::FieldSet& f) {
   for (float a : f.ac) require(std::isfinite(a) && a >= 0.0f && a <= 1.0f);
   for (float b : f.bac) require(std::isfinite(b));
   for (float w : f.weight) require(std::isfinite(w) && w >= 0.0f);
-  for (float c : f.cost) require(std::isfinite(c));
+  // eq. 5 is evaluated where read now (FieldSet::cost stays empty): check every edge's value.
+  for (float c : core::edgeCostArray(mesh, f)) require(std::isfinite(c));
 }
 
 void checkSnap(const core::Mesh& mesh, const core::FieldSet& f, VertexId start,
