@@ -70,18 +70,25 @@ vtkSmartPointer<vtkPolyData> toPolyData(const core::LoadedMesh& loaded) {
   return data;
 }
 
-core::Mesh toCoreMesh(vtkPolyData* data) {
-  if (!data) throw core::InvalidMesh("no input mesh");
-  core::MeshGeometry geometry;
+std::vector<core::Vec3> checkedPoints(vtkPolyData* data, const std::string& context,
+                                      const std::string& element) {
   const vtkIdType n = data->GetNumberOfPoints();
-  geometry.points.resize(static_cast<size_t>(n));
+  std::vector<core::Vec3> points(static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     data->GetPoint(i, p);
     if (auto problem = core::pointProblem(p))
-      throw core::InvalidMesh("point " + std::to_string(i) + " has " + *problem);
-    geometry.points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
+      throw core::InvalidMesh(context + element + " " + std::to_string(i) + " has " + *problem);
+    points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
   }
+  return points;
+}
+
+core::Mesh toCoreMesh(vtkPolyData* data) {
+  if (!data) throw core::InvalidMesh("no input mesh");
+  core::MeshGeometry geometry;
+  geometry.points = checkedPoints(data, "", "point");
+  const vtkIdType n = data->GetNumberOfPoints();
   vtkCellArray* polys = data->GetPolys();
   if (!polys || polys->GetNumberOfCells() == 0)
     throw core::InvalidMesh("the input has no triangles");

@@ -27,6 +27,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(const core::LoadedMesh& mesh);
 // as a core mesh. Throws core::InvalidMesh naming the cell on a non-triangle, a bad index or a
 // non-finite point. Point ids are kept: core vertex v is VTK point v.
 core::Mesh toCoreMesh(vtkPolyData* data);
+// The points of `data` as doubles, each checked by core::pointProblem; a bad one throws
+// core::InvalidMesh "<context><element> <i> has <problem>" (readMesh names the file).
+std::vector<core::Vec3> checkedPoints(vtkPolyData* data, const std::string& context,
+                                      const std::string& element);
 
 vtkSmartPointer<vtkFloatArray> makeFloatArray(const std::string& name,
                                               const std::vector<float>& values);

@@ -22,12 +22,12 @@
 #include <cstring>
 #include <numeric>
 
-#include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/off_reader.h"
 #include "core/mesh/vertex_order.h"
 #include "vtkfilters/mesh_file_checks.h"
 #include "vtkfilters/obj_reader.h"
+#include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/vtk_error_capture.h"
 
 namespace meshwire::vtk {
@@ -87,14 +87,7 @@ bool onlyTriangles(vtkPolyData* data) {
 FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> data) {
   FileGeometry geometry;
   const vtkIdType n = data->GetNumberOfPoints();
-  geometry.points.resize(static_cast<size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i) {
-    double p[3];
-    data->GetPoint(i, p);
-    if (auto problem = core::pointProblem(p))
-      throw core::InvalidMesh(path + ": vertex " + std::to_string(i) + " has " + *problem);
-    geometry.points[static_cast<size_t>(i)] = core::Vec3(p[0], p[1], p[2]);
-  }
+  geometry.points = checkedPoints(data, path + ": ", "vertex");
   validateCells(path, data->GetPolys(), n, "face");
   validateCells(path, data->GetStrips(), n, "triangle strip");
 
