@@ -67,13 +67,8 @@ const core::FieldSet& MeshState::updateBlur(const core::FieldOptions& options) {
 const core::FieldSet& MeshState::updateCosts(const core::FieldOptions& options) {
   updateBlur(options);
   if (!costDone_ || !sameCost(*costDone_, options.cost)) {
-    core::EdgeCosts costs = core::computeEdgeCosts(mesh_, fields_.bac, options.cost);
-    fields_.featureMask = std::move(costs.featureMask);
-    fields_.weight = std::move(costs.weight);
-    fields_.maxCost = costs.maxCost;
-    fields_.wz = options.cost.wz;
-    fields_.wd = options.cost.wd;
-    fields_.wg = options.cost.wg;
+    core::storeCosts(fields_, core::computeEdgeCosts(mesh_, fields_.bac, options.cost),
+                     options.cost);
     ++costRuns_;
     costDone_ = options.cost;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <utility>
 
 #include "core/fields/approximate_curvature.h"
 #include "core/mesh/errors.h"
@@ -77,6 +78,15 @@ double defaultWeight(double lengthInL, double edgeStrength, double bacU, double 
   const double strength = 0.75 * edgeStrength + 0.25 * 0.5 * (bacU + bacV);
   const double s = strength + kStrengthFloor;
   return lengthInL / (s * s);
+}
+
+void storeCosts(FieldSet& fields, EdgeCosts costs, const CostOptions& options) {
+  fields.featureMask = std::move(costs.featureMask);
+  fields.weight = std::move(costs.weight);
+  fields.maxCost = costs.maxCost;
+  fields.wz = options.wz;
+  fields.wd = options.wd;
+  fields.wg = options.wg;
 }
 
 float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3& a, EdgeId e) {

@@ -31,6 +31,10 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                            const CostOptions& options, std::span<const Vec3> faceNormals = {});
 
+// Moves a cost pass's results into `fields`, with the eq. 5 weights edgeCost() reads there.
+// MeshFields and the VTK filters' MeshState stage costs the same way through it.
+void storeCosts(FieldSet& fields, EdgeCosts costs, const CostOptions& options);
+
 // Eq. 5 of the directed edge e leaving u, bit for bit the value the cost pass uses:
 // wz fz(v) + wd fd(u, v) + wg fg(v) with the weights FieldSet carries. `a` is o - u for
 // o = strongestNeighbour(mesh, fields.bac, u), zero when u has none.

@@ -54,14 +54,9 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   report(0.6);
   if (!costValid_) {
     if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
-    EdgeCosts costs = computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals);
+    storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals),
+               options_.cost);
     HugePageVector<Vec3>().swap(normals);
-    fields_.featureMask = std::move(costs.featureMask);
-    fields_.weight = std::move(costs.weight);
-    fields_.maxCost = costs.maxCost;
-    fields_.wz = options_.cost.wz;
-    fields_.wd = options_.cost.wd;
-    fields_.wg = options_.cost.wg;
     ++costRuns_;
     costValid_ = true;
   }
