@@ -616,28 +616,25 @@ void Document::pushUndo() {
 
 bool Document::undo() {
   if (undo_.empty()) return fail("nothing to undo");
-  redo_.push_back(Snapshot{features_, active_});
-  features_ = std::move(undo_.back().features);
-  active_ = undo_.back().active;
-  undo_.pop_back();
-  engine_.reset();
-  hover_.livePath.clear();
-  clearRegion();
-  featuresChanged();
+  restoreSnapshot(undo_, redo_);
   return true;
 }
 
 bool Document::redo() {
   if (redo_.empty()) return fail("nothing to redo");
-  undo_.push_back(Snapshot{features_, active_});
-  features_ = std::move(redo_.back().features);
-  active_ = redo_.back().active;
-  redo_.pop_back();
+  restoreSnapshot(redo_, undo_);
+  return true;
+}
+
+void Document::restoreSnapshot(std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
+  to.push_back(Snapshot{features_, active_});
+  features_ = std::move(from.back().features);
+  active_ = from.back().active;
+  from.pop_back();
   engine_.reset();
   hover_.livePath.clear();
   clearRegion();
   featuresChanged();
-  return true;
 }
 
 void Document::setFeatures(std::vector<Feature> features) {

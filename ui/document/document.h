@@ -180,6 +180,8 @@ class Document {
     std::optional<int> active;
   };
   void pushUndo();
+  // Undo and redo: the current state goes onto `to`, the top of `from` becomes current.
+  void restoreSnapshot(std::vector<Snapshot>& from, std::vector<Snapshot>& to);
   void notify(Change change);
   void featuresChanged();
   bool fail(const std::string& message);
