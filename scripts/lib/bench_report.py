@@ -102,28 +102,22 @@ def rows_for(r):
         a["vtkDijkstra_full_cold"], q["full_tree_vs_vtkDijkstra_cold"])
     add("point to point", "-", "vtkDijkstraGraphGeodesicPath warm, walk ends",
         a["vtkDijkstra_point_to_point"])
-    lw = t["livewire_hover_median"]
-    if level == 3:
-        add("livewire hover median", lw, target="<= 5 ms (issue 6)", ok=lw <= 5.0)
-    elif level == 2:
-        add("livewire hover median", lw, target="<= 3 ms (issue 5; core part of the GUI hover)",
-            ok=lw <= 3.0)
-    else:
-        add("livewire hover median", lw)
-    add("livewire hover p90 / max",
-        f"{ms(t['livewire_hover_p90'])} / {ms(t['livewire_hover_max'])}")
-    if "livewire_hover_walk_total" in t:
-        add("livewire walk total", t["livewire_hover_walk_total"], target="growth only")
-    ll = t["livelane_update_median"]
-    if level in (2, 3):
-        add("livelane update median", ll, target=f"<= 2 ms (issue {3 if level == 2 else 6})",
-            ok=ll <= 2.0)
-    else:
-        add("livelane update median", ll)
-    add("livelane update p90 / max",
-        f"{ms(t['livelane_update_p90'])} / {ms(t['livelane_update_max'])}")
-    if "livelane_update_walk_total" in t:
-        add("livelane walk total", t["livelane_update_walk_total"], target="growth only")
+    # The two walks: their median (with a target at some sizes), p90 / max, and the total.
+    walk_targets = {
+        "livewire_hover": {3: (5.0, "<= 5 ms (issue 6)"),
+                           2: (3.0, "<= 3 ms (issue 5; core part of the GUI hover)")},
+        "livelane_update": {3: (2.0, "<= 2 ms (issue 6)"), 2: (2.0, "<= 2 ms (issue 3)")},
+    }
+    for key, label in (("livewire_hover", "livewire hover"), ("livelane_update", "livelane update")):
+        median = t[key + "_median"]
+        limit = walk_targets[key].get(level)
+        if limit:
+            add(f"{label} median", median, target=limit[1], ok=median <= limit[0])
+        else:
+            add(f"{label} median", median)
+        add(f"{label} p90 / max", f"{ms(t[key + '_p90'])} / {ms(t[key + '_max'])}")
+        if key + "_walk_total" in t:
+            add(f"{label.split()[0]} walk total", t[key + "_walk_total"], target="growth only")
     sn = t["snap_median"]
     if level == 2:
         add("snap median", sn, target="<= 0.5 ms (issue 3)", ok=sn <= 0.5)
