@@ -10,9 +10,9 @@
 #include <vtkPolyData.h>
 
 #include "core/mesh/errors.h"
-#include "core/smooth/closest_point.h"
+#include "core/feature/feature_tracer.h"
 #include "vtkfilters/polydata_convert.h"
-#include "vtkfilters/trace_export.h"
+#include "vtkfilters/traced_feature_export.h"
 
 namespace meshwire::vtk {
 
@@ -43,6 +43,7 @@ void vtkMeshWireFeaturePathFilter::PrintSelf(ostream& os, vtkIndent indent) {
      << indent << "Method: " << Method << " ("
      << core::toString(static_cast<core::WrapMethod>(Method)) << ")\n";
   os << indent << "Closed: " << (Closed ? "On" : "Off") << "\n";
+  os << indent << "Snap: " << (Snap ? "On" : "Off") << "\n";
   os << indent << "SmoothMode: " << SmoothMode << " ("
      << core::smoothModeName(static_cast<core::SmoothMode>(SmoothMode)) << ")\n";
   os << indent << "SampleSpacing: " << SampleSpacing << "\n";
@@ -84,35 +85,32 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     state->setProgress({});
     const core::Mesh& mesh = state->mesh();
 
-    core::TraceOptions trace;
-    trace.method = static_cast<core::WrapMethod>(Method);
+    // The CLI's trace and the GUI run this same snap -> wrap -> smooth code.
+    core::FeatureRequest request;
+    request.method = static_cast<core::WrapMethod>(Method);
+    request.closed = Closed;
+    request.cursorMode = request.method == core::WrapMethod::Livelane;
+    request.snap = Snap;
+    request.snapOptions.wd = options.cost.wd;
+    request.windowRadius = UseAbsoluteWindow ? Window : WindowEdges * mesh.meanEdgeLength();
+    request.smooth.mode = static_cast<core::SmoothMode>(SmoothMode);
+    if (SampleSpacing > 0) request.smooth.sampleSpacing = SampleSpacing;
+    std::vector<core::VertexId> seeds;
     for (vtkIdType i = 0; i < Seeds->GetNumberOfIds(); ++i) {
       const vtkIdType id = Seeds->GetId(i);
       if (id < 0 || id >= mesh.vertexCount())
         throw core::InvalidArgument("seed " + std::to_string(id) +
                                     " is not a vertex (the mesh has " +
                                     std::to_string(mesh.vertexCount()) + ")");
-      trace.seeds.push_back(static_cast<core::VertexId>(id));
+      seeds.push_back(static_cast<core::VertexId>(id));
     }
-    trace.closed = Closed;
-    if (UseAbsoluteWindow) trace.window = Window;
-    trace.windowEdges = WindowEdges;
-    const core::TraceResult result = core::traceFeature(mesh, fields, trace);
-    if (!result.found) throw core::InvalidArgument("no path: " + result.noPathReason);
+    if (seeds.size() < 2) throw core::InvalidArgument("the feature needs at least two seeds");
+    core::FeatureTracer tracer(mesh, fields, request);
+    const core::TracedFeature traced = tracer.trace(seeds);
+    if (!traced.trace.found) throw core::InvalidArgument("no path: " + traced.trace.noPathReason);
     if (GetAbortExecute()) throw core::Cancelled();
     UpdateProgress(0.75);
-
-    ExportFeature feature = exportFeatureOf(result, trace.method);
-    const auto smooth = static_cast<core::SmoothMode>(SmoothMode);
-    if (smooth != core::SmoothMode::None) {
-      const core::TriangleClosestPoint surface(mesh);
-      core::SmoothOptions smoothOptions;
-      smoothOptions.mode = smooth;
-      if (SampleSpacing > 0) smoothOptions.sampleSpacing = SampleSpacing;
-      const core::SmoothedCurve curve = core::smoothFeature(
-          mesh, surface, feature.path, feature.seedPositions, feature.closed, smoothOptions);
-      feature.smoothed = exportCurveOf(curve, feature);
-    }
+    const ExportFeature feature = toExportFeature(traced);
 
     std::vector<int64_t> fileIds;
     if (auto* ids = vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray("FileId"));
@@ -125,7 +123,7 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     parameters.fields = options;
     if (UseAbsoluteWindow) parameters.window = Window;
     parameters.windowEdges = WindowEdges;
-    parameters.smooth = core::smoothModeName(smooth);
+    parameters.smooth = core::smoothModeName(request.smooth.mode);
     vtkSmartPointer<vtkPolyData> lines =
         buildFeaturePolyData(mesh, fileIds, fields.bac, {feature}, parameters);
     output->ShallowCopy(lines);

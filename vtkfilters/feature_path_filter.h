@@ -38,6 +38,10 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   vtkSetMacro(Closed, bool);
   vtkGetMacro(Closed, bool);
   vtkBooleanMacro(Closed, bool);
+  // Snap every seed (livelane: every cursor vertex) first, as `trace --snap` does.
+  vtkSetMacro(Snap, bool);
+  vtkGetMacro(Snap, bool);
+  vtkBooleanMacro(Snap, bool);
   // A core::SmoothMode: 0 none (default), 1 bspline, 2 seed-spline.
   vtkSetClampMacro(SmoothMode, int, 0, 2);
   vtkGetMacro(SmoothMode, int);
@@ -65,6 +69,7 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   vtkSmartPointer<vtkIdList> Seeds;
   int Method = 1;
   bool Closed = false;
+  bool Snap = false;
   int SmoothMode = 0;
   double SampleSpacing = 0.0;
   double WindowEdges = 8.0;

@@ -1,53 +1,17 @@
-// TraceResult / LivePath / SmoothedCurve -> ExportFeature.
+// FeaturePath / SmoothedCurve -> ExportFeature: the one conversion to the export layout.
 #include "vtkfilters/trace_export.h"
 
 #include <algorithm>
 
 namespace meshwire::vtk {
-namespace {
-
-// Joint positions of segments joined into one path with joint duplicates removed.
-std::vector<int> jointPositions(const std::vector<std::vector<core::VertexId>>& segments) {
-  std::vector<int> joints{0};
-  for (const auto& segment : segments)
-    joints.push_back(joints.back() + std::max<int>(0, static_cast<int>(segment.size()) - 1));
-  return joints;
-}
-
-}  // namespace
-
-ExportFeature exportFeatureOf(const core::TraceResult& trace, core::WrapMethod method) {
+ExportFeature exportFeatureOf(const core::FeaturePath& path) {
   ExportFeature feature;
-  feature.path = trace.vertexPath;
-  feature.closed = trace.closed;
-  feature.method = static_cast<int>(method);
-  std::vector<int> joints = jointPositions(trace.segments);
-  if (trace.closed && joints.size() > 1) joints.pop_back();
-  size_t nextAuto = 0;
-  for (int at : joints) {
-    if (at >= static_cast<int>(feature.path.size())) break;
-    const core::VertexId v = feature.path[static_cast<size_t>(at)];
-    // autoSeeds are in path order, so they are matched one after the other.
-    const bool automatic = nextAuto < trace.autoSeeds.size() && trace.autoSeeds[nextAuto] == v;
-    if (automatic) ++nextAuto;
-    feature.seedPositions.push_back(at);
-    feature.seedKinds.push_back(automatic ? 2 : 1);
-  }
-  return feature;
-}
-
-ExportFeature exportFeatureOf(const core::LivePath& live) {
-  ExportFeature feature;
-  feature.path = live.featurePath();
-  feature.closed = live.closed();
-  feature.method = static_cast<int>(live.method());
-  const std::vector<int> joints = jointPositions(live.segments());
-  const auto& seeds = live.seeds();
-  for (size_t i = 0; i < seeds.size() && i < joints.size(); ++i) {
-    if (joints[i] >= static_cast<int>(feature.path.size())) break;
-    feature.seedPositions.push_back(joints[i]);
-    feature.seedKinds.push_back(seeds[i].kind == core::SeedKind::Automatic ? 2 : 1);
-  }
+  feature.path = path.path();
+  feature.closed = path.closed;
+  feature.method = static_cast<int>(path.method);
+  feature.seedPositions = path.seedPositions();
+  for (size_t s = 0; s < feature.seedPositions.size() && s < path.seeds.size(); ++s)
+    feature.seedKinds.push_back(path.seeds[s].kind == core::SeedKind::Automatic ? 2 : 1);
   return feature;
 }
 

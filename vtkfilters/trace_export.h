@@ -3,16 +3,14 @@
 #pragma once
 
 #include "core/smooth/feature_spline.h"
-#include "core/wrap/live_path.h"
+#include "core/wrap/feature_path.h"
 #include "vtkfilters/feature_export.h"
 
 namespace meshwire::vtk {
 
-// Seeds at the segment joints (first seed first), kinds user (1) or automatic (2, livelane's
-// autoSeeds). A closed path's final vertex (the first seed again) is not listed twice.
-ExportFeature exportFeatureOf(const core::TraceResult& trace, core::WrapMethod method);
-// The same from a live path (GUI), seeds with their kinds exactly as LivePath holds them.
-ExportFeature exportFeatureOf(const core::LivePath& live);
+// Seeds at the segment joints (first seed first) with their kinds, user (1) or automatic (2).
+// A closed path's final vertex (the first seed again) is not listed twice.
+ExportFeature exportFeatureOf(const core::FeaturePath& feature);
 
 // Samples of a smoothed curve; IsSeed is the seed kind of a pinned sample's path vertex
 // (user 1 / automatic 2 from `feature`), 0 for projected samples.

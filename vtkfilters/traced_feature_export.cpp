@@ -1,5 +1,5 @@
-// TracedFeature -> ExportFeature: the feature's own seed positions and kinds (the GUI fills
-// them from its document, the CLI from the trace), the curve through the shared bridge.
+// TracedFeature -> ExportFeature: the feature itself through exportFeatureOf (the GUI and the
+// CLI both hold a core::FeaturePath), the smoothed curve through the shared bridge.
 #include "vtkfilters/traced_feature_export.h"
 
 #include "vtkfilters/trace_export.h"
@@ -7,12 +7,7 @@
 namespace meshwire::vtk {
 
 ExportFeature toExportFeature(const core::TracedFeature& feature) {
-  ExportFeature out;
-  out.path = feature.trace.vertexPath;
-  out.seedPositions = feature.seedPositions;
-  out.seedKinds = feature.seedKinds;
-  out.closed = feature.trace.closed;
-  out.method = static_cast<int>(feature.method);
+  ExportFeature out = exportFeatureOf(feature.trace.feature);
   if (feature.smoothed) out.smoothed = exportCurveOf(*feature.smoothed, out);
   return out;
 }

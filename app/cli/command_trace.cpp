@@ -57,6 +57,9 @@ nlohmann::json featureJson(const core::LoadedMesh& loaded, const core::TracedFea
                         {"auto_seeds", toFileIds(loaded, feature.trace.autoSeeds)},
                         {"closed", feature.trace.closed},
                         {"method", core::toString(feature.method)}};
+  // Where no simple route existed (a dead end, a strip too narrow) the repeat is reported.
+  if (!feature.trace.repeatedVertices.empty())
+    out["repeated_vertices"] = toFileIds(loaded, feature.trace.repeatedVertices);
   if (!feature.snappedFrom.empty()) out["snapped_from"] = toFileIds(loaded, feature.snappedFrom);
   if (feature.smoothed) {
     out["smoothed_length"] = feature.smoothed->length;

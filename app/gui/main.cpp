@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "drag_bench.h"
 #include "hover_bench.h"
 #include "meshwire/version.h"
 #include "ui/app/app_controller.h"
@@ -40,6 +41,8 @@ struct Args {
   bool noRecover = false;
   bool finishTrace = false;
   bool closeTrace = false;
+  std::optional<bool> snap;  // --snap / --no-snap: the tools panel's snapping
+  int benchDrag = 0;
   int benchHover = 0;
   double zoom = 1.0;
   std::string benchOut;
@@ -84,6 +87,9 @@ int run(int argc, char** argv) {
   cli.add_flag("--finish-trace", args.finishTrace, "Finish the --trace-seeds features (Enter)");
   cli.add_flag("--close-trace", args.closeTrace, "Close the --trace-seeds features into loops (C)");
   cli.add_option("--method", args.method, "scissors, livewire or livelane");
+  cli.add_flag_function(
+      "--snap,!--no-snap", [&](int64_t count) { args.snap = count > 0; },
+      "Snap the cursor to features (the default) or not, as `meshwire-cli trace --snap`");
   cli.add_option("--color-by", args.colorBy,
                  "Point array to colour by (AC, BAC, FeatureMask, "
                  "RGB, or empty for plain)");
@@ -92,7 +98,9 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(0.1, 20.0));
   cli.add_option("--bench-hover", args.benchHover,
                  "Synthesise N mouse moves (livewire, livelane), print medians and exit");
-  cli.add_option("--bench-out", args.benchOut, "Write the --bench-hover JSON here too");
+  cli.add_option("--bench-drag", args.benchDrag,
+                 "Synthesise a seed drag of N mouse moves (livewire), print medians and exit");
+  cli.add_option("--bench-out", args.benchOut, "Write the --bench-hover/--bench-drag JSON here too");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -117,7 +125,8 @@ int run(int argc, char** argv) {
   meshwire::ui::installVtkLogRouting();
 
   const bool headless =
-      !args.screenshot.empty() || !args.dumpSession.empty() || args.benchHover > 0;
+      !args.screenshot.empty() || !args.dumpSession.empty() || args.benchHover > 0 ||
+      args.benchDrag > 0;
   meshwire::ui::MainWindow window;
   meshwire::ui::AppController controller(&window);
   window.resize(width, height);
@@ -168,10 +177,11 @@ int run(int argc, char** argv) {
     }
   }
   controller.waitForFields();
-  if (!args.method.empty()) {
+  if (!args.method.empty() || args.snap) {
     try {
       auto tools = controller.document().toolSettings();
-      tools.method = meshwire::core::parseWrapMethod(args.method);
+      if (!args.method.empty()) tools.method = meshwire::core::parseWrapMethod(args.method);
+      if (args.snap) tools.snap = *args.snap;
       controller.document().setToolSettings(tools);
       controller.toolsPanel()->setSettings(tools);
     } catch (const std::exception& e) {
@@ -189,14 +199,20 @@ int run(int argc, char** argv) {
   if (!args.traceSeeds.empty() && controller.document().fieldsReady()) {
     auto& doc = controller.document();
     try {
+      // Scissors and livewire: every id is a click. Livelane: the ids are the cursor walk,
+      // as `trace --method livelane --cursor`: the first is clicked, the rest are hovered,
+      // and the last one ends the feature (Enter or C below).
+      const bool lane = doc.toolSettings().method == meshwire::core::WrapMethod::Livelane;
       for (size_t f = 0; f < args.traceSeeds.size(); ++f) {
-        for (long long id : parseIds(args.traceSeeds[f])) {
-          const auto v = doc.loadedMesh().toVertex(id);
+        const std::vector<long long> ids = parseIds(args.traceSeeds[f]);
+        for (size_t i = 0; i < ids.size(); ++i) {
+          const auto v = doc.loadedMesh().toVertex(ids[i]);
           if (!v)
-            throw std::runtime_error("--trace-seeds: vertex " + std::to_string(id) +
+            throw std::runtime_error("--trace-seeds: vertex " + std::to_string(ids[i]) +
                                      " out of range");
           doc.hover(*v);
-          if (!doc.placeSeed()) throw std::runtime_error("--trace-seeds: " + doc.lastError());
+          if ((!lane || i == 0) && !doc.placeSeed())
+            throw std::runtime_error("--trace-seeds: " + doc.lastError());
           QApplication::processEvents();
         }
         const bool last = f + 1 == args.traceSeeds.size();
@@ -214,6 +230,22 @@ int run(int argc, char** argv) {
   }
 
   int status = 0;
+  if (args.benchDrag > 0) {
+    if (!controller.document().fieldsReady()) {
+      std::cerr << "meshwire: no fields to benchmark\n";
+      return 3;
+    }
+    const nlohmann::json result = meshwire::app::runDragBench(controller, args.benchDrag);
+    std::cout << result.dump(2) << "\n";
+    if (!args.benchOut.empty()) {
+      std::ofstream out(args.benchOut);
+      out << result.dump(2) << "\n";
+      if (!out) {
+        std::cerr << "meshwire: cannot write " << args.benchOut << "\n";
+        status = 5;
+      }
+    }
+  }
   if (args.benchHover > 0) {
     if (!controller.document().fieldsReady()) {
       std::cerr << "meshwire: no fields to benchmark\n";

@@ -22,19 +22,14 @@ const TriangleClosestPoint& FeatureTracer::surface() {
   return *surface_;
 }
 
-std::vector<int> seedPositionsOf(const TraceResult& trace) {
-  std::vector<int> positions;
-  if (trace.vertexPath.empty()) return positions;
-  positions.push_back(0);
-  int at = 0;
-  for (const auto& segment : trace.segments) {
-    if (segment.empty()) continue;
-    at += static_cast<int>(segment.size()) - 1;
-    positions.push_back(at);
-  }
-  // A closed feature's last position is the first seed again.
-  if (trace.closed && positions.size() > 1) positions.pop_back();
-  return positions;
+TracedFeature tracedFeatureOf(const Mesh& mesh, const FeaturePath& feature) {
+  TracedFeature out;
+  out.method = feature.method;
+  out.trace = traceResultOf(mesh, feature);
+  out.seedPositions = feature.seedPositions();
+  for (size_t s = 0; s < out.seedPositions.size() && s < feature.seeds.size(); ++s)
+    out.seedKinds.push_back(feature.seeds[s].kind == SeedKind::Automatic ? 2 : 1);
+  return out;
 }
 
 TracedFeature FeatureTracer::trace(const std::vector<VertexId>& vertices) {
@@ -59,21 +54,16 @@ TracedFeature FeatureTracer::trace(const std::vector<VertexId>& vertices) {
     options.cursor = input;
   else
     options.seeds = input;
-  out.trace = traceFeature(mesh_, fields_, options);
+  TraceResult traced = traceFeature(mesh_, fields_, options);
+  if (traced.found) {
+    std::vector<VertexId> snappedFrom = std::move(out.snappedFrom);
+    out = tracedFeatureOf(mesh_, traced.feature);
+    out.snappedFrom = std::move(snappedFrom);
+  } else {
+    out.trace = std::move(traced);
+  }
   out.traceMs = msSince(start);
   if (!out.trace.found) return out;
-
-  out.seedPositions = seedPositionsOf(out.trace);
-  // Seed kinds in path order: the automatic seeds are exactly the trace's auto_seeds.
-  size_t nextAuto = 0;
-  for (int position : out.seedPositions) {
-    const VertexId v = out.trace.vertexPath[position];
-    const bool automatic = nextAuto < out.trace.autoSeeds.size() &&
-                           out.trace.autoSeeds[nextAuto] == v && position != 0 &&
-                           position + 1 != static_cast<int>(out.trace.vertexPath.size());
-    if (automatic) ++nextAuto;
-    out.seedKinds.push_back(automatic ? 2 : 1);
-  }
   if (request_.smooth.mode != SmoothMode::None) {
     const auto smoothStart = std::chrono::steady_clock::now();
     out.smoothed = smoothFeature(mesh_, surface(), out.trace.vertexPath, out.seedPositions,

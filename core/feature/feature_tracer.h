@@ -55,7 +55,8 @@ class FeatureTracer {
   std::unique_ptr<TriangleClosestPoint> surface_;
 };
 
-// Indices into `path` at which the segments of a trace start and end, i.e. where its seeds sit.
-std::vector<int> seedPositionsOf(const TraceResult& trace);
+// A feature as the export and the smoothing read it: its trace fields, seed positions in its
+// path and seed kinds (the one conversion from FeaturePath; the GUI and the CLI both use it).
+TracedFeature tracedFeatureOf(const Mesh& mesh, const FeaturePath& feature);
 
 }  // namespace meshwire::core

@@ -8,25 +8,6 @@
 
 namespace meshwire::core {
 
-std::string toString(WrapMethod method) {
-  switch (method) {
-    case WrapMethod::Scissors:
-      return "scissors";
-    case WrapMethod::Livewire:
-      return "livewire";
-    case WrapMethod::Livelane:
-      return "livelane";
-  }
-  return "livewire";
-}
-
-WrapMethod parseWrapMethod(const std::string& name) {
-  if (name == "scissors") return WrapMethod::Scissors;
-  if (name == "livewire") return WrapMethod::Livewire;
-  if (name == "livelane") return WrapMethod::Livelane;
-  throw InvalidArgument("unknown method '" + name + "' (scissors, livewire, livelane)");
-}
-
 std::string describe(NoPathReason reason) {
   switch (reason) {
     case NoPathReason::None:
@@ -57,13 +38,6 @@ double LivePathOptions::windowRadius(const Mesh& mesh) const {
   return window ? *window : windowEdges * mesh.meanEdgeLength();
 }
 
-double pathLength(const Mesh& mesh, std::span<const VertexId> path) {
-  double length = 0.0;
-  for (size_t i = 1; i < path.size(); ++i)
-    length += (mesh.point(path[i]) - mesh.point(path[i - 1])).norm();
-  return length;
-}
-
 LivePath::LivePath(const Mesh& mesh, std::span<const float> weights, LivePathOptions options)
     : mesh_(mesh),
       weights_(weights),
@@ -80,50 +54,63 @@ bool LivePath::fail(NoPathReason reason) {
   return false;
 }
 
+std::optional<SphereWindow> LivePath::laneWindow(VertexId seed) const {
+  if (options_.method != WrapMethod::Livelane) return std::nullopt;
+  return SphereWindow{mesh_.point(seed), options_.windowRadius(mesh_), std::nullopt};
+}
+
 void LivePath::rootLiveTree() {
   live_.clear();
   hovered_ = -1;
   lastInside_.reset();
-  if (seeds_.empty()) return;
-  const VertexId s = seeds_.back().vertex;
-  switch (options_.method) {
-    case WrapMethod::Scissors:
-      // Grown whole at the first hover: the last seed of a trace is never hovered from, and
-      // its tree (a full shortest-path tree) would be wasted.
-      liveTree_.reset(weights_, s);
-      break;
-    case WrapMethod::Livewire:
-      liveTree_.reset(weights_, s);  // grown on demand by hover()
-      break;
-    case WrapMethod::Livelane:
-      liveTree_.reset(weights_, s, SphereWindow{mesh_.point(s), options_.windowRadius(mesh_)});
-      liveTree_.growAll();  // the window is small: its whole tree is one update's work
-      break;
-  }
+  if (feature_.seeds.empty() || feature_.finished) return;
+  const VertexId s = feature_.seeds.back().vertex;
+  // Scissors grows its whole tree at the first hover (the last seed of a trace is never
+  // hovered from, and its full tree would be wasted); livewire grows on demand; a livelane
+  // window is small, so its whole tree is one update's work.
+  liveTree_.reset(weights_, s, laneWindow(s));
+  if (options_.method == WrapMethod::Livelane) liveTree_.growAll();
 }
 
 bool LivePath::start(VertexId seed) {
   if (!validVertex(seed)) return fail(NoPathReason::InvalidVertex);
-  seeds_.assign(1, Seed{seed, SeedKind::User});
-  segments_.clear();
-  closed_ = false;
-  finished_ = false;
-  reason_ = NoPathReason::None;
-  rootLiveTree();
+  FeaturePath feature;
+  feature.method = options_.method;
+  feature.seeds.assign(1, Seed{seed, SeedKind::User});
+  load(std::move(feature));
   return true;
 }
 
-std::optional<std::vector<VertexId>> LivePath::route(VertexId a, VertexId b) {
+void LivePath::load(FeaturePath feature) {
+  feature_ = std::move(feature);
+  options_.method = feature_.method;
+  reason_ = NoPathReason::None;
+  rootLiveTree();
+}
+
+void LivePath::clear() {
+  FeaturePath empty;
+  empty.method = options_.method;
+  load(std::move(empty));
+}
+
+void LivePath::setWindow(std::optional<double> window, double windowEdges) {
+  options_.window = window;
+  options_.windowEdges = windowEdges;
+  rootLiveTree();
+}
+
+std::optional<LivePath::Path> LivePath::route(VertexId a, VertexId b,
+                                              const std::optional<SphereWindow>& window) {
   if (mesh_.componentOf(a) != mesh_.componentOf(b)) {
     reason_ = NoPathReason::DifferentComponent;
     return std::nullopt;
   }
-  if (a == b) return std::vector<VertexId>{a};
-  // Edits are rare: a fresh tree per route keeps them independent of the live tree's state.
-  if (options_.method == WrapMethod::Livelane) {
-    routeTree_.reset(weights_, a, SphereWindow{mesh_.point(a), options_.windowRadius(mesh_)});
+  if (a == b) return Path{a};
+  if (window) {
+    routeTree_.reset(weights_, a, window);
     if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
-    // Not reachable inside a's window (a moved seed, or the closing segment): unrestricted.
+    // Not reachable inside the window (a moved seed, or the closing segment): unrestricted.
   }
   routeTree_.reset(weights_, a);
   if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
@@ -131,13 +118,99 @@ std::optional<std::vector<VertexId>> LivePath::route(VertexId a, VertexId b) {
   return std::nullopt;
 }
 
+std::vector<VertexId> LivePath::markSegments(const std::function<bool(int)>& keep) {
+  if (blocked_.empty()) blocked_.assign(static_cast<size_t>(mesh_.vertexCount()), 0);
+  std::vector<VertexId> marked;
+  for (int j = 0; j < static_cast<int>(feature_.segments.size()); ++j) {
+    if (!keep(j)) continue;
+    for (VertexId v : feature_.segments[static_cast<size_t>(j)])
+      if (!blocked_[v]) {
+        blocked_[v] = 1;
+        marked.push_back(v);
+      }
+  }
+  return marked;
+}
+
+void LivePath::unmark(const std::vector<VertexId>& marked) {
+  for (VertexId v : marked) blocked_[v] = 0;
+}
+
+LivePath::Path LivePath::avoidMarked(Path plain, VertexId a, VertexId b,
+                                     const std::optional<SphereWindow>& window) {
+  if (plain.size() < 3 ||
+      std::none_of(plain.begin() + 1, plain.end() - 1, [&](VertexId v) { return blocked_[v]; }))
+    return plain;
+  const uint8_t blockedA = blocked_[a], blockedB = blocked_[b];
+  blocked_[a] = blocked_[b] = 0;
+  routeTree_.setBlocked(blocked_);
+  auto around = route(a, b, window);
+  routeTree_.setBlocked({});
+  blocked_[a] = blockedA;
+  blocked_[b] = blockedB;
+  reason_ = NoPathReason::None;
+  return around ? std::move(*around) : std::move(plain);
+}
+
+std::optional<LivePath::Path> LivePath::routeSimple(VertexId a, VertexId b,
+                                                    const std::optional<SphereWindow>& window,
+                                                    const std::function<bool(int)>& keep) {
+  auto plain = route(a, b, window);
+  if (!plain) return plain;
+  const std::vector<VertexId> marked = markSegments(keep);
+  Path result = avoidMarked(std::move(*plain), a, b, window);
+  unmark(marked);
+  return result;
+}
+
+void LivePath::removeSpikesBefore(int index) {
+  auto& seeds = feature_.seeds;
+  auto& segments = feature_.segments;
+  // Seed `index` joins segments index - 1 and index; a spike there is u -> a -> u.
+  while (index >= 1 && index < static_cast<int>(segments.size()) &&
+         seeds[static_cast<size_t>(index)].kind == SeedKind::Automatic) {
+    const Path& in = segments[static_cast<size_t>(index - 1)];
+    const Path& out = segments[static_cast<size_t>(index)];
+    if (in.size() < 2 || out.size() < 2 || in[in.size() - 2] != out[1]) return;
+    const VertexId from = seeds[static_cast<size_t>(index - 1)].vertex;
+    const VertexId spike = seeds[static_cast<size_t>(index)].vertex;
+    const VertexId to = seeds[static_cast<size_t>(index + 1) % seeds.size()].vertex;
+    std::optional<SphereWindow> window = laneWindow(from);
+    if (window) window->alsoCentre = mesh_.point(spike);
+    auto merged =
+        routeSimple(from, to, window, [&](int j) { return j != index - 1 && j != index; });
+    if (!merged) return;
+    segments[static_cast<size_t>(index - 1)] = std::move(*merged);
+    segments.erase(segments.begin() + index);
+    seeds.erase(seeds.begin() + index);
+    --index;  // the merged segment may make a spike at its own start seed
+  }
+}
+
+void LivePath::commitSegment(VertexId to, SeedKind kind) {
+  const VertexId from = feature_.seeds.back().vertex;
+  const int index = static_cast<int>(feature_.segments.size());
+  // The live path is the tree path; it stays unless it runs over the feature itself.
+  Path path = hovered_ == to ? live_ : liveTree_.pathTo(to);
+  if (!feature_.segments.empty()) {
+    const std::vector<VertexId> marked = markSegments([](int) { return true; });
+    path = avoidMarked(std::move(path), from, to, laneWindow(from));
+    unmark(marked);
+  }
+  feature_.segments.push_back(std::move(path));
+  feature_.seeds.push_back(Seed{to, kind});
+  removeSpikesBefore(index);
+  ++commits_;
+  rootLiveTree();
+}
+
 std::optional<std::vector<VertexId>> LivePath::hover(VertexId cursor) {
   live_.clear();
   hovered_ = -1;
-  if (seeds_.empty()) return noPath(NoPathReason::NoSeed);
-  if (finished_) return noPath(NoPathReason::Finished);
+  if (feature_.seeds.empty()) return noPath(NoPathReason::NoSeed);
+  if (feature_.finished) return noPath(NoPathReason::Finished);
   if (!validVertex(cursor)) return noPath(NoPathReason::InvalidVertex);
-  const VertexId s = seeds_.back().vertex;
+  const VertexId s = feature_.seeds.back().vertex;
   if (mesh_.componentOf(s) != mesh_.componentOf(cursor))
     return noPath(NoPathReason::DifferentComponent);
   if (options_.method == WrapMethod::Livelane) return hoverLane(cursor);
@@ -154,7 +227,7 @@ std::optional<std::vector<VertexId>> LivePath::hoverLane(VertexId cursor) {
   // Each round either commits the last inside cursor (at most once after a new seed) or
   // moves the seed strictly nearer to the cursor, so the loop ends; the bound guards bugs.
   for (int round = 0; round <= 2 * mesh_.vertexCount() + 2; ++round) {
-    const VertexId s = seeds_.back().vertex;
+    const VertexId s = feature_.seeds.back().vertex;
     if (liveTree_.isSettled(cursor)) {
       live_ = liveTree_.pathTo(cursor);
       hovered_ = cursor;
@@ -180,62 +253,49 @@ std::optional<std::vector<VertexId>> LivePath::hoverLane(VertexId cursor) {
       if (target >= 0 && best >= (mesh_.point(s) - c).squaredNorm()) target = -1;
       if (target < 0) return noPath(NoPathReason::OutsideLane);
     }
-    segments_.push_back(liveTree_.pathTo(target));
-    seeds_.push_back(Seed{target, SeedKind::Automatic});
-    rootLiveTree();
+    commitSegment(target, SeedKind::Automatic);
   }
   return noPath(NoPathReason::OutsideLane);
 }
 
-void LivePath::commitLive(SeedKind kind) {
-  segments_.push_back(live_);
-  seeds_.push_back(Seed{hovered_, kind});
-  rootLiveTree();
-}
-
 bool LivePath::commit() {
-  if (!active()) return fail(seeds_.empty() ? NoPathReason::NoSeed : NoPathReason::Finished);
+  if (!active()) return fail(feature_.seeds.empty() ? NoPathReason::NoSeed : NoPathReason::Finished);
   if (hovered_ < 0 || live_.size() < 2) return fail(NoPathReason::NothingToCommit);
-  commitLive(SeedKind::User);
+  commitSegment(hovered_, SeedKind::User);
   reason_ = NoPathReason::None;
   return true;
 }
 
 bool LivePath::undoLastSeed() {
-  if (seeds_.empty()) return fail(NoPathReason::NoSeed);
-  if (closed_) {
-    segments_.pop_back();
-    closed_ = false;
+  if (feature_.seeds.empty()) return fail(NoPathReason::NoSeed);
+  if (feature_.closed) {
+    feature_.segments.pop_back();
+    feature_.closed = false;
   } else {
-    if (seeds_.size() < 2) return fail(NoPathReason::TooFewSeeds);
-    seeds_.pop_back();
-    segments_.pop_back();
+    if (feature_.seeds.size() < 2) return fail(NoPathReason::TooFewSeeds);
+    feature_.seeds.pop_back();
+    feature_.segments.pop_back();
   }
-  finished_ = false;
+  feature_.finished = false;
   reason_ = NoPathReason::None;
   rootLiveTree();
   return true;
 }
 
 bool LivePath::closeLoop() {
-  if (seeds_.empty()) return fail(NoPathReason::NoSeed);
-  if (closed_) return fail(NoPathReason::Finished);
-  if (seeds_.size() < 2) return fail(NoPathReason::TooFewSeeds);
+  if (feature_.seeds.empty()) return fail(NoPathReason::NoSeed);
+  if (feature_.closed) return fail(NoPathReason::Finished);
+  if (feature_.seeds.size() < 2) return fail(NoPathReason::TooFewSeeds);
+  const VertexId last = feature_.seeds.back().vertex, first = feature_.seeds.front().vertex;
   // The closing segment avoids the feature's own vertices, so a loop does not run back along
   // itself (with two seeds it would otherwise be the first segment reversed). Where no such
   // route exists, the plain shortest path closes the loop.
-  std::vector<uint8_t> blocked(mesh_.vertexCount(), 0);
-  for (const auto& segment : segments_)
-    for (VertexId v : segment) blocked[v] = 1;
-  blocked[seeds_.back().vertex] = blocked[seeds_.front().vertex] = 0;
-  routeTree_.setBlocked(blocked);
-  auto path = route(seeds_.back().vertex, seeds_.front().vertex);
-  routeTree_.setBlocked({});
-  if (!path) path = route(seeds_.back().vertex, seeds_.front().vertex);
+  auto path = routeSimple(last, first, laneWindow(last), [](int) { return true; });
   if (!path) return false;
-  segments_.push_back(std::move(*path));
-  closed_ = true;
-  finished_ = true;
+  feature_.segments.push_back(std::move(*path));
+  feature_.closed = true;
+  feature_.finished = true;
+  removeSpikesBefore(static_cast<int>(feature_.segments.size()) - 1);
   live_.clear();
   hovered_ = -1;
   reason_ = NoPathReason::None;
@@ -244,95 +304,110 @@ bool LivePath::closeLoop() {
 
 void LivePath::finish() {
   if (!active()) return;
-  if (hovered_ >= 0 && live_.size() >= 2) {
-    commitLive(SeedKind::User);
-  } else if (hovered_ >= 0 && hovered_ == seeds_.back().vertex) {
-    // The end cursor sits on the current seed (e.g. an automatic one): it ends the feature.
-    seeds_.back().kind = SeedKind::User;
-  }
-  finished_ = true;
+  if (hovered_ >= 0 && live_.size() >= 2) commitSegment(hovered_, SeedKind::User);
+  // The end (the cursor, or the current seed it sits on) is the user's.
+  feature_.seeds.back().kind = SeedKind::User;
+  feature_.finished = true;
   live_.clear();
   hovered_ = -1;
   reason_ = NoPathReason::None;
 }
 
 bool LivePath::moveSeed(int index, VertexId vertex) {
-  const int n = static_cast<int>(seeds_.size());
+  const int n = static_cast<int>(feature_.seeds.size());
   if (index < 0 || index >= n) return fail(NoPathReason::BadIndex);
   if (!validVertex(vertex)) return fail(NoPathReason::InvalidVertex);
-  std::vector<Seed> seeds = seeds_;
-  seeds[index] = Seed{vertex, SeedKind::User};
+  const FeaturePath before = feature_;
+  feature_.seeds[static_cast<size_t>(index)] = Seed{vertex, SeedKind::User};
   // Segment i runs from seed i to seed (i + 1) mod n; only those touching `index` change.
-  std::vector<std::pair<int, std::vector<VertexId>>> rerouted;
-  for (int i = 0; i < static_cast<int>(segments_.size()); ++i) {
-    const int a = i, b = (i + 1) % n;
-    if (a != index && b != index) continue;
-    auto path = route(seeds[a].vertex, seeds[b].vertex);
-    if (!path) return false;
-    rerouted.emplace_back(i, std::move(*path));
+  auto touching = [&](int i) { return i == index || (i + 1) % n == index; };
+  std::vector<int> pending;
+  for (int i = 0; i < static_cast<int>(feature_.segments.size()); ++i)
+    if (touching(i)) pending.push_back(i);
+  for (size_t k = 0; k < pending.size(); ++k) {
+    const int i = pending[k];
+    // Avoid every other segment, except the touching ones not routed again yet.
+    const auto notPending = [&](int j) {
+      return std::find(pending.begin() + static_cast<long>(k), pending.end(), j) == pending.end();
+    };
+    auto path = routeSimple(feature_.seeds[static_cast<size_t>(i)].vertex,
+                            feature_.seeds[static_cast<size_t>((i + 1) % n)].vertex,
+                            laneWindow(feature_.seeds[static_cast<size_t>(i)].vertex), notPending);
+    if (!path) {
+      const NoPathReason why = reason_;
+      feature_ = before;
+      return fail(why);
+    }
+    feature_.segments[static_cast<size_t>(i)] = std::move(*path);
   }
-  seeds_ = std::move(seeds);
-  for (auto& [i, path] : rerouted) segments_[i] = std::move(path);
   reason_ = NoPathReason::None;
   if (index == n - 1 && active()) rootLiveTree();
   return true;
 }
 
 bool LivePath::deleteSeed(int index) {
-  const int n = static_cast<int>(seeds_.size());
+  auto& seeds = feature_.seeds;
+  auto& segments = feature_.segments;
+  const int n = static_cast<int>(seeds.size());
   if (index < 0 || index >= n) return fail(NoPathReason::BadIndex);
   if (n == 1) {
-    seeds_.clear();
-    segments_.clear();
-    closed_ = finished_ = false;
+    seeds.clear();
+    segments.clear();
+    feature_.closed = feature_.finished = false;
     rootLiveTree();
     reason_ = NoPathReason::None;
     return true;
   }
-  if (closed_ && n == 2) {
+  if (feature_.closed && n == 2) {
     // One seed left: no loop any more.
-    seeds_.erase(seeds_.begin() + index);
-    segments_.clear();
-    closed_ = false;
+    seeds.erase(seeds.begin() + index);
+    segments.clear();
+    feature_.closed = false;
     reason_ = NoPathReason::None;
     return true;
   }
-  const bool lastOpen = !closed_ && index == n - 1;
-  if (!closed_ && (index == 0 || index == n - 1)) {
-    segments_.erase(index == 0 ? segments_.begin() : segments_.end() - 1);
+  const bool lastOpen = !feature_.closed && index == n - 1;
+  if (!feature_.closed && (index == 0 || index == n - 1)) {
+    segments.erase(index == 0 ? segments.begin() : segments.end() - 1);
   } else {
     const int prev = (index - 1 + n) % n, next = (index + 1) % n;
-    auto path = route(seeds_[prev].vertex, seeds_[next].vertex);
-    if (!path) return false;
     // Segments prev -> index and index -> next become one.
+    const int in = prev, out = index;
+    auto path = routeSimple(seeds[static_cast<size_t>(prev)].vertex,
+                            seeds[static_cast<size_t>(next)].vertex,
+                            laneWindow(seeds[static_cast<size_t>(prev)].vertex),
+                            [&](int j) { return j != in && j != out; });
+    if (!path) return false;
     if (index == 0) {
-      segments_.erase(segments_.begin());
-      segments_.back() = std::move(*path);
+      segments.erase(segments.begin());
+      segments.back() = std::move(*path);
     } else {
-      segments_.erase(segments_.begin() + index);
-      segments_[index - 1] = std::move(*path);
+      segments.erase(segments.begin() + index);
+      segments[static_cast<size_t>(index - 1)] = std::move(*path);
     }
   }
-  seeds_.erase(seeds_.begin() + index);
+  seeds.erase(seeds.begin() + index);
   reason_ = NoPathReason::None;
   if (lastOpen && active()) rootLiveTree();
   return true;
 }
 
 std::optional<int> LivePath::insertSeed(VertexId onPath) {
-  const int n = static_cast<int>(seeds_.size());
-  for (const Seed& s : seeds_)
+  auto& seeds = feature_.seeds;
+  auto& segments = feature_.segments;
+  const int n = static_cast<int>(seeds.size());
+  for (const Seed& s : seeds)
     if (s.vertex == onPath) return noPath(NoPathReason::NotOnPath);
-  for (int i = 0; i < static_cast<int>(segments_.size()); ++i) {
-    const std::vector<VertexId>& seg = segments_[i];
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+    const Path& seg = segments[static_cast<size_t>(i)];
     for (size_t k = 1; k + 1 < seg.size(); ++k) {
       if (seg[k] != onPath) continue;
-      std::vector<VertexId> head(seg.begin(), seg.begin() + k + 1);
-      std::vector<VertexId> tail(seg.begin() + k, seg.end());
-      segments_[i] = std::move(head);
-      segments_.insert(segments_.begin() + i + 1, std::move(tail));
+      Path head(seg.begin(), seg.begin() + static_cast<long>(k) + 1);
+      Path tail(seg.begin() + static_cast<long>(k), seg.end());
+      segments[static_cast<size_t>(i)] = std::move(head);
+      segments.insert(segments.begin() + i + 1, std::move(tail));
       // Segment i ends at seed i + 1 (the closing one at seed 0): the new seed goes there.
-      seeds_.insert(seeds_.begin() + std::min(i + 1, n), Seed{onPath, SeedKind::User});
+      seeds.insert(seeds.begin() + std::min(i + 1, n), Seed{onPath, SeedKind::User});
       reason_ = NoPathReason::None;
       return i + 1;
     }
@@ -340,37 +415,59 @@ std::optional<int> LivePath::insertSeed(VertexId onPath) {
   return noPath(NoPathReason::NotOnPath);
 }
 
-bool LivePath::setWeights(std::span<const float> weights) {
-  if (static_cast<int>(weights.size()) != mesh_.directedEdgeCount())
-    throw InvalidArgument("live path: weights of the wrong size");
-  const std::span<const float> old = weights_;
-  weights_ = weights;
-  if (seeds_.empty()) return true;
-  const int n = static_cast<int>(seeds_.size());
-  std::vector<std::vector<VertexId>> segments;
-  for (int i = 0; i < static_cast<int>(segments_.size()); ++i) {
-    auto path = route(seeds_[i].vertex, seeds_[(i + 1) % n].vertex);
+bool LivePath::reroute() {
+  if (feature_.seeds.empty()) return true;
+  const FeaturePath before = feature_;
+  const int count = static_cast<int>(before.segments.size());
+  // In the order the segments were traced, each avoiding the ones before it: the same
+  // feature as tracing it again through the same seeds.
+  feature_.segments.clear();
+  feature_.seeds.resize(1);
+  for (int i = 0; i < count; ++i) {
+    const bool closing = before.closed && i == count - 1;
+    const VertexId a = feature_.seeds.back().vertex;
+    const Seed next = closing ? before.seeds.front() : before.seeds[static_cast<size_t>(i) + 1];
+    auto path = routeSimple(a, next.vertex, laneWindow(a), [](int) { return true; });
     if (!path) {
-      weights_ = old;
+      const NoPathReason why = reason_;
+      feature_ = before;
       rootLiveTree();
-      return false;
+      return fail(why);
     }
-    segments.push_back(std::move(*path));
+    feature_.segments.push_back(std::move(*path));
+    if (!closing) feature_.seeds.push_back(next);
+    removeSpikesBefore(static_cast<int>(feature_.segments.size()) - 1);
   }
-  segments_ = std::move(segments);
   rootLiveTree();
   reason_ = NoPathReason::None;
   return true;
 }
 
-std::vector<VertexId> LivePath::featurePath() const {
-  std::vector<VertexId> path;
-  if (seeds_.empty()) return path;
-  path.push_back(seeds_.front().vertex);
-  for (const auto& seg : segments_)
-    for (VertexId v : seg)
-      if (path.back() != v) path.push_back(v);
-  return path;
+bool LivePath::setWeights(std::span<const float> weights) {
+  if (static_cast<int>(weights.size()) != mesh_.directedEdgeCount())
+    throw InvalidArgument("live path: weights of the wrong size");
+  const std::span<const float> old = weights_;
+  weights_ = weights;
+  if (!reroute()) {
+    weights_ = old;
+    rootLiveTree();
+    return false;
+  }
+  return true;
+}
+
+void LivePath::rebindWeights(std::span<const float> weights) {
+  if (static_cast<int>(weights.size()) != mesh_.directedEdgeCount())
+    throw InvalidArgument("live path: weights of the wrong size");
+  weights_ = weights;
+  rootLiveTree();
+}
+
+const ShortestPathTree& LivePath::fullTree(VertexId root) {
+  if (!validVertex(root)) throw InvalidArgument("live path: tree root out of range");
+  routeTree_.reset(weights_, root);
+  routeTree_.growAll();
+  return routeTree_;
 }
 
 TraceResult traceFeature(const Mesh& mesh, const FieldSet& fields, const TraceOptions& options) {
@@ -411,13 +508,20 @@ TraceResult traceFeature(const Mesh& mesh, std::span<const float> weights,
   live.finish();
   if (options.closed && !live.closeLoop()) return failWith(live.reason());
 
+  return traceResultOf(mesh, live.feature());
+}
+
+TraceResult traceResultOf(const Mesh& mesh, const FeaturePath& feature) {
+  TraceResult result;
   result.found = true;
-  result.vertexPath = live.featurePath();
-  for (const Seed& s : live.seeds())
+  result.vertexPath = feature.path();
+  for (const Seed& s : feature.seeds)
     (s.kind == SeedKind::User ? result.seeds : result.autoSeeds).push_back(s.vertex);
-  result.segments = live.segments();
-  result.closed = live.closed();
+  result.segments = feature.segments;
+  result.closed = feature.closed;
   result.length = pathLength(mesh, result.vertexPath);
+  result.repeatedVertices = feature.repeatedVertices();
+  result.feature = feature;
   return result;
 }
 

@@ -2,6 +2,7 @@
 // readings of ALGORITHMS.md section 5, and traceFeature() for the headless CLI.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -9,19 +10,10 @@
 
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/mesh.h"
+#include "core/wrap/feature_path.h"
 #include "core/wrap/shortest_path_tree.h"
 
 namespace meshwire::core {
-
-enum class WrapMethod { Scissors, Livewire, Livelane };
-std::string toString(WrapMethod method);              // "scissors", "livewire", "livelane"
-WrapMethod parseWrapMethod(const std::string& name);  // throws InvalidArgument
-
-enum class SeedKind { User, Automatic };
-struct Seed {
-  VertexId vertex = -1;
-  SeedKind kind = SeedKind::User;
-};
 
 // Why a hover or an edit produced no path.
 enum class NoPathReason {
@@ -46,19 +38,34 @@ struct LivePathOptions {
   double windowRadius(const Mesh& mesh) const;
 };
 
-// Stateful: the GUI calls hover() on every mouse move. Seeds s_0..s_k; segments()[i] is the
-// path s_i -> s_{i+1} (both ends included); a closed feature has one more segment s_k -> s_0.
-// Every segment is the tree path of its start seed (ties by lowest id), so scissors and
-// livewire give identical features. Failures leave the state unchanged and set reason()
-// (except that livelane's automatic seeds placed before a failing hover stay).
+// The one feature editor (the GUI, the CLI and the filters all edit through it). Stateful: the
+// GUI calls hover() on every mouse move. It holds one feature (FeaturePath) at a time: the one
+// being traced, or a committed one load()ed for an edit. Its two shortest-path trees are
+// allocated once per mesh and reused by every hover and edit. Every segment is the tree path of
+// its start seed (ties by lowest id), so scissors and livewire give identical features.
+// Simple paths (ALGORITHMS.md section 5): a segment that would revisit a vertex of another
+// segment is routed again with those vertices blocked, and a livelane automatic seed where the
+// path arrives and leaves along the same vertex (a spike) is removed, its two segments routed
+// again as one inside the union of their windows; user seeds never move. Where no route avoids
+// a repeat, the plain route stays and feature().repeatedVertices() reports it.
+// Failures leave the state unchanged and set reason() (except that livelane's automatic seeds
+// placed before a failing hover stay).
 class LivePath {
  public:
   // `weights` (per directed edge, CSR order, >= 0) must outlive the LivePath; after changing
-  // their values call setWeights() (the live tree is grown incrementally from them).
+  // their values call setWeights() or rebindWeights() (the live tree grows from them).
   LivePath(const Mesh& mesh, std::span<const float> weights, LivePathOptions options = {});
 
   // Clears everything and puts the first (user) seed. Returns false on a bad id.
   bool start(VertexId seed);
+  // Makes `feature` the edited one (its method becomes the editor's). An unfinished feature
+  // resumes live tracing from its last seed. Costs a copy, not a tree: the trees are reused.
+  void load(FeaturePath feature);
+  // No feature at all (hover() then fails with NoSeed).
+  void clear();
+  // Another livelane window (the loaded feature keeps its method); the live tree is rooted
+  // again, committed segments stay.
+  void setWindow(std::optional<double> window, double windowEdges);
   // The live path from the current (last) seed to `cursor`, seed first; nullopt with reason()
   // if there is none. Livelane may commit automatic seeds first (ALGORITHMS.md section 5):
   // when the cursor is outside the window (or not reachable inside it) the live path to the
@@ -67,16 +74,19 @@ class LivePath {
   // id on ties) is used; repeated until the cursor is inside. If that nearest vertex is no
   // nearer to the cursor than the seed, no progress is possible: nullopt, OutsideLane.
   std::optional<std::vector<VertexId>> hover(VertexId cursor);
-  // Fixes the live path as a segment; the hovered vertex becomes the next user seed.
+  // Fixes the live path as a segment; the hovered vertex becomes the next user seed. The
+  // committed segment avoids the feature's own vertices where it can (see above), so it may
+  // differ from the live path where that touched the feature.
   bool commit();
   // Removes the last seed and the segment leading to it (reopens a closed loop first). The
   // previous seed becomes current and live tracing resumes. False when only the first is left.
   bool undoLastSeed();
   // Adds the path last seed -> first seed (livelane: the window of the last seed if the first
-  // is reached inside it, else unrestricted) and ends live tracing. Needs two seeds.
+  // is reached inside it, else unrestricted), off the feature's own vertices where possible,
+  // and ends live tracing. Needs two seeds.
   bool closeLoop();
   // Ends live tracing, committing the live path first if there is one (Enter in the GUI);
-  // the end vertex is a user seed.
+  // the end vertex is a user seed (an automatic seed there becomes one).
   void finish();
   // Edits: only the one or two segments touching the seed are re-routed (and the closing one).
   // Nothing changes if a re-route fails (e.g. different component).
@@ -85,30 +95,62 @@ class LivePath {
   // Makes an interior vertex of a segment a user seed, splitting that segment in two without
   // re-routing (a suffix of a shortest path is a shortest path). Returns the new seed index.
   std::optional<int> insertSeed(VertexId onPath);
-  // New weights (another --cost): re-routes every segment between the same seeds.
+  // Routes every segment again between the same seeds on the current weights (Re-route);
+  // false (feature unchanged) when a segment has no path.
+  bool reroute();
+  // New weights (another --cost) and reroute(); on failure the old weights stay.
   bool setWeights(std::span<const float> weights);
+  // New weights without re-routing the committed segments (the GUI keeps them until asked):
+  // only the live tree is rooted again.
+  void rebindWeights(std::span<const float> weights);
+  // The whole shortest-path tree from `root` on the current weights, for display (paper
+  // Fig. 4a); valid until the next edit.
+  const ShortestPathTree& fullTree(VertexId root);
 
-  const std::vector<Seed>& seeds() const { return seeds_; }
-  const std::vector<std::vector<VertexId>>& segments() const { return segments_; }
+  const FeaturePath& feature() const { return feature_; }
+  const std::vector<Seed>& seeds() const { return feature_.seeds; }
+  const std::vector<std::vector<VertexId>>& segments() const { return feature_.segments; }
   // The live (uncommitted) path of the last successful hover; empty if none.
   const std::vector<VertexId>& livePath() const { return live_; }
   // The committed feature: segments joined, first seed first, joint duplicates removed. A
   // closed feature ends with its first seed again (so its length includes the closure).
-  std::vector<VertexId> featurePath() const;
-  bool closed() const { return closed_; }
-  bool active() const { return !seeds_.empty() && !finished_; }
+  std::vector<VertexId> featurePath() const { return feature_.path(); }
+  bool closed() const { return feature_.closed; }
+  bool active() const { return !feature_.seeds.empty() && !feature_.finished; }
+  // Bumped by every segment committed (hover() commits livelane's automatic seeds), so a
+  // caller sees at once whether a hover changed the feature.
+  uint64_t commitCount() const { return commits_; }
   NoPathReason reason() const { return reason_; }
   std::string reasonText() const { return describe(reason_); }
   const LivePathOptions& options() const { return options_; }
   WrapMethod method() const { return options_.method; }
 
  private:
+  using Path = std::vector<VertexId>;
   // Roots the live tree at the current seed (full tree for scissors, window for livelane).
   void rootLiveTree();
-  // Path a -> b with the tree of a (livelane: a's window if b is reached inside it).
-  std::optional<std::vector<VertexId>> route(VertexId a, VertexId b);
-  std::optional<std::vector<VertexId>> hoverLane(VertexId cursor);
-  void commitLive(SeedKind kind);
+  // The livelane window of a seed vertex (nullopt for the other methods).
+  std::optional<SphereWindow> laneWindow(VertexId seed) const;
+  // Path a -> b with the tree of a: inside `window` if b is reached there, else unrestricted.
+  std::optional<Path> route(VertexId a, VertexId b, const std::optional<SphereWindow>& window);
+  // Marks the vertices of every segment j with keep(j) in blocked_; returns them to unmark.
+  std::vector<VertexId> markSegments(const std::function<bool(int)>& keep);
+  void unmark(const std::vector<VertexId>& marked);
+  // `plain` if no interior vertex of it is marked, else the route a -> b around the marked
+  // vertices (a and b stay open), or `plain` where there is none.
+  Path avoidMarked(Path plain, VertexId a, VertexId b, const std::optional<SphereWindow>& window);
+  // route(), then, if the path revisits a vertex of a segment j with keep(j), again with
+  // those vertices blocked (a and b stay open); the plain route where no other exists.
+  std::optional<Path> routeSimple(VertexId a, VertexId b,
+                                  const std::optional<SphereWindow>& window,
+                                  const std::function<bool(int)>& keep);
+  // After segment `index` (from seed `index`) was routed: removes the spikes at automatic
+  // seeds it made, merging segments (a failed merge leaves the spike).
+  void removeSpikesBefore(int index);
+  // Appends the live tree's path to `to` (off the feature's own vertices where possible) as a
+  // segment ending in a seed of `kind`, then removes a spike it made.
+  void commitSegment(VertexId to, SeedKind kind);
+  std::optional<Path> hoverLane(VertexId cursor);
   bool fail(NoPathReason reason);
   std::nullopt_t noPath(NoPathReason reason) {
     reason_ = reason;
@@ -121,13 +163,12 @@ class LivePath {
   LivePathOptions options_;
   ShortestPathTree liveTree_;
   ShortestPathTree routeTree_;
-  std::vector<Seed> seeds_;
-  std::vector<std::vector<VertexId>> segments_;
+  FeaturePath feature_;
+  std::vector<uint8_t> blocked_;  // routeSimple's marks, 1 byte a vertex, allocated at first use
   std::vector<VertexId> live_;
   VertexId hovered_ = -1;
   std::optional<VertexId> lastInside_;  // livelane: last inside cursor since the seed
-  bool closed_ = false;
-  bool finished_ = false;
+  uint64_t commits_ = 0;
   NoPathReason reason_ = NoPathReason::None;
 };
 
@@ -151,6 +192,9 @@ struct TraceResult {
   std::vector<std::vector<VertexId>> segments;
   bool closed = false;
   double length = 0.0;  // model units, of vertexPath
+  // Vertices the path visits twice where no simple route existed (ascending; empty normally).
+  std::vector<VertexId> repeatedVertices;
+  FeaturePath feature;  // the editor's feature, the one value every layer converts from
   NoPathReason reason = NoPathReason::None;
   std::string noPathReason;  // empty when found
 };
@@ -161,8 +205,7 @@ TraceResult traceFeature(const Mesh& mesh, const FieldSet& fields, const TraceOp
 // The same on any weight array (tests, length-only anchors).
 TraceResult traceFeature(const Mesh& mesh, std::span<const float> weights,
                          const TraceOptions& options);
-
-// Sum of the Euclidean lengths of consecutive path edges.
-double pathLength(const Mesh& mesh, std::span<const VertexId> path);
+// The result fields of a found feature (the one place they are derived from a FeaturePath).
+TraceResult traceResultOf(const Mesh& mesh, const FeaturePath& feature);
 
 }  // namespace meshwire::core

@@ -38,7 +38,10 @@ void ShortestPathTree::reset(std::span<const float> weights, VertexId source,
 }
 
 bool ShortestPathTree::insideWindow(VertexId v) const {
-  return (mesh_.point(v) - window_->centre).squaredNorm() <= window_->radius * window_->radius;
+  const Vec3& p = mesh_.point(v);
+  const double r2 = window_->radius * window_->radius;
+  return (p - window_->centre).squaredNorm() <= r2 ||
+         (window_->alsoCentre && (p - *window_->alsoCentre).squaredNorm() <= r2);
 }
 
 template <bool kWindowed>

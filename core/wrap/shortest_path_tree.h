@@ -14,10 +14,13 @@
 
 namespace meshwire::core {
 
-// Livelane's virtual sphere: only vertices with |p - centre| <= radius are entered.
+// Livelane's virtual sphere: only vertices with |p - centre| <= radius are entered. When an
+// automatic seed is removed, its two segments are routed again inside the union of both seeds'
+// windows: `alsoCentre` is the second sphere's centre (same radius).
 struct SphereWindow {
   Vec3 centre = Vec3::Zero();
   double radius = 0.0;
+  std::optional<Vec3> alsoCentre;
 };
 
 // One shortest-path tree, rooted at a source, over non-negative per-directed-edge weights

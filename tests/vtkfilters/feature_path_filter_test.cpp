@@ -177,7 +177,7 @@ TEST(TraceExport, LivelaneAutomaticSeedsAreKind2) {
   const core::TraceResult result = core::traceFeature(mesh, fields, trace);
   ASSERT_TRUE(result.found) << result.noPathReason;
   ASSERT_FALSE(result.autoSeeds.empty());
-  const vtk::ExportFeature feature = vtk::exportFeatureOf(result, trace.method);
+  const vtk::ExportFeature feature = vtk::exportFeatureOf(result.feature);
   EXPECT_EQ(feature.method, 2);
   ASSERT_EQ(feature.seedPositions.size(), result.autoSeeds.size() + 2);
   EXPECT_EQ(feature.seedKinds.front(), 1);

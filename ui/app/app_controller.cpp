@@ -416,7 +416,13 @@ QString AppController::recoveryFile() const { return QString::fromStdString(reco
 
 bool AppController::recoveryAvailable() {
   std::error_code ec;
-  return std::filesystem::is_regular_file(recoveryFilePath(), ec);
+  if (!std::filesystem::is_regular_file(recoveryFilePath(), ec)) return false;
+  // A session without a feature holds nothing the user could lose: it is not offered.
+  try {
+    return !readSession(recoveryFilePath()).features.empty();
+  } catch (const std::exception&) {
+    return true;  // unreadable: offer it, loading says what is wrong with it
+  }
 }
 
 void AppController::clearRecovery() {

@@ -274,7 +274,7 @@ void FeatureScene::updateFeatures(const Document& document) {
   }
 }
 
-void FeatureScene::updateLive(const Document& document) {
+void FeatureScene::updateLive(Document& document) {
   if (!document.hasMesh()) return;
   const core::Mesh& mesh = document.mesh();
   const Document::Hover& hover = document.lastHover();
@@ -322,9 +322,8 @@ void FeatureScene::updateLive(const Document& document) {
   const bool showTree = root && method == core::WrapMethod::Scissors &&
                         document.toolSettings().showTree && document.fieldsReady();
   if (showTree && (*root != treeRoot_ || treeRevision_ != document.revision())) {
-    core::ShortestPathTree tree(mesh);
-    tree.reset(document.fields().weight, *root);
-    tree.growAll();
+    // The editor's own tree (the same one it routes with), grown whole for display.
+    const core::ShortestPathTree& tree = *document.seeding().fullTree(*root);
     vtkNew<vtkPoints> points;
     points->SetNumberOfPoints(mesh.vertexCount());
     for (VertexId v = 0; v < mesh.vertexCount(); ++v) {

@@ -28,7 +28,7 @@ class FeatureScene {
   // Rebuilds the feature actors (paths, curves, seeds, region) from the document.
   void updateFeatures(const Document& document);
   // Marker, trajectory, live path, window sphere and tree from the last hover.
-  void updateLive(const Document& document);
+  void updateLive(Document& document);
   void clear();
 
   // The live path as drawn (point ids are the mesh vertices, in order): tests read it.

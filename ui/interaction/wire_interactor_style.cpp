@@ -100,9 +100,24 @@ void WireInteractorStyle::OnMouseMove() {
       Superclass::OnMouseMove();
       return;
     }
-    dragging_ = true;
+    dragging_ = document_->beginSeedDrag(grabbedSeed_->first, grabbedSeed_->second);
+    if (!dragging_) {
+      pressed_ = false;
+      report(false, SeedMovedEvent);
+      return;
+    }
   }
   hoverAt(pos[0], pos[1]);
+  if (dragging_) {
+    // The dragged seed follows the (snapped) cursor and its segments re-route at once.
+    try {
+      const VertexId target = document_->lastHover().cursor;
+      if (target >= 0) document_->dragSeedTo(target);  // the scene redraws on the change
+    } catch (const std::exception& e) {
+      message_ = e.what();
+      InvokeEvent(ActionFailedEvent, const_cast<char*>(message_.c_str()));
+    }
+  }
   render();
 }
 
@@ -175,9 +190,9 @@ void WireInteractorStyle::OnLeftButtonUp() {
       dragging_ = false;
       hoverAt(pos[0], pos[1]);
       const VertexId target = document_->lastHover().cursor;
-      if (target >= 0)
-        report(document_->moveSeed(grabbedSeed_->first, grabbedSeed_->second, target),
-               SeedMovedEvent);
+      const bool moved = target < 0 || document_->dragSeedTo(target);
+      document_->endSeedDrag();
+      report(moved, SeedMovedEvent);
       grabbedSeed_.reset();
       render();
       return;

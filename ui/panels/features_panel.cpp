@@ -22,11 +22,14 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   reroute_ = new QPushButton(tr("Re-route"));
   reroute_->setToolTip(
       tr("Route the selected feature again through its seeds with the current weights"));
+  rerouteAll_ = new QPushButton(tr("Re-route all"));
+  rerouteAll_->setToolTip(tr("Route every finished feature again with the current weights"));
   region_ = new QPushButton(tr("Export region..."));
   region_->setToolTip(tr("Alt+click inside a closed feature selects its region"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(delete_);
   buttons->addWidget(reroute_);
+  buttons->addWidget(rerouteAll_);
   buttons->addWidget(region_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -59,6 +62,7 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   connect(reroute_, &QPushButton::clicked, this, [this] {
     if (const int row = selectedFeature(); row >= 0) document_->rerouteFeature(row);
   });
+  connect(rerouteAll_, &QPushButton::clicked, this, [this] { document_->rerouteAll(); });
   connect(region_, &QPushButton::clicked, this, &FeaturesPanel::exportRegionRequested);
   refresh();
 }

@@ -32,6 +32,7 @@ class FeaturesPanel : public QWidget {
   QTableWidget* table_;
   QPushButton* delete_;
   QPushButton* reroute_;
+  QPushButton* rerouteAll_;
   QPushButton* region_;
   bool refreshing_ = false;
 };

@@ -1,0 +1,71 @@
+// FeaturePath: the joined path, seed positions and repeat check every layer reads from.
+#include "core/wrap/feature_path.h"
+
+#include <algorithm>
+
+#include "core/mesh/errors.h"
+
+namespace meshwire::core {
+
+std::string toString(WrapMethod method) {
+  switch (method) {
+    case WrapMethod::Scissors:
+      return "scissors";
+    case WrapMethod::Livewire:
+      return "livewire";
+    case WrapMethod::Livelane:
+      return "livelane";
+  }
+  return "livewire";
+}
+
+WrapMethod parseWrapMethod(const std::string& name) {
+  if (name == "scissors") return WrapMethod::Scissors;
+  if (name == "livewire") return WrapMethod::Livewire;
+  if (name == "livelane") return WrapMethod::Livelane;
+  throw InvalidArgument("unknown method '" + name + "' (scissors, livewire, livelane)");
+}
+
+std::vector<VertexId> FeaturePath::path() const {
+  std::vector<VertexId> out;
+  if (seeds.empty()) return out;
+  out.push_back(seeds.front().vertex);
+  for (const auto& segment : segments)
+    for (VertexId v : segment)
+      if (out.back() != v) out.push_back(v);
+  return out;
+}
+
+std::vector<int> FeaturePath::seedPositions() const {
+  std::vector<int> positions;
+  if (seeds.empty()) return positions;
+  positions.push_back(0);
+  int at = 0;
+  for (const auto& segment : segments) {
+    if (segment.size() < 2) continue;
+    at += static_cast<int>(segment.size()) - 1;
+    positions.push_back(at);
+  }
+  if (closed && positions.size() > 1) positions.pop_back();
+  return positions;
+}
+
+std::vector<VertexId> FeaturePath::repeatedVertices() const {
+  std::vector<VertexId> visited = path();
+  if (closed && visited.size() > 1 && visited.back() == visited.front()) visited.pop_back();
+  std::sort(visited.begin(), visited.end());
+  std::vector<VertexId> repeated;
+  for (size_t i = 1; i < visited.size(); ++i)
+    if (visited[i] == visited[i - 1] && (repeated.empty() || repeated.back() != visited[i]))
+      repeated.push_back(visited[i]);
+  return repeated;
+}
+
+double pathLength(const Mesh& mesh, std::span<const VertexId> path) {
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i)
+    length += (mesh.point(path[i]) - mesh.point(path[i - 1])).norm();
+  return length;
+}
+
+}  // namespace meshwire::core

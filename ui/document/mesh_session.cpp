@@ -1,0 +1,71 @@
+// MeshSession: the mesh, its content hash and its one field cache.
+#include "ui/document/mesh_session.h"
+
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+#include "core/smooth/closest_point.h"
+
+namespace meshwire::ui {
+namespace {
+
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  uint64_t h = 1469598103934665603ULL;
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const std::streamsize n = in.gcount();
+    for (std::streamsize i = 0; i < n; ++i) {
+      h ^= static_cast<uint8_t>(buffer[static_cast<size_t>(i)]);
+      h *= 1099511628211ULL;
+    }
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+}  // namespace
+
+MeshSession::MeshSession() = default;
+MeshSession::~MeshSession() = default;
+
+void MeshSession::setMesh(core::LoadedMesh mesh) {
+  meshFields_.reset();
+  surface_.reset();
+  fieldSet_ = nullptr;
+  fieldsReady_ = false;
+  meshHash_ = fileHash(mesh.path);
+  mesh_ = std::make_unique<core::LoadedMesh>(std::move(mesh));
+  meshFields_ = std::make_unique<core::MeshFields>(mesh_->mesh, fieldOptions_);
+}
+
+void MeshSession::setFieldOptions(const core::FieldOptions& options) {
+  fieldOptions_ = options;
+  if (meshFields_) {
+    meshFields_->setOptions(options);
+    fieldsReady_ = false;
+  }
+}
+
+void MeshSession::updateFields(const core::ProgressCallback& progress) {
+  if (!meshFields_) return;
+  fieldsReady_ = false;
+  fieldSet_ = &meshFields_->update(progress);
+}
+
+bool MeshSession::publishFields() {
+  if (!meshFields_ || fieldSet_ == nullptr) return false;
+  fieldsReady_ = true;
+  return true;
+}
+
+const core::TriangleClosestPoint& MeshSession::surface() const {
+  if (!surface_) surface_ = std::make_unique<core::TriangleClosestPoint>(mesh());
+  return *surface_;
+}
+
+}  // namespace meshwire::ui
