@@ -20,6 +20,8 @@ if(TARGET meshwire-cli)
   add_subdirectory(cli)
 endif()
 if(TARGET meshwire_ui)
+  # The document's parts run without a Qt event loop: plain GoogleTest, no display.
+  meshwire_test(meshwire_tests_document DIR document DEPS meshwire_ui meshwire_core_sample)
   add_subdirectory(ui)
 endif()
 meshwire_test(meshwire_tests_core_robustness DIR core/robustness DEPS meshwire_core)

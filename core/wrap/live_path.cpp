@@ -172,9 +172,20 @@ void LivePath::removeSpikesBefore(int index) {
     const Path& in = segments[static_cast<size_t>(index - 1)];
     const Path& out = segments[static_cast<size_t>(index)];
     if (in.size() < 2 || out.size() < 2 || in[in.size() - 2] != out[1]) return;
+    const size_t next = static_cast<size_t>(index + 1) % seeds.size();
     const VertexId from = seeds[static_cast<size_t>(index - 1)].vertex;
     const VertexId spike = seeds[static_cast<size_t>(index)].vertex;
-    const VertexId to = seeds[static_cast<size_t>(index + 1) % seeds.size()].vertex;
+    const VertexId to = seeds[next].vertex;
+    if (from == to && next != 0) {
+      // Out and straight back to the same vertex: both segments go, and the two seeds there
+      // become one (the user's, if either is).
+      if (seeds[next].kind == SeedKind::User) seeds[static_cast<size_t>(index - 1)].kind = SeedKind::User;
+      segments.erase(segments.begin() + index - 1, segments.begin() + index + 1);
+      seeds.erase(seeds.begin() + index, seeds.begin() + index + 2);
+      // The seed where the spike started may now make one with the segment before it.
+      --index;
+      continue;
+    }
     std::optional<SphereWindow> window = laneWindow(from);
     if (window) window->alsoCentre = mesh_.point(spike);
     auto merged =
@@ -187,19 +198,39 @@ void LivePath::removeSpikesBefore(int index) {
   }
 }
 
+void LivePath::routeAroundSeed(VertexId seed, int except) {
+  auto& segments = feature_.segments;
+  for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
+    if (j == except) continue;
+    const Path& seg = segments[static_cast<size_t>(j)];
+    if (seg.size() < 3 || std::find(seg.begin() + 1, seg.end() - 1, seed) == seg.end() - 1)
+      continue;
+    // A new seed on an earlier segment's interior: that segment goes around it if it can.
+    std::vector<VertexId> marked = markSegments([&](int k) { return k != j; });
+    const VertexId a = seg.front(), b = seg.back();
+    Path around = avoidMarked(seg, a, b, laneWindow(a));
+    unmark(marked);
+    segments[static_cast<size_t>(j)] = std::move(around);
+  }
+}
+
 void LivePath::commitSegment(VertexId to, SeedKind kind) {
   const VertexId from = feature_.seeds.back().vertex;
   const int index = static_cast<int>(feature_.segments.size());
-  // The live path is the tree path; it stays unless it runs over the feature itself.
-  Path path = hovered_ == to ? live_ : liveTree_.pathTo(to);
-  if (!feature_.segments.empty()) {
-    const std::vector<VertexId> marked = markSegments([](int) { return true; });
-    path = avoidMarked(std::move(path), from, to, laneWindow(from));
+  feature_.segments.push_back(hovered_ == to ? live_ : liveTree_.pathTo(to));
+  feature_.seeds.push_back(Seed{to, kind});
+  const size_t before = feature_.seeds.size();
+  // A spike at the automatic seed it leaves removes that seed (the two segments become one);
+  // otherwise the new segment keeps the tree path unless it runs over the feature itself.
+  removeSpikesBefore(index);
+  if (feature_.seeds.size() == before && index > 0) {
+    const std::vector<VertexId> marked =
+        markSegments([&](int j) { return j != index; });
+    Path& added = feature_.segments.back();
+    added = avoidMarked(std::move(added), from, to, laneWindow(from));
     unmark(marked);
   }
-  feature_.segments.push_back(std::move(path));
-  feature_.seeds.push_back(Seed{to, kind});
-  removeSpikesBefore(index);
+  routeAroundSeed(to, static_cast<int>(feature_.segments.size()) - 1);
   ++commits_;
   rootLiveTree();
 }

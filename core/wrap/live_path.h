@@ -147,6 +147,9 @@ class LivePath {
   // After segment `index` (from seed `index`) was routed: removes the spikes at automatic
   // seeds it made, merging segments (a failed merge leaves the spike).
   void removeSpikesBefore(int index);
+  // Earlier segments (all but `except`) whose interior holds the new seed `seed` are routed
+  // again around the rest of the feature, where they can.
+  void routeAroundSeed(VertexId seed, int except);
   // Appends the live tree's path to `to` (off the feature's own vertices where possible) as a
   // segment ending in a seed of `kind`, then removes a spike it made.
   void commitSegment(VertexId to, SeedKind kind);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include <algorithm>
@@ -51,6 +52,24 @@ Path freshRoute(const Mesh& mesh, const std::vector<float>& w, VertexId a, Verte
   t.reset(w, a);
   t.growUntilSettled(b);
   return t.pathTo(b);
+}
+
+// The simple-path rule of ALGORITHMS.md section 5, re-derived: the fresh route, or where its
+// interior touches a vertex of `others`, the route with those vertices blocked (a, b open).
+Path simpleRoute(const Mesh& mesh, const std::vector<float>& w, VertexId a, VertexId b,
+                 const std::vector<Path>& others) {
+  Path plain = freshRoute(mesh, w, a, b);
+  std::vector<uint8_t> blocked(static_cast<size_t>(mesh.vertexCount()), 0);
+  for (const Path& p : others)
+    for (VertexId v : p) blocked[static_cast<size_t>(v)] = 1;
+  bool touches = false;
+  for (size_t i = 1; i + 1 < plain.size(); ++i) touches = touches || blocked[plain[i]] != 0;
+  if (!touches) return plain;
+  blocked[static_cast<size_t>(a)] = blocked[static_cast<size_t>(b)] = 0;
+  ShortestPathTree t(mesh);
+  t.setBlocked(blocked);
+  t.reset(w, a);
+  return t.growUntilSettled(b) ? t.pathTo(b) : plain;
 }
 
 TEST(LivePath, ScissorsHoverWalksTheFullTree) {
@@ -273,17 +292,67 @@ TEST(LivePath, EditsRerouteOnlyTheAffectedSegments) {
   const auto closedBefore = live.segments();
   const VertexId first = 1 * n + 1;
   ASSERT_TRUE(live.moveSeed(0, first));
-  EXPECT_EQ(live.segments()[0], freshRoute(mesh, w, first, live.seeds()[1].vertex));
+  // Segment 0 is routed first (avoiding the untouched 1 and 2), then the closing one.
+  const Path seg0 = simpleRoute(mesh, w, first, live.seeds()[1].vertex,
+                                {closedBefore[1], closedBefore[2]});
+  EXPECT_EQ(live.segments()[0], seg0);
   EXPECT_EQ(live.segments()[1], closedBefore[1]);
   EXPECT_EQ(live.segments()[2], closedBefore[2]);
-  EXPECT_EQ(live.segments()[3], freshRoute(mesh, w, live.seeds()[3].vertex, first));
+  EXPECT_EQ(live.segments()[3], simpleRoute(mesh, w, live.seeds()[3].vertex, first,
+                                            {seg0, closedBefore[1], closedBefore[2]}));
+  EXPECT_TRUE(live.feature().repeatedVertices().empty());
   // Deleting the first seed of a loop: the closing segment goes to the new first seed.
+  const auto beforeLoopDelete = live.segments();
   ASSERT_TRUE(live.deleteSeed(0));
   EXPECT_EQ(live.seeds().size(), 3u);
   EXPECT_EQ(live.segments().size(), 3u);
   EXPECT_EQ(live.segments().back(),
-            freshRoute(mesh, w, live.seeds()[2].vertex, live.seeds()[0].vertex));
+            simpleRoute(mesh, w, live.seeds()[2].vertex, live.seeds()[0].vertex,
+                        {beforeLoopDelete[1], beforeLoopDelete[2]}));
   EXPECT_EQ(live.featurePath().front(), live.featurePath().back());
+  EXPECT_TRUE(live.feature().repeatedVertices().empty());
+}
+
+TEST(LivePath, LivelaneRemovesTheAutomaticSeedsOfASpike) {
+  // A strip; the cursor runs right far past the small window, then comes back: the automatic
+  // seeds placed on the way out would make spikes (u -> a -> u). They go, and the segments
+  // they joined are routed again as one; the user's first and last seeds stay.
+  Mesh mesh(grid(40, 2));
+  auto w = edgeWeights(mesh, [](int, int) { return 1.0f; });
+  auto middle = [](int x) { return 41 + x; };
+  std::vector<VertexId> cursor;
+  for (int x = 5; x <= 25; ++x) cursor.push_back(middle(x));
+  for (int x = 24; x >= 12; --x) cursor.push_back(middle(x));
+  TraceResult r = traceFeature(mesh, w,
+                               {.method = WrapMethod::Livelane, .cursor = cursor, .windowEdges = 3.0});
+  ASSERT_TRUE(r.found) << r.noPathReason;
+  EXPECT_TRUE(r.repeatedVertices.empty());
+  EXPECT_EQ(r.vertexPath.front(), middle(5));
+  EXPECT_EQ(r.vertexPath.back(), middle(12));
+  // No seed is left beyond where the feature ends: those were the spikes' tips.
+  for (VertexId a : r.autoSeeds) EXPECT_LE(mesh.point(a).x(), 12.0) << a;
+  for (size_t i = 1; i + 1 < r.vertexPath.size(); ++i)
+    EXPECT_NE(r.vertexPath[i - 1], r.vertexPath[i + 1]);
+  // The path itself does not go past x = 12 either.
+  for (VertexId v : r.vertexPath) EXPECT_LE(mesh.point(v).x(), 12.0 + 1e-9) << v;
+}
+
+TEST(LivePath, ReportsTheRepeatWhereNoSimpleRouteExists) {
+  // Seed 17 sits between the diagonal 0 -> 255 and the way back 255 -> 17: the two walls
+  // enclose it, so the path on to 200 cannot avoid the first segment.
+  Mesh mesh(grid(15, 15));
+  auto w = edgeWeights(mesh, [](int, int) { return 1.0f; });
+  TraceResult r = traceFeature(mesh, w, {.seeds = {0, 255, 17, 200}});
+  ASSERT_TRUE(r.found);
+  std::map<VertexId, int> visits;
+  for (VertexId v : r.vertexPath) ++visits[v];
+  std::vector<VertexId> repeated;
+  for (const auto& [v, n] : visits)
+    if (n > 1) repeated.push_back(v);
+  EXPECT_FALSE(repeated.empty());
+  EXPECT_EQ(r.repeatedVertices, repeated);
+  // A simple route exists for an open feature 0 -> 255 -> 240: none is reported.
+  EXPECT_TRUE(traceFeature(mesh, w, {.seeds = {0, 255, 240}}).repeatedVertices.empty());
 }
 
 TEST(LivePath, ReversedSeedsGiveTheReversedPathForSymmetricWeights) {
@@ -327,16 +396,25 @@ TEST(LivePath, LivewireOnTheFlyEqualsScissorsFullTree) {
 TEST(LivePath, DeterministicWithTies) {
   Mesh mesh(grid(15, 15));
   auto w = edgeWeights(mesh, [](int, int) { return 1.0f; });  // ties everywhere
-  TraceOptions o{.seeds = {0, 255, 17, 200}, .closed = true};
+  TraceOptions o{.seeds = {0, 255, 240, 200}, .closed = true};
   TraceResult first = traceFeature(mesh, w, o);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(traceFeature(mesh, w, o).vertexPath, first.vertexPath);
-  // Every open segment is the reference tree's path (ties: the lowest (distance, id) parent).
+  // Every open segment is the reference tree's path (ties: the lowest (distance, id) parent)
+  // unless that path runs over an earlier segment: then it is routed around it.
   ASSERT_EQ(first.segments.size(), 4u);
+  std::vector<Path> earlier;
   for (size_t i = 0; i + 1 < first.segments.size(); ++i) {
     const Path& seg = first.segments[i];
     auto ref = test::referenceTree(mesh, w, seg.front());
-    EXPECT_EQ(seg, test::referencePath(ref, seg.back()));
+    const Path reference = test::referencePath(ref, seg.back());
+    bool touches = false;
+    for (size_t k = 1; k + 1 < reference.size(); ++k)
+      for (const Path& p : earlier) touches = touches || std::count(p.begin(), p.end(), reference[k]);
+    if (!touches) EXPECT_EQ(seg, reference) << i;
+    EXPECT_EQ(seg, simpleRoute(mesh, w, seg.front(), seg.back(), earlier)) << i;
+    earlier.push_back(seg);
   }
+  EXPECT_TRUE(first.repeatedVertices.empty());
   // The closing segment avoids the feature's own vertices (a loop does not run back on itself).
   std::set<VertexId> used;
   for (size_t i = 0; i + 1 < first.segments.size(); ++i)

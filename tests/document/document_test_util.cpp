@@ -1,0 +1,62 @@
+// Fixtures of the headless document tests.
+#include "tests/document/document_test_util.h"
+
+#include "core/fields/mesh_fields.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/molar_generator.h"
+#include "tests/support/test_meshes.h"
+#include "vtkfilters/read_mesh.h"
+
+namespace meshwire::test {
+
+std::optional<core::LoadedMesh> loadCgalMesh(const std::string& name) {
+  const std::string path = cgalMesh(name);
+  if (path.empty()) return std::nullopt;
+  return vtk::readMesh(path);
+}
+
+core::LoadedMesh generatedMolar() {
+  return core::makeLoadedMesh("molar.off", core::generateMolar({}).geometry);
+}
+
+core::LoadedMesh generatedCreaseBlock() {
+  return core::makeLoadedMesh("crease-block.off", core::generateCreaseBlock({}).geometry);
+}
+
+void openInDocument(ui::Document& document, core::LoadedMesh mesh) {
+  document.setMesh(std::move(mesh));
+  document.updateFields();
+  document.fieldsUpdated();
+}
+
+bool traceInDocument(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
+                     const std::vector<core::VertexId>& vertices) {
+  ui::ToolSettings tools = document.toolSettings();
+  tools.method = method;
+  tools.snap = snap;
+  document.setToolSettings(tools);
+  const bool lane = method == core::WrapMethod::Livelane;
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    document.hover(vertices[i]);
+    if ((!lane || i == 0) && !document.placeSeed()) return false;
+  }
+  return closed ? document.closeFeature() : document.finishFeature();
+}
+
+core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, bool snap,
+                               bool closed, const std::vector<core::VertexId>& vertices) {
+  const core::FieldOptions options;
+  core::MeshFields fields(mesh, options);
+  const core::FieldSet& set = fields.update();
+  core::FeatureRequest request;
+  request.method = method;
+  request.closed = closed;
+  request.snap = snap;
+  request.snapOptions.wd = options.cost.wd;
+  request.windowRadius = 8.0 * mesh.meanEdgeLength();
+  request.cursorMode = method == core::WrapMethod::Livelane;
+  core::FeatureTracer tracer(mesh, set, request);
+  return tracer.trace(vertices);
+}
+
+}  // namespace meshwire::test
