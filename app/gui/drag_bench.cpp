@@ -6,6 +6,7 @@
 #include <chrono>
 #include <random>
 
+#include "core/wrap/live_path.h"
 #include "core/wrap/shortest_path_tree.h"
 #include "ui/app/app_controller.h"
 
@@ -70,19 +71,34 @@ nlohmann::json runDragBench(ui::AppController& controller, int moves) {
   out["seed_vertices"] = {first, middle, last};
 
   // The drag: a random walk of one edge a move, kept within a few rings of the middle seed.
-  std::vector<double> times;
+  std::vector<core::VertexId> walk;
   core::VertexId at = middle;
-  if (feature >= 0 && doc.beginSeedDrag(feature, 1)) {
-    const double reach = 6.0 * mesh.meanEdgeLength();
-    for (int i = 0; i < moves; ++i) {
-      const int degree = mesh.edgeEnd(at) - mesh.edgeBegin(at);
-      if (degree == 0) break;
-      std::uniform_int_distribution<int> pick(0, degree - 1);
-      core::VertexId next = mesh.edgeTarget(mesh.edgeBegin(at) + pick(random));
-      if ((mesh.point(next) - mesh.point(middle)).norm() > reach) next = middle;
-      at = next;
+  const double reach = 6.0 * mesh.meanEdgeLength();
+  for (int i = 0; i < moves; ++i) {
+    const int degree = mesh.edgeEnd(at) - mesh.edgeBegin(at);
+    if (degree == 0) break;
+    std::uniform_int_distribution<int> pick(0, degree - 1);
+    core::VertexId next = mesh.edgeTarget(mesh.edgeBegin(at) + pick(random));
+    if ((mesh.point(next) - mesh.point(middle)).norm() > reach) next = middle;
+    at = next;
+    walk.push_back(at);
+  }
+  std::vector<double> times, editorTimes;
+  if (feature >= 0) {
+    // The editor alone on the same feature and walk: the share of the move that is routing.
+    core::LivePath editor(mesh, doc.fields().weight);
+    editor.load(doc.features()[static_cast<size_t>(feature)].core());
+    for (core::VertexId v : walk) {
       const auto start = Clock::now();
-      doc.dragSeedTo(at);  // re-routes both segments; the scene updates on the change
+      editor.moveSeed(1, v);
+      editorTimes.push_back(
+          std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+  }
+  if (feature >= 0 && doc.beginSeedDrag(feature, 1)) {
+    for (core::VertexId v : walk) {
+      const auto start = Clock::now();
+      doc.dragSeedTo(v);  // re-routes both segments; the scene updates on the change
       times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     }
     doc.endSeedDrag();
@@ -91,6 +107,7 @@ nlohmann::json runDragBench(ui::AppController& controller, int moves) {
   out["moves"] = times.size();
   out["drag_median_ms"] = quantile(times, 0.5);
   out["drag_p90_ms"] = quantile(times, 0.9);
+  out["editor_move_median_ms"] = quantile(editorTimes, 0.5);
   out["edges_per_side"] = kEdgesPerSide;
   return out;
 }

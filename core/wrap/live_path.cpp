@@ -112,11 +112,32 @@ std::optional<LivePath::Path> LivePath::route(VertexId a, VertexId b,
     if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
     // Not reachable inside the window (a moved seed, or the closing segment): unrestricted.
   }
-  routeTree_.reset(weights_, a);
-  if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
+  if (routeBlocked_) {
+    routeTree_.reset(weights_, a);
+    if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
+  } else if (ShortestPathTree& tree = treeFrom(a); tree.growUntilSettled(b)) {
+    return tree.pathTo(b);
+  }
   reason_ = NoPathReason::DifferentComponent;
   return std::nullopt;
 }
+
+ShortestPathTree& LivePath::treeFrom(VertexId a) {
+  for (int k = 0; k < 2; ++k)
+    if (keptTrees_[k] && keptRoots_[k] == a) {
+      lastKept_ = k;
+      return *keptTrees_[k];
+    }
+  // The slot not used last: the other one is likely the drag's fixed neighbour.
+  const int k = keptTrees_[0] ? 1 - lastKept_ : 0;
+  if (!keptTrees_[k]) keptTrees_[k] = std::make_unique<ShortestPathTree>(mesh_);
+  keptTrees_[k]->reset(weights_, a);
+  keptRoots_[k] = a;
+  lastKept_ = k;
+  return *keptTrees_[k];
+}
+
+void LivePath::forgetKeptTrees() { keptRoots_[0] = keptRoots_[1] = -1; }
 
 std::vector<VertexId> LivePath::markSegments(const std::function<bool(int)>& keep) {
   if (blocked_.empty()) blocked_.assign(static_cast<size_t>(mesh_.vertexCount()), 0);
@@ -144,7 +165,9 @@ LivePath::Path LivePath::avoidMarked(Path plain, VertexId a, VertexId b,
   const uint8_t blockedA = blocked_[a], blockedB = blocked_[b];
   blocked_[a] = blocked_[b] = 0;
   routeTree_.setBlocked(blocked_);
+  routeBlocked_ = true;
   auto around = route(a, b, window);
+  routeBlocked_ = false;
   routeTree_.setBlocked({});
   blocked_[a] = blockedA;
   blocked_[b] = blockedB;
@@ -479,8 +502,10 @@ bool LivePath::setWeights(std::span<const float> weights) {
     throw InvalidArgument("live path: weights of the wrong size");
   const std::span<const float> old = weights_;
   weights_ = weights;
+  forgetKeptTrees();
   if (!reroute()) {
     weights_ = old;
+    forgetKeptTrees();
     rootLiveTree();
     return false;
   }
@@ -490,7 +515,8 @@ bool LivePath::setWeights(std::span<const float> weights) {
 void LivePath::rebindWeights(std::span<const float> weights) {
   if (static_cast<int>(weights.size()) != mesh_.directedEdgeCount())
     throw InvalidArgument("live path: weights of the wrong size");
-  weights_ = weights;
+  weights_ = weights;  // the same array may hold new values: kept trees are stale
+  forgetKeptTrees();
   rootLiveTree();
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -131,6 +132,12 @@ class LivePath {
   void rootLiveTree();
   // The livelane window of a seed vertex (nullopt for the other methods).
   std::optional<SphereWindow> laneWindow(VertexId seed) const;
+  // A routing tree rooted at `a` on the current weights, from two kept trees: a seed drag
+  // re-routes from the same fixed neighbour seed on every move, and a kept tree only grows
+  // further (its settled prefix is final), so that segment costs a path walk. The second tree
+  // is allocated at first need (one-shot traces rarely route twice).
+  ShortestPathTree& treeFrom(VertexId a);
+  void forgetKeptTrees();
   // Path a -> b with the tree of a: inside `window` if b is reached there, else unrestricted.
   std::optional<Path> route(VertexId a, VertexId b, const std::optional<SphereWindow>& window);
   // Marks the vertices of every segment j with keep(j) in blocked_; returns them to unmark.
@@ -165,7 +172,11 @@ class LivePath {
   std::span<const float> weights_;
   LivePathOptions options_;
   ShortestPathTree liveTree_;
-  ShortestPathTree routeTree_;
+  ShortestPathTree routeTree_;  // windowed and blocked routes, and fullTree()
+  std::unique_ptr<ShortestPathTree> keptTrees_[2];
+  VertexId keptRoots_[2] = {-1, -1};
+  int lastKept_ = 0;
+  bool routeBlocked_ = false;  // avoidMarked's route: routeTree_ carries the blocked marks
   FeaturePath feature_;
   std::vector<uint8_t> blocked_;  // routeSimple's marks, 1 byte a vertex, allocated at first use
   std::vector<VertexId> live_;

@@ -298,6 +298,22 @@ void AppController::addFieldArrays() {
   window_->setColorArray(current.isEmpty() ? QStringLiteral("BAC") : current);
 }
 
+void AppController::reportRepeats() {
+  // Where no simple route existed (a dead end, a strip too narrow) the editor keeps the best
+  // route; the user hears of the vertices it visits twice once per edit.
+  const auto& repeats = document_.seeding().lastRepeats();
+  if (repeats.empty() || reportedRepeatsRevision_ == document_.revision()) return;
+  reportedRepeatsRevision_ = document_.revision();
+  QStringList ids;
+  for (size_t i = 0; i < repeats.size() && i < 8; ++i)
+    ids << QString::number(document_.loadedMesh().toFileId(repeats[i]));
+  if (repeats.size() > 8) ids << QStringLiteral("...");
+  LogSink::instance().post(LogSink::Level::Warning,
+                           tr("No simple route: the feature visits %1 vertices twice (%2)")
+                               .arg(repeats.size())
+                               .arg(ids.join(QStringLiteral(", "))));
+}
+
 void AppController::onDocumentChange(Change change) {
   switch (change) {
     case Change::Mesh:
@@ -311,6 +327,8 @@ void AppController::onDocumentChange(Change change) {
       autosave();
       break;
     case Change::Features:
+      reportRepeats();
+      [[fallthrough]];
     case Change::Selection:
       scene_->updateFeatures(document_);
       scene_->updateLive(document_);

@@ -76,6 +76,7 @@ class AppController : public QObject {
 
  private:
   vtkSmartPointer<vtkPolyData> readMeshFile(const QString& path);
+  void reportRepeats();
   void onDocumentChange(Change change);
   void onFieldsFinished(bool ok, const QString& error);
   void addFieldArrays();
@@ -109,6 +110,7 @@ class AppController : public QObject {
   bool restartFields_ = false;
   std::unique_ptr<Session> pendingSession_;
   bool autosave_ = true;
+  uint64_t reportedRepeatsRevision_ = 0;
   bool autosavePending_ = false;
 };
 
