@@ -1,0 +1,32 @@
+// Reads a feature VTP back (the export layout of ALGORITHMS.md section 7, or any VTP of
+// polylines) for measurements and accuracy comparisons along the traced lines.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh_types.h"
+
+namespace meshwire::vtk {
+
+// One polyline cell and the export's arrays on it. Arrays the file lacks are empty (cell
+// arrays: -1), so any VTP of polylines reads, MeshWire's own or another tool's.
+struct FeatureLine {
+  int featureId = -1;  // FeatureId, else the cell's index among the lines
+  int kind = -1;       // Kind: 0 raw path, 1 smoothed, 2 refined
+  int closed = -1;     // Closed
+  int method = -1;     // Method
+  core::Polyline points;
+  std::vector<int64_t> meshVertexId;         // MeshVertexId (file ids, -1: not a vertex)
+  std::vector<int> isSeed;                   // IsSeed
+  std::vector<int> faceId;                   // FaceId
+  std::vector<Eigen::Vector3d> barycentric;  // Barycentric
+};
+
+// Every polyline cell in file order. Throws core::IoError (missing, unreadable) or
+// core::InvalidMesh naming the file (not a VTP, no polylines, non-finite points).
+std::vector<FeatureLine> readFeatureLines(const std::string& path);
+
+}  // namespace meshwire::vtk
