@@ -93,5 +93,7 @@ void registerSnap(CLI::App& app, CommandRunner& runner);
 void registerTrace(CLI::App& app, CommandRunner& runner);
 void registerSample(CLI::App& app, CommandRunner& runner);
 void registerBench(CLI::App& app, CommandRunner& runner);
+void registerMeasure(CLI::App& app, CommandRunner& runner);
+void registerCompare(CLI::App& app, CommandRunner& runner);
 
 }  // namespace meshwire::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   registerTrace(app, runner);
   registerSample(app, runner);
   registerBench(app, runner);
+  registerMeasure(app, runner);
+  registerCompare(app, runner);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
