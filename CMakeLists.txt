@@ -13,6 +13,7 @@ endif()
 option(MESHWIRE_BUILD_GUI "Build the Qt6 desktop application" ON)
 option(MESHWIRE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESHWIRE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(MESHWIRE_PYTHON "Wrap the vtkMeshWire* filters for VTK's Python (python3-vtk9)" ON)
 option(MESHWIRE_WITH_VTK "Build the VTK layers (vtkfilters, ui, app); OFF builds core and its tests only" ON)
 
 if(MESHWIRE_SANITIZE)
@@ -36,7 +37,7 @@ if(MESHWIRE_WITH_VTK AND NOT MESHWIRE_FUZZ)
     CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral FiltersModeling
     FiltersSources IOGeometry IOPLY IOLegacy IOXML IOImage InteractionStyle RenderingCore
     RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionWidgets)
-  add_subdirectory(vtkfilters)
+  include(cmake/MeshWireVtkModule.cmake)
   if(MESHWIRE_BUILD_GUI)
     find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
     add_subdirectory(ui)

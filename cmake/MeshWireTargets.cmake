@@ -17,6 +17,8 @@ function(meshwire_library name)
     return()
   endif()
   add_library(${name} STATIC ${sources})
+  # Linked into the Python extension module too, which is a shared object.
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   meshwire_warnings(${name})

@@ -8,7 +8,10 @@
 
 #include "vtkfilters/polydata_convert.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireBlurFilter);
 
@@ -34,4 +37,3 @@ void vtkMeshWireBlurFilter::Execute(MeshState& state, const core::FieldOptions& 
   output->GetPointData()->SetActiveScalars("BAC");
 }
 
-}  // namespace meshwire::vtk

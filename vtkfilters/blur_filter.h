@@ -4,8 +4,6 @@
 
 #include "vtkfilters/field_filter.h"
 
-namespace meshwire::vtk {
-
 class vtkMeshWireBlurFilter : public vtkMeshWireFieldFilter {
  public:
   static vtkMeshWireBlurFilter* New();
@@ -14,10 +12,10 @@ class vtkMeshWireBlurFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireBlurFilter(const vtkMeshWireBlurFilter&) = delete;
   void operator=(const vtkMeshWireBlurFilter&) = delete;
 
-  // A core::BlurMode: 0 normalized (default), 1 paper, 2 none.
+  // A meshwire::core::BlurMode: 0 normalized (default), 1 paper, 2 none.
   vtkSetClampMacro(BlurMode, int, 0, 2);
   vtkGetMacro(BlurMode, int);
-  void SetBlurMode(core::BlurMode mode) { SetBlurMode(static_cast<int>(mode)); }
+  void SetBlurMode(meshwire::core::BlurMode mode) { SetBlurMode(static_cast<int>(mode)); }
   // n of the n-ring (default 1).
   vtkSetClampMacro(Rings, int, 1, 64);
   vtkGetMacro(Rings, int);
@@ -32,15 +30,14 @@ class vtkMeshWireBlurFilter : public vtkMeshWireFieldFilter {
  protected:
   vtkMeshWireBlurFilter() = default;
   ~vtkMeshWireBlurFilter() override = default;
-  void ApplyOptions(core::FieldOptions& options) const override;
+  void ApplyOptions(meshwire::core::FieldOptions& options) const override;
   int Stage() const override { return 2; }
-  void Execute(MeshState& state, const core::FieldOptions& options, vtkPolyData* input,
-               vtkPolyData* output, vtkInformationVector* outputVector) override;
+  void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
+               vtkPolyData* input, vtkPolyData* output,
+               vtkInformationVector* outputVector) override;
 
   int BlurMode = 0;
   int Rings = 1;
   double Sigma = 1.0;
   bool UseTableSigma = true;
 };
-
-}  // namespace meshwire::vtk

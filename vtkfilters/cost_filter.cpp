@@ -16,7 +16,10 @@
 #include "core/fields/edge_costs.h"
 #include "vtkfilters/polydata_convert.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireCostFilter);
 
@@ -90,4 +93,3 @@ void vtkMeshWireCostFilter::Execute(MeshState& state, const core::FieldOptions& 
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(edges);
 }
 
-}  // namespace meshwire::vtk

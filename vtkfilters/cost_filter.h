@@ -6,8 +6,6 @@
 
 #include "vtkfilters/field_filter.h"
 
-namespace meshwire::vtk {
-
 class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
  public:
   static vtkMeshWireCostFilter* New();
@@ -25,10 +23,10 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   vtkGetMacro(Wg, double);
   vtkSetMacro(Threshold, double);
   vtkGetMacro(Threshold, double);
-  // A core::CostMode: 0 default, 1 paper, 2 length.
+  // A meshwire::core::CostMode: 0 default, 1 paper, 2 length.
   vtkSetClampMacro(CostMode, int, 0, 2);
   vtkGetMacro(CostMode, int);
-  void SetCostMode(core::CostMode mode) { SetCostMode(static_cast<int>(mode)); }
+  void SetCostMode(meshwire::core::CostMode mode) { SetCostMode(static_cast<int>(mode)); }
   // The edge-length term lambda; used only when UseModeLengthWeight is off.
   vtkSetClampMacro(LengthWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(LengthWeight, double);
@@ -43,15 +41,14 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
  protected:
   vtkMeshWireCostFilter();
   ~vtkMeshWireCostFilter() override = default;
-  void ApplyOptions(core::FieldOptions& options) const override;
+  void ApplyOptions(meshwire::core::FieldOptions& options) const override;
   int Stage() const override { return 3; }
-  void Execute(MeshState& state, const core::FieldOptions& options, vtkPolyData* input,
-               vtkPolyData* output, vtkInformationVector* outputVector) override;
+  void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
+               vtkPolyData* input, vtkPolyData* output,
+               vtkInformationVector* outputVector) override;
 
   double Wz = 0.43, Wd = 0.43, Wg = 0.14, Threshold = 0.75;
   int CostMode = 0;
   double LengthWeight = 0.0;
   bool UseModeLengthWeight = true;
 };
-
-}  // namespace meshwire::vtk

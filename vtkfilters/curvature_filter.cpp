@@ -8,7 +8,10 @@
 
 #include "vtkfilters/polydata_convert.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireCurvatureFilter);
 
@@ -29,4 +32,3 @@ void vtkMeshWireCurvatureFilter::Execute(MeshState& state, const core::FieldOpti
   output->GetPointData()->SetActiveScalars("AC");
 }
 
-}  // namespace meshwire::vtk

@@ -4,8 +4,6 @@
 
 #include "vtkfilters/field_filter.h"
 
-namespace meshwire::vtk {
-
 class vtkMeshWireCurvatureFilter : public vtkMeshWireFieldFilter {
  public:
   static vtkMeshWireCurvatureFilter* New();
@@ -14,20 +12,21 @@ class vtkMeshWireCurvatureFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireCurvatureFilter(const vtkMeshWireCurvatureFilter&) = delete;
   void operator=(const vtkMeshWireCurvatureFilter&) = delete;
 
-  // A core::CurvatureKind: 0 normal (default), 1 circle, 2 circle-paper, 3 mean, 4 gauss.
+  // A meshwire::core::CurvatureKind: 0 normal (default), 1 circle, 2 circle-paper, 3 mean, 4 gauss.
   vtkSetClampMacro(CurvatureKind, int, 0, 4);
   vtkGetMacro(CurvatureKind, int);
-  void SetCurvatureKind(core::CurvatureKind kind) { SetCurvatureKind(static_cast<int>(kind)); }
+  void SetCurvatureKind(meshwire::core::CurvatureKind kind) {
+    SetCurvatureKind(static_cast<int>(kind));
+  }
 
  protected:
   vtkMeshWireCurvatureFilter() = default;
   ~vtkMeshWireCurvatureFilter() override = default;
-  void ApplyOptions(core::FieldOptions& options) const override;
+  void ApplyOptions(meshwire::core::FieldOptions& options) const override;
   int Stage() const override { return 1; }
-  void Execute(MeshState& state, const core::FieldOptions& options, vtkPolyData* input,
-               vtkPolyData* output, vtkInformationVector* outputVector) override;
+  void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
+               vtkPolyData* input, vtkPolyData* output,
+               vtkInformationVector* outputVector) override;
 
   int CurvatureKind = 0;
 };
-
-}  // namespace meshwire::vtk

@@ -14,7 +14,10 @@
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/trace_export.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireFeaturePathFilter);
 
@@ -143,4 +146,3 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
   }
 }
 
-}  // namespace meshwire::vtk

@@ -11,8 +11,6 @@
 
 class vtkIdList;
 
-namespace meshwire::vtk {
-
 // Input: a triangle mesh, ideally the output of vtkMeshWireCostFilter (its weights are reused;
 // otherwise the fields are computed with default options). Seeds are MESH vertex ids, i.e. the
 // input's point ids (the CLI converts file ids with LoadedMesh::toVertex). Livelane treats the
@@ -32,13 +30,13 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   // The seeds are copied; changing them marks the filter modified.
   void SetSeeds(vtkIdList* seeds);
   vtkIdList* GetSeeds();
-  // A core::WrapMethod: 0 scissors, 1 livewire (default), 2 livelane.
+  // A meshwire::core::WrapMethod: 0 scissors, 1 livewire (default), 2 livelane.
   vtkSetClampMacro(Method, int, 0, 2);
   vtkGetMacro(Method, int);
   vtkSetMacro(Closed, bool);
   vtkGetMacro(Closed, bool);
   vtkBooleanMacro(Closed, bool);
-  // A core::SmoothMode: 0 none (default), 1 bspline, 2 seed-spline.
+  // A meshwire::core::SmoothMode: 0 none (default), 1 bspline, 2 seed-spline.
   vtkSetClampMacro(SmoothMode, int, 0, 2);
   vtkGetMacro(SmoothMode, int);
   // Distance between smoothed samples, model units; 0 (default): one sample per path vertex.
@@ -70,8 +68,6 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   double WindowEdges = 8.0;
   double Window = 0.0;
   bool UseAbsoluteWindow = false;
-  std::shared_ptr<MeshState> Cache;
+  std::shared_ptr<meshwire::vtk::MeshState> Cache;
   int MeshBuilds = 0;
 };
-
-}  // namespace meshwire::vtk

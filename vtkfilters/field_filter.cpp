@@ -10,7 +10,10 @@
 
 #include "vtkfilters/polydata_convert.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 void vtkMeshWireFieldFilter::PrintSelf(ostream& os, vtkIndent indent) {
   Superclass::PrintSelf(os, indent);
@@ -90,4 +93,3 @@ int vtkMeshWireFieldFilter::RequestData(vtkInformation*, vtkInformationVector** 
   }
 }
 
-}  // namespace meshwire::vtk

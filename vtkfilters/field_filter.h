@@ -1,5 +1,6 @@
 // Common base of the MeshWire field filters (paper 3.2-3.3 as VTK pipeline stages): finds or
-// builds the shared MeshState, runs one stage, copies the input and adds named arrays.
+// builds the shared meshwire::vtk::MeshState, runs one stage, copies the input and adds named
+// arrays.
 #pragma once
 
 #include <vtkPolyDataAlgorithm.h>
@@ -7,8 +8,6 @@
 #include <memory>
 
 #include "vtkfilters/mesh_state.h"
-
-namespace meshwire::vtk {
 
 // RequestData never lets an exception out: on any failure the outputs are emptied,
 // vtkErrorMacro names the problem and it returns 0. AbortExecute cancels between stages
@@ -33,20 +32,20 @@ class vtkMeshWireFieldFilter : public vtkPolyDataAlgorithm {
                   vtkInformationVector* outputVector) override;
 
   // Puts this filter's parameters into `options` (upstream options already there).
-  virtual void ApplyOptions(core::FieldOptions& options) const = 0;
+  virtual void ApplyOptions(meshwire::core::FieldOptions& options) const = 0;
   // 1 curvature, 2 blur, 3 costs.
   virtual int Stage() const = 0;
   // Runs the stage and adds this filter's arrays to `output` (a copy of the input) and to
   // any further output ports.
-  virtual void Execute(MeshState& state, const core::FieldOptions& options, vtkPolyData* input,
-                       vtkPolyData* output, vtkInformationVector* outputVector) = 0;
+  virtual void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
+                       vtkPolyData* input, vtkPolyData* output,
+                       vtkInformationVector* outputVector) = 0;
 
   // The state for `input`: upstream's if attached and current, else this filter's own cache,
   // else a new one built from the input.
-  std::shared_ptr<MeshState> StateFor(vtkPolyData* input, core::FieldOptions& options);
+  std::shared_ptr<meshwire::vtk::MeshState> StateFor(vtkPolyData* input,
+                                                     meshwire::core::FieldOptions& options);
 
-  std::shared_ptr<MeshState> Cache;
+  std::shared_ptr<meshwire::vtk::MeshState> Cache;
   int MeshBuilds = 0;
 };
-
-}  // namespace meshwire::vtk

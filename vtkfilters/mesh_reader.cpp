@@ -8,7 +8,10 @@
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/read_mesh.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireMeshReader);
 
@@ -37,4 +40,3 @@ int vtkMeshWireMeshReader::RequestData(vtkInformation*, vtkInformationVector**,
   }
 }
 
-}  // namespace meshwire::vtk

@@ -6,8 +6,6 @@
 
 #include <string>
 
-namespace meshwire::vtk {
-
 // Output: toPolyData(LoadedMesh): merged points, triangles, "FileId" point array and "RGB"
 // when the file has colours. A bad file gives vtkErrorMacro with readMesh's message (naming the
 // file and element), an empty output and return 0.
@@ -30,5 +28,3 @@ class vtkMeshWireMeshReader : public vtkPolyDataAlgorithm {
 
   std::string FileName;
 };
-
-}  // namespace meshwire::vtk

@@ -76,6 +76,9 @@ const core::FieldSet& MeshState::updateCosts(const core::FieldOptions& options) 
   return fields_;
 }
 
+}  // namespace meshwire::vtk
+
+// vtkMeshWireFieldState is global, as the other VTK classes of this layer.
 vtkStandardNewMacro(vtkMeshWireFieldState);
 
 vtkInformationObjectBaseKey* vtkMeshWireFieldState::KEY() {
@@ -87,18 +90,20 @@ vtkInformationObjectBaseKey* vtkMeshWireFieldState::KEY() {
 vtkMeshWireFieldState* vtkMeshWireFieldState::Find(vtkPolyData* data) {
   if (!data || !data->GetInformation()) return nullptr;
   auto* state = vtkMeshWireFieldState::SafeDownCast(data->GetInformation()->Get(KEY()));
-  if (!state || !state->State || !(state->State->key() == geometryKey(data))) return nullptr;
+  if (!state || !state->State || !(state->State->key() == meshwire::vtk::geometryKey(data))) return nullptr;
   return state;
 }
 
 void vtkMeshWireFieldState::PrintSelf(ostream& os, vtkIndent indent) {
   Superclass::PrintSelf(os, indent);
   os << indent << "Stage: " << Stage << "\n";
-  os << indent << "Curvature: " << core::toString(Options.curvature.kind) << "\n";
-  os << indent << "Blur: " << core::toString(Options.blur.mode) << "\n";
-  os << indent << "Cost: " << core::toString(Options.cost.mode) << "\n";
+  os << indent << "Curvature: " << meshwire::core::toString(Options.curvature.kind) << "\n";
+  os << indent << "Blur: " << meshwire::core::toString(Options.blur.mode) << "\n";
+  os << indent << "Cost: " << meshwire::core::toString(Options.cost.mode) << "\n";
   os << indent << "Vertices: " << (State ? State->mesh().vertexCount() : 0) << "\n";
 }
+
+namespace meshwire::vtk {
 
 const MeshState* meshStateOf(vtkPolyData* output) {
   vtkMeshWireFieldState* state = vtkMeshWireFieldState::Find(output);

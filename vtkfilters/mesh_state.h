@@ -16,7 +16,9 @@ class vtkPolyData;
 class vtkInformationObjectBaseKey;
 class vtkDataObject;
 
-namespace meshwire::vtk {
+// Spelled out: VTK 9.1's wrapper cannot parse `namespace a::b`.
+namespace meshwire {
+namespace vtk {
 
 // Identity of a vtkPolyData's geometry: its point and poly containers and their MTimes.
 // Filters that CopyStructure share these objects, so the key survives the whole chain; any
@@ -67,6 +69,9 @@ class MeshState {
   int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0;
 };
 
+}  // namespace vtk
+}  // namespace meshwire
+
 // Attached to a MeshWire filter's output (in its vtkInformation under KEY()): the shared state
 // and the options the upstream chain used, so the next filter extends rather than recomputes.
 class vtkMeshWireFieldState : public vtkObject {
@@ -81,8 +86,8 @@ class vtkMeshWireFieldState : public vtkObject {
   // The state attached to `data` if its geometry key still matches, else nullptr.
   static vtkMeshWireFieldState* Find(vtkPolyData* data);
 
-  std::shared_ptr<MeshState> State;
-  core::FieldOptions Options;
+  std::shared_ptr<meshwire::vtk::MeshState> State;
+  meshwire::core::FieldOptions Options;
   int Stage = 0;  // 1 curvature, 2 blur, 3 costs
 
  protected:
@@ -90,7 +95,11 @@ class vtkMeshWireFieldState : public vtkObject {
   ~vtkMeshWireFieldState() override = default;
 };
 
+namespace meshwire {
+namespace vtk {
+
 // The shared state behind a MeshWire filter's output (tests count stage runs with it).
 const MeshState* meshStateOf(vtkPolyData* output);
 
-}  // namespace meshwire::vtk
+}  // namespace vtk
+}  // namespace meshwire

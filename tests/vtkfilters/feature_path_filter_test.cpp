@@ -53,10 +53,10 @@ core::LoadedMesh cubeWithDuplicate() {
 
 struct Chain {
   core::LoadedMesh loaded = cubeWithDuplicate();
-  vtkNew<vtk::vtkMeshWireCurvatureFilter> curvature;
-  vtkNew<vtk::vtkMeshWireBlurFilter> blur;
-  vtkNew<vtk::vtkMeshWireCostFilter> cost;
-  vtkNew<vtk::vtkMeshWireFeaturePathFilter> path;
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
+  vtkNew<vtkMeshWireBlurFilter> blur;
+  vtkNew<vtkMeshWireCostFilter> cost;
+  vtkNew<vtkMeshWireFeaturePathFilter> path;
   vtkNew<test::ErrorObserver> errors;
   Chain() {
     curvature->SetInputData(vtk::toPolyData(loaded));

@@ -51,15 +51,15 @@ TEST(FieldFilters, ArraysEqualCoreDirectComputation) {
   core::MeshFields direct(mesh, options);
   const core::FieldSet& expected = direct.update();
 
-  vtkNew<vtk::vtkMeshWireCurvatureFilter> curvature;
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
   curvature->SetInputData(input);
   curvature->SetCurvatureKind(core::CurvatureKind::Circle);
-  vtkNew<vtk::vtkMeshWireBlurFilter> blur;
+  vtkNew<vtkMeshWireBlurFilter> blur;
   blur->SetInputConnection(curvature->GetOutputPort());
   blur->SetRings(2);
   blur->UseTableSigmaOff();
   blur->SetSigma(1.2);
-  vtkNew<vtk::vtkMeshWireCostFilter> cost;
+  vtkNew<vtkMeshWireCostFilter> cost;
   cost->SetInputConnection(blur->GetOutputPort());
   cost->SetCostMode(core::CostMode::Paper);
   cost->SetWz(0.5);
@@ -114,11 +114,11 @@ TEST(FieldFilters, ArraysEqualCoreDirectComputation) {
 
 TEST(FieldFilters, ChainRecomputesOnlyTheChangedStage) {
   vtkSmartPointer<vtkPolyData> input = vtk::toPolyData(core::Mesh(bumpySphere()));
-  vtkNew<vtk::vtkMeshWireCurvatureFilter> curvature;
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
   curvature->SetInputData(input);
-  vtkNew<vtk::vtkMeshWireBlurFilter> blur;
+  vtkNew<vtkMeshWireBlurFilter> blur;
   blur->SetInputConnection(curvature->GetOutputPort());
-  vtkNew<vtk::vtkMeshWireCostFilter> cost;
+  vtkNew<vtkMeshWireCostFilter> cost;
   cost->SetInputConnection(blur->GetOutputPort());
   cost->Update();
 
@@ -170,7 +170,7 @@ TEST(FieldFilters, BadInputGivesAnErrorAndNoArrays) {
   data->SetPolys(polys);
 
   vtkNew<test::ErrorObserver> observer;
-  vtkNew<vtk::vtkMeshWireCurvatureFilter> curvature;
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
   curvature->AddObserver(vtkCommand::ErrorEvent, observer);
   curvature->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
   curvature->SetInputData(data);
@@ -189,7 +189,7 @@ TEST(FieldFilters, BadInputGivesAnErrorAndNoArrays) {
   tris->InsertNextCell(3, t1);
   data->SetPolys(tris);
   vtkNew<test::ErrorObserver> costObserver;
-  vtkNew<vtk::vtkMeshWireCostFilter> cost;
+  vtkNew<vtkMeshWireCostFilter> cost;
   cost->AddObserver(vtkCommand::ErrorEvent, costObserver);
   cost->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, costObserver);
   cost->SetInputData(data);
@@ -204,7 +204,7 @@ TEST(FieldFilters, BadInputGivesAnErrorAndNoArrays) {
 }
 
 TEST(FieldFilters, AbortExecuteCancelsWithEmptyOutput) {
-  vtkNew<vtk::vtkMeshWireCostFilter> cost;
+  vtkNew<vtkMeshWireCostFilter> cost;
   cost->SetInputData(vtk::toPolyData(core::Mesh(bumpySphere())));
   int progressEvents = 0;
   vtkNew<vtkCallbackCommand> abort;

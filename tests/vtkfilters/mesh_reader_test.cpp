@@ -18,9 +18,9 @@ TEST(MeshReaderSource, ReadsOffWithFileIdsIntoAPipeline) {
   const std::string path = test::writeFile("source.off",
                                            "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n"
                                            "3 0 1 2\n3 2 3 4\n");
-  vtkNew<vtk::vtkMeshWireMeshReader> reader;
+  vtkNew<vtkMeshWireMeshReader> reader;
   reader->SetFileName(path.c_str());
-  vtkNew<vtk::vtkMeshWireCurvatureFilter> curvature;
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
   curvature->SetInputConnection(reader->GetOutputPort());
   curvature->Update();
   vtkPolyData* out = curvature->GetOutput();
@@ -34,7 +34,7 @@ TEST(MeshReaderSource, ReadsOffWithFileIdsIntoAPipeline) {
 
 TEST(MeshReaderSource, BadFileIsAnObservedError) {
   const std::string path = test::writeFile("source_bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");
-  vtkNew<vtk::vtkMeshWireMeshReader> reader;
+  vtkNew<vtkMeshWireMeshReader> reader;
   vtkNew<test::ErrorObserver> errors;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
