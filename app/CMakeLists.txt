@@ -15,7 +15,18 @@ if(TARGET meshwire_ui)
   if(gui_sources)
     add_executable(meshwire ${gui_sources})
     target_link_libraries(meshwire PRIVATE meshwire_ui CLI11::CLI11)
-    target_compile_definitions(meshwire PRIVATE MESHWIRE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+    # Resources are found beside the binary, never in the checkout: ../share/meshwire is
+    # /usr/share/meshwire when installed and build/share/meshwire (copied here) when built.
+    target_compile_definitions(meshwire PRIVATE MESHWIRE_RESOURCE_RELATIVE="../share/meshwire")
+    foreach(resource molar.off molar.off.json)
+      add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/meshwire/${resource}
+        COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/resources/${resource}
+          ${CMAKE_BINARY_DIR}/share/meshwire/${resource}
+        DEPENDS ${PROJECT_SOURCE_DIR}/resources/${resource})
+      list(APPEND meshwire_resources ${CMAKE_BINARY_DIR}/share/meshwire/${resource})
+    endforeach()
+    add_custom_target(meshwire_resources DEPENDS ${meshwire_resources})
+    add_dependencies(meshwire meshwire_resources)
     meshwire_warnings(meshwire)
     vtk_module_autoinit(TARGETS meshwire MODULES ${VTK_LIBRARIES})
   endif()

@@ -11,6 +11,7 @@
 #include <QWindow>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,14 @@
 #include "ui/window/main_window.h"
 
 namespace {
+
+// The bundled meshes, relative to this binary (installed or built), not to the checkout.
+std::string resourceDir() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return MESHWIRE_RESOURCE_RELATIVE;
+  return (exe.parent_path() / MESHWIRE_RESOURCE_RELATIVE).lexically_normal().string();
+}
 
 struct Args {
   std::string mesh;
@@ -158,8 +167,7 @@ int run(int argc, char** argv) {
     if (!args.session.empty()) {
       ok = controller.loadSession(QString::fromStdString(args.session), true);
     } else {
-      const std::string mesh =
-          args.mesh.empty() ? std::string(MESHWIRE_RESOURCE_DIR) + "/molar.off" : args.mesh;
+      const std::string mesh = args.mesh.empty() ? resourceDir() + "/molar.off" : args.mesh;
       ok = controller.openMesh(QString::fromStdString(mesh), true);
     }
     if (!ok && headless) {

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The installed package without the checkout: builds the .deb, unpacks it into a scratch root
+# (dpkg-deb -x), hides the checkout and build tree behind empty mounts, and runs the installed
+# meshwire-cli, the Python module (from the scratch root) and meshwire --screenshot (Xvfb).
+source "$(dirname "$0")/common.sh"
+deb=$("$MESHWIRE_ROOT/scripts/package")
+scratch=$(mktemp -d /tmp/meshwire-package.XXXXXX)
+trap 'rm -rf "$scratch"' EXIT
+root="$scratch/root"
+dpkg-deb -x "$deb" "$root"
+dpkg-deb -f "$deb" Depends | grep -q -- '-dev' && { meshwire_log "package depends on -dev packages"; exit 1; }
+meshwire_log "unpacked $(basename "$deb") into $root"
+
+# A private mount namespace: the checkout (and the build tree inside it, or elsewhere) become
+# empty directories for the commands below only.
+unshare --mount env ROOT="$root" WORK="$scratch" CHECKOUT="$MESHWIRE_ROOT" BUILD="$MESHWIRE_BUILD" \
+  bash -euo pipefail -c '
+  mount -t tmpfs none "$CHECKOUT"
+  [ -d "$BUILD" ] && mount -t tmpfs none "$BUILD"
+  [ -z "$(ls -A "$CHECKOUT")" ] || { echo "checkout still visible"; exit 1; }
+  cd "$WORK"
+  cli="$ROOT/usr/bin/meshwire-cli"
+  "$cli" --version | grep -q "^meshwire-cli "
+  "$cli" sample crease-block -o block.off --resolution 8 >/dev/null
+  "$cli" trace block.off --seeds 0,40 -o feature.vtp | /usr/bin/python3 -c "import json, sys; j = json.load(sys.stdin); assert j[\"length\"] > 0, j"
+  "$cli" measure block.off feature.vtp >/dev/null
+  [ -s "$ROOT/usr/share/man/man1/meshwire-cli.1.gz" ]
+  PYTHONPATH="$ROOT/usr/lib/python3/dist-packages" /usr/bin/python3 - "$ROOT" <<PY
+import os, sys
+import meshwire
+root = os.path.realpath(sys.argv[1])
+assert os.path.realpath(meshwire.__file__).startswith(root + os.sep), meshwire.__file__
+features = meshwire.trace("block.off", [[0, 40]])
+assert meshwire.vertex_paths(features)[0][0] == 0
+print("python module from", os.path.dirname(meshwire.__file__))
+PY
+  xvfb-run -a -s "-screen 0 1024x768x24" "$ROOT/usr/bin/meshwire" --screenshot shot.png
+  [ -s shot.png ]
+'
+meshwire_log "package smoke test passed"
