@@ -8,6 +8,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
@@ -27,6 +28,10 @@ vtkDataArray* array(vtkFieldData* data, const char* name, int components) {
 }  // namespace
 
 std::vector<FeatureLine> readFeatureLines(const std::string& path) {
+  return readFeatureFile(path).lines;
+}
+
+FeatureFile readFeatureFile(const std::string& path) {
   const uint64_t size = checkReadableFile(path);
   validateVtp(path, size);
   vtkSmartPointer<vtkPolyData> data;
@@ -59,7 +64,16 @@ std::vector<FeatureLine> readFeatureLines(const std::string& path) {
   vtkDataArray* faceId = array(pd, "FaceId", 1);
   vtkDataArray* barycentric = array(pd, "Barycentric", 3);
 
-  std::vector<FeatureLine> out;
+  FeatureFile file;
+  std::vector<FeatureLine>& out = file.lines;
+  vtkFieldData* fd = data->GetFieldData();
+  for (int i = 0; i < fd->GetNumberOfArrays(); ++i) {
+    auto* strings = vtkStringArray::SafeDownCast(fd->GetAbstractArray(i));
+    const char* name = fd->GetArrayName(i);
+    if (strings && name && std::string(name).rfind("param.", 0) == 0 &&
+        strings->GetNumberOfValues() > 0)
+      file.parameters[std::string(name).substr(6)] = strings->GetValue(0);
+  }
   vtkIdType count = 0;
   const vtkIdType* ids = nullptr;
   lines->InitTraversal();
@@ -88,7 +102,7 @@ std::vector<FeatureLine> readFeatureLines(const std::string& path) {
     }
     out.push_back(std::move(line));
   }
-  return out;
+  return file;
 }
 
 }  // namespace meshwire::vtk

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,15 @@ struct FeatureLine {
   std::vector<Eigen::Vector3d> barycentric;  // Barycentric
 };
 
+struct FeatureFile {
+  std::vector<FeatureLine> lines;
+  // The export's param.<option> field data (the CLI's spelling), keyed by option name.
+  std::map<std::string, std::string> parameters;
+};
+
 // Every polyline cell in file order. Throws core::IoError (missing, unreadable) or
 // core::InvalidMesh naming the file (not a VTP, no polylines, non-finite points).
+FeatureFile readFeatureFile(const std::string& path);
 std::vector<FeatureLine> readFeatureLines(const std::string& path);
 
 }  // namespace meshwire::vtk

@@ -1,10 +1,13 @@
 // `meshwire-cli measure MESH FEATURES.vtp`: per feature its length, seeds and, per point, arc
-// length, position, AC and BAC (paper 3.2, read on the surface) and the turning angle.
+// length, position, AC and BAC (paper 3.2, read on the surface, with the options the export
+// records unless the command line names them) and the turning angle.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <set>
+#include <sstream>
 
 #include "cli_support.h"
 #include "core/fields/mesh_fields.h"
@@ -22,7 +25,41 @@ struct MeasureArgs {
   std::string features;
   std::string csv;
   FieldArgs fields;
+  std::set<std::string> given;  // field options named on the command line
 };
+
+// The options AC and BAC depend on, as the export's param.* spells them.
+const char* const kFieldParameters[] = {"curvature", "blur", "blur-rings", "sigma", "sigma-table"};
+
+// AC and BAC as the features were traced: the export's parameters, unless the command line
+// names an option itself. Returns where the options came from.
+std::string adoptExportFields(FieldArgs& fields, const std::map<std::string, std::string>& params,
+                              const std::set<std::string>& given, const std::string& path) {
+  int adopted = 0;
+  for (const char* name : kFieldParameters) {
+    const auto it = params.find(name);
+    if (it == params.end() || given.count(std::string("--") + name)) continue;
+    const std::string& value = it->second;
+    try {
+      const std::string option = name;
+      if (option == "curvature") fields.curvature = value;
+      if (option == "blur") fields.blur = value;
+      if (option == "blur-rings") fields.blurRings = std::stoi(value);
+      if (option == "sigma")
+        fields.sigma = value == "table" ? std::nullopt : std::optional<double>(std::stod(value));
+      if (option == "sigma-table") {
+        std::vector<double> table;
+        std::stringstream stream(value);
+        for (std::string item; std::getline(stream, item, ',');) table.push_back(std::stod(item));
+        fields.sigmaTable = table;
+      }
+    } catch (const std::exception&) {
+      throw CliError(kBadMesh, path + ": param." + name + " '" + value + "' is not a valid value");
+    }
+    ++adopted;
+  }
+  return adopted == 0 ? "command line" : given.empty() ? "export" : "export and command line";
+}
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
@@ -165,13 +202,23 @@ void writeCsv(const std::string& path, const std::vector<Measured>& features) {
 }
 
 nlohmann::json runMeasure(const MeasureArgs& args) {
-  const core::FieldOptions options = args.fields.toOptions();
+  args.fields.toOptions();  // usage errors first, before any file is read
   const core::LoadedMesh loaded = loadMesh(args.mesh);
-  std::vector<vtk::FeatureLine> lines;
+  vtk::FeatureFile file;
   try {
-    lines = vtk::readFeatureLines(args.features);
+    file = vtk::readFeatureFile(args.features);
   } catch (const std::exception& e) {
     throw CliError(kBadMesh, e.what());
+  }
+  const std::vector<vtk::FeatureLine>& lines = file.lines;
+  FieldArgs fieldArgs = args.fields;
+  const std::string fieldsFrom =
+      adoptExportFields(fieldArgs, file.parameters, args.given, args.features);
+  core::FieldOptions options;
+  try {
+    options = fieldArgs.toOptions();
+  } catch (const CliError& e) {
+    throw CliError(kBadMesh, args.features + ": its parameters: " + e.what());
   }
   core::MeshFields fields(loaded.mesh, options);
   const core::FieldSet& set = fields.update();
@@ -190,6 +237,11 @@ nlohmann::json runMeasure(const MeasureArgs& args) {
   nlohmann::json out = {{"schema", 1},
                         {"mesh", args.mesh},
                         {"features_file", args.features},
+                        {"fields",
+                         {{"from", fieldsFrom},
+                          {"curvature", core::toString(options.curvature.kind)},
+                          {"blur", core::toString(options.blur.mode)},
+                          {"blur_rings", options.blur.rings}}},
                         {"features", nlohmann::json::array()}};
   for (const Measured& m : measured) out["features"].push_back(featureJson(m));
   if (!args.csv.empty()) out["csv"] = args.csv;
@@ -207,7 +259,12 @@ void registerMeasure(CLI::App& app, CommandRunner& runner) {
       ->required();
   command->add_option("--csv", args->csv, "write one row a point as CSV (header with units)");
   args->fields.addTo(*command);
-  command->callback([&runner, args] { runner = [args] { return runMeasure(*args); }; });
+  command->callback([&runner, args, command] {
+    for (const char* name : kFieldParameters)
+      if (command->count(std::string("--") + name) > 0)
+        args->given.insert(std::string("--") + name);
+    runner = [args] { return runMeasure(*args); };
+  });
 }
 
 }  // namespace meshwire::cli

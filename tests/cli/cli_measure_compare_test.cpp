@@ -52,6 +52,35 @@ const char* kRoofLine = R"(<?xml version="1.0"?>
 </Piece></PolyData></VTKFile>
 )";
 
+// An export as ALGORITHMS.md section 7 lays it out, for feature 0 on the roof: the raw path
+// 0 -> 3 (Kind 0), a refined curve (Kind 2) from the centroid of triangle 0 (FaceId with
+// barycentric 1/3 each, whatever the corner order) to vertex 3, and a smoothed line (Kind 1)
+// elsewhere, which measure must not take and compare must.
+const char* kRoofExport = R"(<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">
+<PolyData><Piece NumberOfPoints="6" NumberOfVerts="0" NumberOfLines="3" NumberOfStrips="0" NumberOfPolys="0">
+<PointData>
+<DataArray type="Int64" Name="MeshVertexId" format="ascii">0 3 -1 3 -1 -1</DataArray>
+<DataArray type="Int32" Name="IsSeed" format="ascii">1 1 0 1 0 0</DataArray>
+<DataArray type="Int32" Name="FaceId" format="ascii">-1 -1 0 -1 -1 -1</DataArray>
+<DataArray type="Float64" Name="Barycentric" NumberOfComponents="3" format="ascii">
+0 0 0  0 0 0  0.33333333333333333 0.33333333333333333 0.33333333333333333  0 0 0  0 0 0  0 0 0
+</DataArray>
+</PointData>
+<CellData>
+<DataArray type="Int32" Name="FeatureId" format="ascii">0 0 0</DataArray>
+<DataArray type="Int32" Name="Kind" format="ascii">0 2 1</DataArray>
+<DataArray type="Int32" Name="Closed" format="ascii">0 0 0</DataArray>
+<DataArray type="Int32" Name="Method" format="ascii">1 1 1</DataArray>
+</CellData>
+<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">
+0 -1 0  1 0 1  0.66666666666666667 -0.66666666666666667 0.33333333333333333  1 0 1  5 5 5  6 5 5
+</DataArray></Points>
+<Lines><DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3 4 5</DataArray>
+<DataArray type="Int64" Name="offsets" format="ascii">2 4 6</DataArray></Lines>
+</Piece></PolyData></VTKFile>
+)";
+
 class CliMeasureCompare : public testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -115,6 +144,47 @@ TEST_F(CliMeasureCompare, MeasureAForeignPolylineOverARidge) {
   EXPECT_NEAR(p.at("turning_deg")[1].get<double>(), 0.0, 1e-9);
   EXPECT_NEAR(p.at("turning_deg")[2].get<double>(), 90.0, 1e-9);
   EXPECT_NEAR(f.at("total_turning_deg").get<double>(), 90.0, 1e-9);
+}
+
+TEST_F(CliMeasureCompare, MeasureTakesTheRefinedCurveAndItsSurfacePoints) {
+  const std::string file = writeBytes(dir_ + "/roof_export.vtp", kRoofExport);
+  const json j = ok(runCli({"measure", roof_, file}));
+  ASSERT_EQ(j.at("features").size(), 1u);
+  const json& f = j.at("features")[0];
+  EXPECT_EQ(f.at("curve"), "refined");
+  EXPECT_EQ(f.at("kind"), 2);
+  EXPECT_EQ(f.at("surface"), "face-barycentric");
+  EXPECT_EQ(f.at("seeds"), 2);  // from the raw path
+  EXPECT_EQ(f.at("method"), "livewire");
+  // Centroid (2/3, -2/3, 1/3) to (1, 0, 1): sqrt(1/9 + 4/9 + 4/9) = 1.
+  EXPECT_NEAR(f.at("length").get<double>(), 1.0, 1e-12);
+  // AC 0, 0, 1 at triangle 0's corners: 1/3 at its centroid; the ridge vertex reads 1.
+  EXPECT_NEAR(f.at("per_point").at("ac")[0].get<double>(), 1.0 / 3, 1e-9);
+  EXPECT_NEAR(f.at("per_point").at("ac")[1].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(f.at("per_point").at("mesh_vertex"), json::parse("[-1, 3]"));
+  // compare takes the last stage applied: the smoothed line.
+  const std::string csv = writeBytes(dir_ + "/far.csv", "x,y,z\n5,5,5\n6,5,5\n");
+  const json c = ok(runCli({"compare", file, csv}));
+  EXPECT_EQ(c.at("curve").at("lines"), "smoothed");
+  EXPECT_EQ(c.at("hausdorff"), 0.0);
+}
+
+// measure reads AC and BAC with the options the export records, unless told otherwise.
+TEST_F(CliMeasureCompare, MeasureUsesTheExportsFieldOptions) {
+  const std::string block = dir_ + "/block.off", traced = dir_ + "/block_circle.vtp";
+  ok(runCli({"sample", "crease-block", "-o", block, "--resolution", "8"}));
+  ok(runCli({"trace", block, "--seeds", "0,40", "--curvature", "circle", "-o", traced}));
+  const json fromExport = ok(runCli({"measure", block, traced}));
+  EXPECT_EQ(fromExport.at("fields").at("from"), "export");
+  EXPECT_EQ(fromExport.at("fields").at("curvature"), "circle");
+  const json circle = ok(runCli({"measure", block, traced, "--curvature", "circle"}));
+  EXPECT_EQ(circle.at("features")[0].at("per_point").at("bac"),
+            fromExport.at("features")[0].at("per_point").at("bac"));
+  const json normal = ok(runCli({"measure", block, traced, "--curvature", "normal"}));
+  EXPECT_EQ(normal.at("fields").at("curvature"), "normal");
+  EXPECT_EQ(normal.at("fields").at("from"), "export and command line");
+  EXPECT_NE(normal.at("features")[0].at("per_point").at("bac"),
+            fromExport.at("features")[0].at("per_point").at("bac"));
 }
 
 TEST_F(CliMeasureCompare, MeasureRejectsAnotherMeshAndBadFiles) {
