@@ -1,31 +1,19 @@
 // Fissure and crease tracing against the generators' analytic ground truth (issue protocol):
 // two seeds per fissure (its ends), livewire and livelane with a wandering cursor + snapping,
 // and the smoothed curve; a length-only path as the anchor that strays.
-#include "core/feature/feature_tracer.h"
-#include "core/sample/crease_block_generator.h"
-#include "core/sample/molar_generator.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "core/feature/feature_tracer.h"
+#include "core/measure/curve_distance.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/molar_generator.h"
+
 namespace meshwire::core {
 namespace {
-
-double distanceToPolyline(const Vec3& p, const Polyline& line, bool closed) {
-  double best = 1e300;
-  const size_t n = line.size();
-  for (size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
-    const Vec3& a = line[i];
-    const Vec3& b = line[(i + 1) % n];
-    const Vec3 ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (a + t * ab - p).norm());
-  }
-  return best;
-}
 
 VertexId nearestVertex(const Mesh& mesh, const Vec3& p) {
   VertexId best = 0;
@@ -38,15 +26,12 @@ struct Deviation {
   double mean = 0.0, max = 0.0;  // in units of L
 };
 
+// The distances of `meshwire-cli compare`, from the curve's points to the truth.
 Deviation deviation(const std::vector<Vec3>& points, const Polyline& truth, bool closed, double L) {
-  Deviation d;
-  for (const Vec3& p : points) {
-    const double x = distanceToPolyline(p, truth, closed) / L;
-    d.mean += x;
-    d.max = std::max(d.max, x);
-  }
-  d.mean /= std::max<size_t>(1, points.size());
-  return d;
+  Polyline reference = truth;
+  if (closed) reference.push_back(truth.front());  // a Curve's loop repeats its first point
+  const CurveDistance d = compareCurves(Curve{points}, Curve{reference});
+  return {d.curveToReference.mean / L, d.curveToReference.max / L};
 }
 
 std::vector<Vec3> pathPoints(const Mesh& mesh, const std::vector<VertexId>& path) {
@@ -104,8 +89,8 @@ TEST_F(MolarFissures, LivewireWithTwoSeedsFollowsEveryFissure) {
     FeatureTracer tracer(*mesh_, set, request);
     const TracedFeature traced = tracer.trace(endSeeds(f));
     ASSERT_TRUE(traced.trace.found) << sample_->featureNames[f];
-    const Deviation raw = deviation(pathPoints(*mesh_, traced.trace.vertexPath),
-                                    sample_->features[f], closed, L);
+    const Deviation raw =
+        deviation(pathPoints(*mesh_, traced.trace.vertexPath), sample_->features[f], closed, L);
     EXPECT_LE(raw.mean, 0.5) << sample_->featureNames[f];
     EXPECT_LE(raw.max, 2.0) << sample_->featureNames[f];
     const Deviation smooth = deviation(traced.smoothed->points, sample_->features[f], closed, L);
@@ -113,8 +98,8 @@ TEST_F(MolarFissures, LivewireWithTwoSeedsFollowsEveryFissure) {
 
     FeatureTracer lengthTracer(*mesh_, lengthFields_->update(), request);
     const TracedFeature straight = lengthTracer.trace(endSeeds(f));
-    const Deviation anchor = deviation(pathPoints(*mesh_, straight.trace.vertexPath),
-                                       sample_->features[f], closed, L);
+    const Deviation anchor =
+        deviation(pathPoints(*mesh_, straight.trace.vertexPath), sample_->features[f], closed, L);
     lengthOnlyWorst = std::max(lengthOnlyWorst, anchor.max);
     RecordProperty(sample_->featureNames[f] + "_mean_L", std::to_string(raw.mean));
     RecordProperty(sample_->featureNames[f] + "_length_only_mean_L", std::to_string(anchor.mean));
