@@ -1,16 +1,16 @@
 // Fissure and crease tracing against the generators' analytic ground truth (issue protocol):
 // two seeds per fissure (its ends), livewire and livelane with a wandering cursor + snapping,
 // and the smoothed curve; a length-only path as the anchor that strays.
+#include "core/feature/feature_tracer.h"
+#include "core/measure/curve_distance.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/molar_generator.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include "core/feature/feature_tracer.h"
-#include "core/measure/curve_distance.h"
-#include "core/sample/crease_block_generator.h"
-#include "core/sample/molar_generator.h"
 
 namespace meshwire::core {
 namespace {
@@ -89,8 +89,8 @@ TEST_F(MolarFissures, LivewireWithTwoSeedsFollowsEveryFissure) {
     FeatureTracer tracer(*mesh_, set, request);
     const TracedFeature traced = tracer.trace(endSeeds(f));
     ASSERT_TRUE(traced.trace.found) << sample_->featureNames[f];
-    const Deviation raw =
-        deviation(pathPoints(*mesh_, traced.trace.vertexPath), sample_->features[f], closed, L);
+    const Deviation raw = deviation(pathPoints(*mesh_, traced.trace.vertexPath),
+                                    sample_->features[f], closed, L);
     EXPECT_LE(raw.mean, 0.5) << sample_->featureNames[f];
     EXPECT_LE(raw.max, 2.0) << sample_->featureNames[f];
     const Deviation smooth = deviation(traced.smoothed->points, sample_->features[f], closed, L);
@@ -98,8 +98,8 @@ TEST_F(MolarFissures, LivewireWithTwoSeedsFollowsEveryFissure) {
 
     FeatureTracer lengthTracer(*mesh_, lengthFields_->update(), request);
     const TracedFeature straight = lengthTracer.trace(endSeeds(f));
-    const Deviation anchor =
-        deviation(pathPoints(*mesh_, straight.trace.vertexPath), sample_->features[f], closed, L);
+    const Deviation anchor = deviation(pathPoints(*mesh_, straight.trace.vertexPath),
+                                       sample_->features[f], closed, L);
     lengthOnlyWorst = std::max(lengthOnlyWorst, anchor.max);
     RecordProperty(sample_->featureNames[f] + "_mean_L", std::to_string(raw.mean));
     RecordProperty(sample_->featureNames[f] + "_length_only_mean_L", std::to_string(anchor.mean));
