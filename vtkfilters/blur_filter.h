@@ -12,7 +12,7 @@ class vtkMeshWireBlurFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireBlurFilter(const vtkMeshWireBlurFilter&) = delete;
   void operator=(const vtkMeshWireBlurFilter&) = delete;
 
-  // A meshwire::core::BlurMode: 0 normalized (default), 1 paper, 2 none.
+  // A core::BlurMode: 0 normalized (default), 1 paper, 2 none.
   vtkSetClampMacro(BlurMode, int, 0, 2);
   vtkGetMacro(BlurMode, int);
   void SetBlurMode(meshwire::core::BlurMode mode) { SetBlurMode(static_cast<int>(mode)); }

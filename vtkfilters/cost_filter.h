@@ -23,7 +23,7 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   vtkGetMacro(Wg, double);
   vtkSetMacro(Threshold, double);
   vtkGetMacro(Threshold, double);
-  // A meshwire::core::CostMode: 0 default, 1 paper, 2 length.
+  // A core::CostMode: 0 default, 1 paper, 2 length.
   vtkSetClampMacro(CostMode, int, 0, 2);
   vtkGetMacro(CostMode, int);
   void SetCostMode(meshwire::core::CostMode mode) { SetCostMode(static_cast<int>(mode)); }

@@ -12,7 +12,7 @@ class vtkMeshWireCurvatureFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireCurvatureFilter(const vtkMeshWireCurvatureFilter&) = delete;
   void operator=(const vtkMeshWireCurvatureFilter&) = delete;
 
-  // A meshwire::core::CurvatureKind: 0 normal (default), 1 circle, 2 circle-paper, 3 mean, 4 gauss.
+  // A core::CurvatureKind: 0 normal (default), 1 circle, 2 circle-paper, 3 mean, 4 gauss.
   vtkSetClampMacro(CurvatureKind, int, 0, 4);
   vtkGetMacro(CurvatureKind, int);
   void SetCurvatureKind(meshwire::core::CurvatureKind kind) {

@@ -30,13 +30,13 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   // The seeds are copied; changing them marks the filter modified.
   void SetSeeds(vtkIdList* seeds);
   vtkIdList* GetSeeds();
-  // A meshwire::core::WrapMethod: 0 scissors, 1 livewire (default), 2 livelane.
+  // A core::WrapMethod: 0 scissors, 1 livewire (default), 2 livelane.
   vtkSetClampMacro(Method, int, 0, 2);
   vtkGetMacro(Method, int);
   vtkSetMacro(Closed, bool);
   vtkGetMacro(Closed, bool);
   vtkBooleanMacro(Closed, bool);
-  // A meshwire::core::SmoothMode: 0 none (default), 1 bspline, 2 seed-spline.
+  // A core::SmoothMode: 0 none (default), 1 bspline, 2 seed-spline.
   vtkSetClampMacro(SmoothMode, int, 0, 2);
   vtkGetMacro(SmoothMode, int);
   // Distance between smoothed samples, model units; 0 (default): one sample per path vertex.

@@ -1,6 +1,5 @@
 // Common base of the MeshWire field filters (paper 3.2-3.3 as VTK pipeline stages): finds or
-// builds the shared meshwire::vtk::MeshState, runs one stage, copies the input and adds named
-// arrays.
+// builds the shared MeshState, runs one stage, copies the input and adds named arrays.
 #pragma once
 
 #include <vtkPolyDataAlgorithm.h>

@@ -11,6 +11,10 @@ dpkg-deb -x "$deb" "$root"
 dpkg-deb -f "$deb" Depends | grep -q -- '-dev' && { meshwire_log "package depends on -dev packages"; exit 1; }
 meshwire_log "unpacked $(basename "$deb") into $root"
 
+if ! unshare --mount true 2>/dev/null; then
+  meshwire_log "hiding the checkout needs a private mount namespace (unshare --mount, as root)"
+  exit 1
+fi
 # A private mount namespace: the checkout (and the build tree inside it, or elsewhere) become
 # empty directories for the commands below only.
 unshare --mount env ROOT="$root" WORK="$scratch" CHECKOUT="$MESHWIRE_ROOT" BUILD="$MESHWIRE_BUILD" \
