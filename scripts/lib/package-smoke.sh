@@ -29,6 +29,10 @@ unshare --mount env ROOT="$root" WORK="$scratch" CHECKOUT="$MESHWIRE_ROOT" BUILD
   "$cli" trace block.off --seeds 0,40 -o feature.vtp | /usr/bin/python3 -c "import json, sys; j = json.load(sys.stdin); assert j[\"length\"] > 0, j"
   "$cli" measure block.off feature.vtp >/dev/null
   [ -s "$ROOT/usr/share/man/man1/meshwire-cli.1.gz" ]
+  grep -q "^Exec=meshwire " "$ROOT/usr/share/applications/meshwire.desktop"
+  # The MIME types compile, as the shared-mime-info trigger does on install.
+  cp -r "$ROOT/usr/share/mime" mime && update-mime-database mime 2>/dev/null
+  grep -q "model/x-off:\*\.off" mime/globs2 && grep -q "model/x-ply:\*\.ply" mime/globs2
   PYTHONPATH="$ROOT/usr/lib/python3/dist-packages" /usr/bin/python3 - "$ROOT" <<PY
 import os, sys
 import meshwire
