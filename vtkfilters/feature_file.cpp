@@ -25,6 +25,21 @@ vtkDataArray* array(vtkFieldData* data, const char* name, int components) {
   return a && a->GetNumberOfComponents() == components ? a : nullptr;
 }
 
+template <typename T>
+void repeatFirst(std::vector<T>& values) {
+  if (!values.empty()) values.push_back(values.front());
+}
+
+void closeLoop(FeatureLine& line) {
+  if (line.closed != 1 || line.points.size() < 2 || line.points.front() == line.points.back())
+    return;
+  repeatFirst(line.points);
+  repeatFirst(line.meshVertexId);
+  repeatFirst(line.isSeed);
+  repeatFirst(line.faceId);
+  repeatFirst(line.barycentric);
+}
+
 }  // namespace
 
 std::vector<FeatureLine> readFeatureLines(const std::string& path) {
@@ -100,6 +115,7 @@ FeatureFile readFeatureFile(const std::string& path) {
         line.barycentric.emplace_back(b[0], b[1], b[2]);
       }
     }
+    closeLoop(line);
     out.push_back(std::move(line));
   }
   return file;

@@ -32,7 +32,9 @@ struct FeatureFile {
   std::map<std::string, std::string> parameters;
 };
 
-// Every polyline cell in file order. Throws core::IoError (missing, unreadable) or
+// Every polyline cell in file order. A closed line (Closed 1) that does not repeat its first
+// point gets it appended, arrays too, so every loop reads as raw paths write it (the closing
+// segment is part of the curve). Throws core::IoError (missing, unreadable) or
 // core::InvalidMesh naming the file (not a VTP, no polylines, non-finite points).
 FeatureFile readFeatureFile(const std::string& path);
 std::vector<FeatureLine> readFeatureLines(const std::string& path);

@@ -187,6 +187,31 @@ TEST_F(CliMeasureCompare, MeasureUsesTheExportsFieldOptions) {
             fromExport.at("features")[0].at("per_point").at("bac"));
 }
 
+// A loop written without its first point repeated (Closed 1) is measured closed: the unit
+// square on the strip is 4 long and turns a quarter at each of its 4 corners.
+TEST_F(CliMeasureCompare, MeasureClosesALoop) {
+  const std::string file = writeBytes(dir_ + "/square.vtp", R"(<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">
+<PolyData><Piece NumberOfPoints="4" NumberOfVerts="0" NumberOfLines="1" NumberOfStrips="0" NumberOfPolys="0">
+<CellData><DataArray type="Int32" Name="Closed" format="ascii">1</DataArray></CellData>
+<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">
+0 0 0  1 0 0  1 1 0  0 1 0
+</DataArray></Points>
+<Lines><DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3</DataArray>
+<DataArray type="Int64" Name="offsets" format="ascii">4</DataArray></Lines>
+</Piece></PolyData></VTKFile>
+)");
+  const json f = ok(runCli({"measure", strip_, file})).at("features")[0];
+  EXPECT_EQ(f.at("closed"), true);
+  EXPECT_EQ(f.at("points"), 5);
+  EXPECT_NEAR(f.at("length").get<double>(), 4.0, 1e-12);
+  EXPECT_NEAR(f.at("total_turning_deg").get<double>(), 360.0, 1e-9);
+  EXPECT_NEAR(f.at("per_point").at("turning_deg")[0].get<double>(), 90.0, 1e-9);
+  // compare reads the same loop: its closing edge x = 0 holds the point (0, 0.5, 0).
+  const std::string mid = writeBytes(dir_ + "/mid.csv", "x,y,z\n0,0.5,0\n");
+  EXPECT_EQ(ok(runCli({"compare", mid, file})).at("curve_to_reference").at("max"), 0.0);
+}
+
 TEST_F(CliMeasureCompare, MeasureRejectsAnotherMeshAndBadFiles) {
   // The strip's trace names vertices 0..3, which the roof has elsewhere.
   fails(runCli({"measure", roof_, stripTrace_}), 3, "not where this mesh has it");
