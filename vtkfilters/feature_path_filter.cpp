@@ -14,7 +14,10 @@
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/traced_feature_export.h"
 
-namespace meshwire::vtk {
+// The filters are global classes (VTK's Python wrapper skips namespaced ones); their
+// helpers stay in meshwire::vtk.
+namespace core = meshwire::core;
+using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireFeaturePathFilter);
 
@@ -141,4 +144,3 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
   }
 }
 
-}  // namespace meshwire::vtk

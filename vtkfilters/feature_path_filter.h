@@ -11,8 +11,6 @@
 
 class vtkIdList;
 
-namespace meshwire::vtk {
-
 // Input: a triangle mesh, ideally the output of vtkMeshWireCostFilter (its weights are reused;
 // otherwise the fields are computed with default options). Seeds are MESH vertex ids, i.e. the
 // input's point ids (the CLI converts file ids with LoadedMesh::toVertex). Livelane treats the
@@ -75,8 +73,6 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   double WindowEdges = 8.0;
   double Window = 0.0;
   bool UseAbsoluteWindow = false;
-  std::shared_ptr<MeshState> Cache;
+  std::shared_ptr<meshwire::vtk::MeshState> Cache;
   int MeshBuilds = 0;
 };
-
-}  // namespace meshwire::vtk

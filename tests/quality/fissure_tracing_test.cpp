@@ -2,6 +2,7 @@
 // two seeds per fissure (its ends), livewire and livelane with a wandering cursor + snapping,
 // and the smoothed curve; a length-only path as the anchor that strays.
 #include "core/feature/feature_tracer.h"
+#include "core/measure/curve_distance.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
 
@@ -14,19 +15,6 @@
 namespace meshwire::core {
 namespace {
 
-double distanceToPolyline(const Vec3& p, const Polyline& line, bool closed) {
-  double best = 1e300;
-  const size_t n = line.size();
-  for (size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
-    const Vec3& a = line[i];
-    const Vec3& b = line[(i + 1) % n];
-    const Vec3 ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (a + t * ab - p).norm());
-  }
-  return best;
-}
-
 VertexId nearestVertex(const Mesh& mesh, const Vec3& p) {
   VertexId best = 0;
   for (VertexId v = 1; v < mesh.vertexCount(); ++v)
@@ -38,15 +26,12 @@ struct Deviation {
   double mean = 0.0, max = 0.0;  // in units of L
 };
 
+// The distances of `meshwire-cli compare`, from the curve's points to the truth.
 Deviation deviation(const std::vector<Vec3>& points, const Polyline& truth, bool closed, double L) {
-  Deviation d;
-  for (const Vec3& p : points) {
-    const double x = distanceToPolyline(p, truth, closed) / L;
-    d.mean += x;
-    d.max = std::max(d.max, x);
-  }
-  d.mean /= std::max<size_t>(1, points.size());
-  return d;
+  Polyline reference = truth;
+  if (closed) reference.push_back(truth.front());  // a Curve's loop repeats its first point
+  const CurveDistance d = compareCurves(Curve{points}, Curve{reference});
+  return {d.curveToReference.mean / L, d.curveToReference.max / L};
 }
 
 std::vector<Vec3> pathPoints(const Mesh& mesh, const std::vector<VertexId>& path) {
