@@ -32,7 +32,7 @@ void vtkMeshWireBlurFilter::ApplyOptions(core::FieldOptions& options) const {
 
 void vtkMeshWireBlurFilter::Execute(MeshState& state, const core::FieldOptions& options,
                                     vtkPolyData*, vtkPolyData* output, vtkInformationVector*) {
-  const core::FieldSet& fields = state.updateBlur(options);
+  const core::FieldSet& fields = state.update(options, core::FieldStage::Blur);
   output->GetPointData()->AddArray(makeFloatArray("BAC", fields.bac));
   output->GetPointData()->SetActiveScalars("BAC");
 }

@@ -31,7 +31,7 @@ class vtkMeshWireBlurFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireBlurFilter() = default;
   ~vtkMeshWireBlurFilter() override = default;
   void ApplyOptions(meshwire::core::FieldOptions& options) const override;
-  int Stage() const override { return 2; }
+  meshwire::core::FieldStage Stage() const override { return meshwire::core::FieldStage::Blur; }
   void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
                vtkPolyData* input, vtkPolyData* output,
                vtkInformationVector* outputVector) override;

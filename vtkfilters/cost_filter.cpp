@@ -50,7 +50,7 @@ void vtkMeshWireCostFilter::ApplyOptions(core::FieldOptions& options) const {
 void vtkMeshWireCostFilter::Execute(MeshState& state, const core::FieldOptions& options,
                                     vtkPolyData* input, vtkPolyData* output,
                                     vtkInformationVector* outputVector) {
-  const core::FieldSet& fields = state.updateCosts(options);
+  const core::FieldSet& fields = state.update(options, core::FieldStage::Costs);
   const core::Mesh& mesh = state.mesh();
   // Build the edge output completely before touching any output, so a failure leaves none.
   auto edges = vtkSmartPointer<vtkPolyData>::New();

@@ -42,7 +42,7 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireCostFilter();
   ~vtkMeshWireCostFilter() override = default;
   void ApplyOptions(meshwire::core::FieldOptions& options) const override;
-  int Stage() const override { return 3; }
+  meshwire::core::FieldStage Stage() const override { return meshwire::core::FieldStage::Costs; }
   void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
                vtkPolyData* input, vtkPolyData* output,
                vtkInformationVector* outputVector) override;

@@ -27,7 +27,7 @@ void vtkMeshWireCurvatureFilter::ApplyOptions(core::FieldOptions& options) const
 
 void vtkMeshWireCurvatureFilter::Execute(MeshState& state, const core::FieldOptions& options,
                                          vtkPolyData*, vtkPolyData* output, vtkInformationVector*) {
-  const core::FieldSet& fields = state.updateCurvature(options);
+  const core::FieldSet& fields = state.update(options, core::FieldStage::Curvature);
   output->GetPointData()->AddArray(makeFloatArray("AC", fields.ac));
   output->GetPointData()->SetActiveScalars("AC");
 }

@@ -23,7 +23,7 @@ class vtkMeshWireCurvatureFilter : public vtkMeshWireFieldFilter {
   vtkMeshWireCurvatureFilter() = default;
   ~vtkMeshWireCurvatureFilter() override = default;
   void ApplyOptions(meshwire::core::FieldOptions& options) const override;
-  int Stage() const override { return 1; }
+  meshwire::core::FieldStage Stage() const override { return meshwire::core::FieldStage::Curvature; }
   void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
                vtkPolyData* input, vtkPolyData* output,
                vtkInformationVector* outputVector) override;

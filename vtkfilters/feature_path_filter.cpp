@@ -84,7 +84,7 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
       UpdateProgress(0.5 * fraction);
       return !GetAbortExecute();
     });
-    const core::FieldSet& fields = state->updateCosts(options);
+    const core::FieldSet& fields = state->update(options, core::FieldStage::Costs);
     state->setProgress({});
     const core::Mesh& mesh = state->mesh();
 

@@ -32,8 +32,8 @@ class vtkMeshWireFieldFilter : public vtkPolyDataAlgorithm {
 
   // Puts this filter's parameters into `options` (upstream options already there).
   virtual void ApplyOptions(meshwire::core::FieldOptions& options) const = 0;
-  // 1 curvature, 2 blur, 3 costs.
-  virtual int Stage() const = 0;
+  // The stage this filter brings the shared fields to.
+  virtual meshwire::core::FieldStage Stage() const = 0;
   // Runs the stage and adds this filter's arrays to `output` (a copy of the input) and to
   // any further output ports.
   virtual void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,

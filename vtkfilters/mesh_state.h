@@ -46,27 +46,19 @@ class MeshState {
 
   // Progress in [0, 1] between stages; returning false throws core::Cancelled.
   void setProgress(core::ProgressCallback progress) { progress_ = std::move(progress); }
-  // Up to date for `options` through the named stage; the returned set has valid ac (1),
-  // + bac (2), + featureMask, weight (3). Eq. 5 itself is evaluated on demand (edgeCost()).
-  const core::FieldSet& updateCurvature(const core::FieldOptions& options);
-  const core::FieldSet& updateBlur(const core::FieldOptions& options);
-  const core::FieldSet& updateCosts(const core::FieldOptions& options);
-  const core::FieldSet& fields() const { return fields_; }
+  // Up to date for `options` through `stage` (core::MeshFields decides what reruns). Eq. 5
+  // itself is evaluated on demand (edgeCost()).
+  const core::FieldSet& update(const core::FieldOptions& options, core::FieldStage stage);
 
-  int curvatureRuns() const { return curvatureRuns_; }
-  int blurRuns() const { return blurRuns_; }
-  int costRuns() const { return costRuns_; }
+  int curvatureRuns() const { return fields_.curvatureRuns(); }
+  int blurRuns() const { return fields_.blurRuns(); }
+  int costRuns() const { return fields_.costRuns(); }
 
  private:
-  void report(double fraction) const;
   core::Mesh mesh_;
   GeometryKey key_;
-  core::FieldSet fields_;
-  std::optional<core::CurvatureOptions> curvatureDone_;
-  std::optional<core::BlurOptions> blurDone_;
-  std::optional<core::CostOptions> costDone_;
+  core::MeshFields fields_;
   core::ProgressCallback progress_;
-  int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0;
 };
 
 }  // namespace vtk
@@ -88,7 +80,7 @@ class vtkMeshWireFieldState : public vtkObject {
 
   std::shared_ptr<meshwire::vtk::MeshState> State;
   meshwire::core::FieldOptions Options;
-  int Stage = 0;  // 1 curvature, 2 blur, 3 costs
+  meshwire::core::FieldStage Stage = meshwire::core::FieldStage::Curvature;
 
  protected:
   vtkMeshWireFieldState() = default;

@@ -48,7 +48,7 @@ vtkIdType vtkMeshWireSnapper::Snap(vtkPolyData* mesh, vtkIdType vertex, vtkIdLis
       return -1;
     }
     // A copy with the guide field, which the stage cache does not keep.
-    core::FieldSet fields = state->updateCosts(options);
+    core::FieldSet fields = state->update(options, core::FieldStage::Costs);
     if (CoarseToFine) fields.snapGuide = core::snapGuideField(state->mesh(), fields.ac);
     core::SnapOptions snap;
     snap.strategy = static_cast<core::SnapStrategy>(Strategy);

@@ -23,14 +23,15 @@ void MeshFields::setOptions(const FieldOptions& next) {
   options_ = next;
 }
 
-const FieldSet& MeshFields::update(const ProgressCallback& progress) {
+const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& progress) {
   auto report = [&](double fraction) {
     if (progress && !progress(fraction)) throw Cancelled();
   };
   report(0.0);
   // Face normals are computed once for the stages that read them and dropped after: the mesh
   // keeps none (48 bytes a vertex), and each stage would otherwise compute its own.
-  const bool costWillRun = !costValid_ || !blurValid_ || !curvatureValid_;
+  const bool wantBlur = stage >= FieldStage::Blur, wantCosts = stage >= FieldStage::Costs;
+  const bool costWillRun = wantCosts && (!costValid_ || !blurValid_ || !curvatureValid_);
   const bool curvatureNeedsNormals =
       !curvatureValid_ && curvatureReadsFaceNormals(options_.curvature.kind);
   const bool costNeedsNormals = costWillRun && options_.cost.mode == CostMode::Default;
@@ -45,6 +46,7 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
     blurValid_ = false;
   }
   report(0.4);
+  if (!wantBlur) return fields_;
   if (!blurValid_) {
     fields_.bac = blurCurvature(mesh_, fields_.ac, options_.blur);
     ++blurRuns_;
@@ -52,6 +54,7 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
     costValid_ = false;
   }
   report(0.6);
+  if (!wantCosts) return fields_;
   if (!costValid_) {
     if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
     storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals),

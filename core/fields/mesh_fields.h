@@ -35,15 +35,27 @@ struct Cancelled : std::exception {
   const char* what() const noexcept override { return "computation cancelled"; }
 };
 
-// Recomputes only what an option change invalidates. Not thread-safe; one per mesh.
+// The stages of the field pipeline, in order: each needs the ones before it.
+enum class FieldStage {
+  Curvature = 1,  // ac (paper 3.2) and the snap guide field
+  Blur = 2,       // + bac (3.2.1)
+  Costs = 3,      // + featureMask, the wrapping weights (3.3)
+};
+
+// The one field cache: the GUI's session, the CLI and the VTK filters' shared state all hold
+// one. Recomputes only what an option change invalidates. Not thread-safe; one per mesh.
 class MeshFields {
  public:
   explicit MeshFields(const Mesh& mesh, FieldOptions options = {});
 
   void setOptions(const FieldOptions& options);
   const FieldOptions& options() const { return options_; }
-  // Brings every field up to date and returns them.
-  const FieldSet& update(const ProgressCallback& progress = {});
+  // Brings the fields up to date through `stage` (the later ones may be stale) and returns
+  // them; update() brings every stage up to date.
+  const FieldSet& update(FieldStage stage, const ProgressCallback& progress = {});
+  const FieldSet& update(const ProgressCallback& progress = {}) {
+    return update(FieldStage::Costs, progress);
+  }
   const Mesh& mesh() const { return mesh_; }
 
   // How often each stage ran (tests check that a weight change does not redo curvature).
