@@ -2,6 +2,8 @@
 // centre-lines, crease lines) used to score the extraction methods of paper section 3.4.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,8 @@ struct SampleMesh {
   std::vector<std::string> featureNames;
   std::vector<Polyline> features;
   std::vector<bool> featureClosed;
+  // RGB per vertex in [0, 255] when the sample is painted (written as COFF), else empty.
+  std::vector<std::array<uint8_t, 3>> vertexColors;
 };
 
 }  // namespace meshwire::core
