@@ -73,6 +73,7 @@ void addParameterFieldData(vtkFieldData* fieldData, const core::FieldOptions& op
   addString(fieldData, "param.threshold", number(options.cost.threshold));
   addString(fieldData, "param.cost", core::toString(options.cost.mode));
   addString(fieldData, "param.length-weight", number(core::effectiveLengthWeight(options.cost)));
+  addString(fieldData, "param.color-weight", number(options.cost.colorWeight));
 }
 
 void addParameterFieldData(vtkFieldData* fieldData, const ExportParameters& parameters) {

@@ -25,7 +25,14 @@ void FieldArgs::addTo(CLI::App& command) {
       ->expected(3)
       ->capture_default_str();
   command.add_option("--threshold", threshold, "fz threshold on BAC")->capture_default_str();
-  command.add_option("--cost", cost, "wrapping weight: default|paper|length")->capture_default_str();
+  command
+      .add_option("--cost", cost,
+                  "wrapping weight: default|paper|length|edge-bac|robust|scaled|scaled-robust|aniso")
+      ->capture_default_str();
+  command
+      .add_option("--color-weight", colorWeight,
+                  "attraction to painted lines (vertex colours), 0 = off")
+      ->capture_default_str();
   command.add_option("--length-weight", lengthWeight, "additive edge-length term lambda");
   auto* window = command.add_option("--window", this->window, "livelane window radius (model units)");
   command.add_option("--window-edges", windowEdges, "livelane window radius in L (default 8)")
@@ -59,6 +66,8 @@ core::FieldOptions FieldArgs::toOptions() const {
   options.cost.wg = weights[2];
   options.cost.threshold = threshold;
   options.cost.lengthWeight = lengthWeight;
+  if (!(colorWeight >= 0.0)) throw CliError(kUsage, "--color-weight must be non-negative");
+  options.cost.colorWeight = colorWeight;
   return options;
 }
 

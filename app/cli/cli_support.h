@@ -38,6 +38,7 @@ struct FieldArgs {
   double threshold = 0.75;
   std::string cost = "default";
   std::optional<double> lengthWeight;
+  double colorWeight = 0.0;
   std::optional<double> window;
   std::optional<double> windowEdges;
 

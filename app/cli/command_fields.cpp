@@ -23,6 +23,7 @@ nlohmann::json runFields(const FieldsArgs& args) {
   const double loadMs = clock.ms();
   clock.restart();
   core::MeshFields fields(loaded.mesh, options);
+  if (options.cost.colorWeight > 0.0) fields.setVertexColors(loaded.vertexColors);
   const core::FieldSet& set = fields.update();
   const double fieldsMs = clock.ms();
   const int featureVertices = std::accumulate(set.featureMask.begin(), set.featureMask.end(), 0);

@@ -24,6 +24,7 @@ nlohmann::json runSnap(const SnapCommandArgs& args) {
   const core::VertexId start = toVertex(loaded, args.vertex, "--vertex");
   clock.restart();
   core::MeshFields fields(loaded.mesh, options);
+  if (options.cost.colorWeight > 0.0) fields.setVertexColors(loaded.vertexColors);
   const core::FieldSet& set = fields.update();
   const double fieldsMs = clock.ms();
   clock.restart();

@@ -119,6 +119,7 @@ nlohmann::json runTrace(const TraceArgs& args) {
 
   clock.restart();
   core::MeshFields fields(loaded.mesh, fieldOptions);
+  if (fieldOptions.cost.colorWeight > 0.0) fields.setVertexColors(loaded.vertexColors);
   const core::FieldSet& set = fields.update();
   const double fieldsMs = clock.ms();
 

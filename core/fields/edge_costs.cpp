@@ -8,7 +8,11 @@
 #include <mutex>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/fields/approximate_curvature.h"
+#include "core/fields/curvature_blur.h"
+#include "core/fields/noise_scale.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
@@ -74,8 +78,9 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // the edges beside it (measured: README, "Choosing the default cost"). The blurred vertex
 // field keeps a quarter so smooth fissures, whose bending is spread over several edges,
 // still attract the path.
-double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV) {
-  const double strength = 0.75 * edgeStrength + 0.25 * 0.5 * (bacU + bacV);
+double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,
+                     double paint) {
+  const double strength = 0.75 * edgeStrength + 0.25 * 0.5 * (bacU + bacV) + paint;
   const double s = strength + kStrengthFloor;
   return lengthInL / (s * s);
 }
@@ -109,29 +114,101 @@ std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields) {
   return cost;
 }
 
+namespace {
+
+bool isEdgeFamily(CostMode m) {
+  return m == CostMode::EdgeBac || m == CostMode::Robust || m == CostMode::Scaled ||
+         m == CostMode::ScaledRobust || m == CostMode::Aniso;
+}
+
+// The 99th percentile of the positive edge terms (a strided sample of at most 65536): noise
+// spikes and the strongest crease no longer set the scale every other edge is read on.
+float robustScale(const std::vector<float>& term) {
+  const size_t stride = std::max<size_t>(1, term.size() / 65536);
+  std::vector<float> sample;
+  for (size_t e = 0; e < term.size(); e += stride)
+    if (term[e] > 0.0f) sample.push_back(term[e]);
+  if (sample.empty()) return 0.0f;
+  auto at = sample.begin() + static_cast<long>(0.99 * (sample.size() - 1));
+  std::nth_element(sample.begin(), at, sample.end());
+  return *at;
+}
+
+// Per vertex, the direction across the feature: the principal axis of the spread of the
+// ring's face normals (a crease turns the normal across itself, not along); zero where the
+// spread has no main axis. The vertex term weighs it where it is used.
+std::vector<Eigen::Vector3f> acrossDirections(const Mesh& mesh, std::span<const Vec3> normals) {
+  std::vector<Eigen::Vector3f> across(mesh.vertexCount(), Eigen::Vector3f::Zero());
+  parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+    for (VertexId v = begin; v < end; ++v) {
+      const auto faces = mesh.ringFaces(v);
+      if (faces.size() < 2) continue;
+      Vec3 mean = Vec3::Zero();
+      for (int f : faces) mean += normals[f];
+      mean /= static_cast<double>(faces.size());
+      Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+      for (int f : faces) spread += (normals[f] - mean) * (normals[f] - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(spread);
+      const double lambda = std::max(0.0, solver.eigenvalues()[2] - solver.eigenvalues()[1]);
+      if (lambda > 0.0) across[v] = solver.eigenvectors().col(2).cast<float>();
+    }
+  });
+  return across;
+}
+
+// Penalty weight of an edge crossing the feature (Aniso): 1 + kCrossing * cos^2 of the edge
+// with the across direction, times the direction's strength.
+constexpr double kCrossing = 4.0;
+
+}  // namespace
+
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
-                           const CostOptions& options, std::span<const Vec3> faceNormals) {
+                           const CostOptions& options, std::span<const Vec3> faceNormals,
+                           std::span<const float> colorField) {
   if (options.wz < 0 || options.wd < 0 || options.wg < 0)
     throw InvalidArgument("--weights must be non-negative");
+  if (!(options.colorWeight >= 0)) throw InvalidArgument("--color-weight must be non-negative");
+  const CostMode mode = resolveCostMode(options.mode);
   const int n = mesh.vertexCount();
   const double L = mesh.meanEdgeLength() > 0.0 ? mesh.meanEdgeLength() : 1.0;
   const double lambda = effectiveLengthWeight(options);
   if (lambda < 0) throw InvalidArgument("--length-weight must be non-negative");
+  const bool color = options.colorWeight > 0.0 && colorField.size() == static_cast<size_t>(n);
   EdgeCosts out;
   out.featureMask.resize(n);
   for (VertexId v = 0; v < n; ++v) out.featureMask[v] = bac[v] > options.threshold ? 1 : 0;
-  // The weight array doubles as scratch: the default mode first holds the dihedral term
-  // there, `paper` holds eq. 5 until MAX_COST is known. No second per-edge array.
+  // The weight array doubles as scratch: the edge modes first hold the dihedral term there,
+  // `paper` holds eq. 5 until MAX_COST is known. No second per-edge array.
   std::vector<float>& weight = out.weight;
   double inverseEdgeTerm = 0.0;
-  if (options.mode == CostMode::Default) {
-    weight = edgeDihedralTerm(mesh, faceNormals);
-    float maxEdgeTerm = 0.0f;
-    for (float x : weight) maxEdgeTerm = std::max(maxEdgeTerm, x);
-    inverseEdgeTerm = maxEdgeTerm > 0.0f ? 1.0 / maxEdgeTerm : 0.0;
+  // The scaled modes read both the edge term and the vertex term at the noise's scale; on a
+  // mesh without noise they are the unscaled modes exactly.
+  std::vector<float> scaledBac;
+  std::vector<Eigen::Vector3f> across;
+  const bool scaled =
+      mode == CostMode::Scaled || mode == CostMode::ScaledRobust || mode == CostMode::Aniso;
+  if (isEdgeFamily(mode)) {
+    const int passes = scaled ? smoothingPasses(estimateNoise(mesh)) : 0;
+    HugePageVector<Vec3> own;
+    std::span<const Vec3> normals = faceNormals;
+    if (passes > 0 || mode == CostMode::Aniso) {
+      if (normals.empty()) own = faceNormalArray(mesh);
+      own = smoothFaceNormals(mesh, own.empty() ? normals : std::span<const Vec3>(own), passes);
+      normals = own;
+    }
+    weight = edgeDihedralTerm(mesh, normals);
+    if (passes > 0) scaledBac = blurCurvature(mesh, approximateCurvature(mesh, CurvatureKind::Normal, normals), {});
+    if (mode == CostMode::Aniso) across = acrossDirections(mesh, normals);
+    float scale = 0.0f;
+    if (mode == CostMode::Robust || mode == CostMode::ScaledRobust || mode == CostMode::Aniso)
+      scale = robustScale(weight);
+    if (scale <= 0.0f)
+      for (float x : weight) scale = std::max(scale, x);
+    inverseEdgeTerm = scale > 0.0f ? 1.0 / scale : 0.0;
   } else {
     assignLarge(weight, mesh.directedEdgeCount(), 0.0f);
   }
+  const std::vector<float>& vertexTerm = scaledBac.empty() ? bac : scaledBac;
 
   // One pass per vertex: eq. 5 (for MAX_COST) and, except for `paper`, W.
   SharedMax maxCost;
@@ -149,11 +226,18 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
             eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a, aNorm, b, bNorm);
         chunkMax = std::max(chunkMax, cost);
         const double length = bNorm / L;
-        if (options.mode == CostMode::Length) {
-          weight[e] = static_cast<float>(length);
-        } else if (options.mode == CostMode::Default) {
-          weight[e] = static_cast<float>(
-              defaultWeight(length, weight[e] * inverseEdgeTerm, bac[u], bac[v]) + lambda * length);
+        const double paint = color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
+        if (mode == CostMode::Length) {
+          weight[e] = static_cast<float>(length / ((1.0 + paint) * (1.0 + paint)));
+        } else if (isEdgeFamily(mode)) {
+          const double edgeTerm = std::min(1.0, weight[e] * inverseEdgeTerm);
+          double w = defaultWeight(length, edgeTerm, vertexTerm[u], vertexTerm[v], paint);
+          if (!across.empty() && bNorm > 0.0) {  // Aniso: symmetric, cos^2 at both ends
+            const Eigen::Vector3f unit = (b / bNorm).cast<float>();
+            const double cu = unit.dot(across[u]), cv = unit.dot(across[v]);
+            w *= 1.0 + kCrossing * 0.5 * (vertexTerm[u] * cu * cu + vertexTerm[v] * cv * cv);
+          }
+          weight[e] = static_cast<float>(w + lambda * length);
         } else {
           weight[e] = cost;
         }
@@ -162,15 +246,19 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
     maxCost.offer(chunkMax);
   });
   out.maxCost = mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
-  if (options.mode == CostMode::Paper) {
+  if (mode == CostMode::Paper) {
     const float maxValue = out.maxCost;
     parallelFor(n, [&](int begin, int end) {
       for (VertexId u = begin; u < end; ++u) {
         for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
           const float cost = weight[e];
+          const VertexId v = mesh.edgeTarget(e);
           double w = maxValue > 0.0f ? (maxValue - cost) / maxValue : 0.0;
-          if (lambda > 0.0)
-            w += lambda * (mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm() / L;
+          if (lambda > 0.0) w += lambda * (mesh.point(v) - mesh.point(u)).norm() / L;
+          if (color) {
+            const double paint = options.colorWeight * 0.5 * (colorField[u] + colorField[v]);
+            w /= (1.0 + paint) * (1.0 + paint);
+          }
           weight[e] = static_cast<float>(w);
         }
       }

@@ -28,8 +28,11 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 // on a scan): edgeCost() and edgeCostArray() evaluate it where it is read. The default mode's
 // dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one pass.
 // `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode only).
+// `colorField` is the per-vertex colour edge field (colorEdgeField) when options.colorWeight
+// is on; it adds colorWeight times its endpoints' mean to an edge's strength (symmetric).
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
-                           const CostOptions& options, std::span<const Vec3> faceNormals = {});
+                           const CostOptions& options, std::span<const Vec3> faceNormals = {},
+                           std::span<const float> colorField = {});
 
 // Moves a cost pass's results into `fields`, with the eq. 5 weights edgeCost() reads there.
 // MeshFields and the VTK filters' MeshState stage costs the same way through it.
@@ -44,7 +47,9 @@ float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3&
 std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields);
 
 // MeshWire's default weight of one edge: length (in L) over (strength + 0.05)^2, where the
-// strength is 3/4 the edge's normalised dihedral term plus 1/4 its endpoints' mean BAC.
-double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV);
+// strength is 3/4 the edge's normalised dihedral term plus 1/4 its endpoints' mean BAC, plus
+// the colour term's attraction `paint` (0 without colours).
+double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,
+                     double paint = 0.0);
 
 }  // namespace meshwire::core

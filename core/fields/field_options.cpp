@@ -30,6 +30,11 @@ std::string toString(CostMode mode) {
     case CostMode::Default: return "default";
     case CostMode::Paper: return "paper";
     case CostMode::Length: return "length";
+    case CostMode::EdgeBac: return "edge-bac";
+    case CostMode::Robust: return "robust";
+    case CostMode::Scaled: return "scaled";
+    case CostMode::ScaledRobust: return "scaled-robust";
+    case CostMode::Aniso: return "aniso";
   }
   return "?";
 }
@@ -49,9 +54,16 @@ BlurMode parseBlurMode(const std::string& name) {
 }
 
 CostMode parseCostMode(const std::string& name) {
-  for (auto m : {CostMode::Default, CostMode::Paper, CostMode::Length})
+  for (auto m : {CostMode::Default, CostMode::Paper, CostMode::Length, CostMode::EdgeBac,
+                 CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso})
     if (toString(m) == name) return m;
-  throw InvalidArgument("unknown cost '" + name + "' (expected default, paper or length)");
+  throw InvalidArgument("unknown cost '" + name +
+                        "' (expected default, paper, length, edge-bac, robust, scaled, "
+                        "scaled-robust or aniso)");
+}
+
+CostMode resolveCostMode(CostMode mode) {
+  return mode == CostMode::Default ? CostMode::Scaled : mode;
 }
 
 double effectiveLengthWeight(const CostOptions& options) {

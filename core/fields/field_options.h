@@ -10,7 +10,12 @@ namespace meshwire::core {
 
 enum class CurvatureKind { Normal, Circle, CirclePaper, Mean, Gauss };
 enum class BlurMode { Normalized, Paper, None };
-enum class CostMode { Default, Paper, Length };
+// Default is one of the measured variants below (docs/scan-accuracy.md): EdgeBac is the CAD
+// design (edge dihedral + BAC, normalised by the maximum); Robust normalises by the 99th
+// percentile instead; Scaled reads curvature from face normals averaged at a scale set by
+// the mesh's own noise; ScaledRobust is both; Aniso adds to ScaledRobust a penalty on edges
+// that cross the feature's direction.
+enum class CostMode { Default, Paper, Length, EdgeBac, Robust, Scaled, ScaledRobust, Aniso };
 
 struct CurvatureOptions {
   CurvatureKind kind = CurvatureKind::Normal;
@@ -36,6 +41,8 @@ struct CostOptions {
   double threshold = 0.75;                 // fz: BAC > threshold
   // Additive edge-length term lambda * |uv| / L; nullopt = the mode's own default.
   std::optional<double> lengthWeight;
+  // Attraction to painted lines (ALGORITHMS.md section 3), 0 = off; needs vertex colours.
+  double colorWeight = 0.0;
   bool operator==(const CostOptions&) const = default;
 };
 
@@ -53,6 +60,8 @@ std::string toString(CostMode mode);
 CurvatureKind parseCurvatureKind(const std::string& name);
 BlurMode parseBlurMode(const std::string& name);
 CostMode parseCostMode(const std::string& name);
+// The variant `default` stands for.
+CostMode resolveCostMode(CostMode mode);
 // The length weight actually used by a cost mode when none is given.
 double effectiveLengthWeight(const CostOptions& options);
 

@@ -3,6 +3,7 @@
 #include "core/fields/mesh_fields.h"
 
 #include "core/fields/approximate_curvature.h"
+#include "core/fields/color_field.h"
 #include "core/fields/curvature_blur.h"
 #include "core/fields/edge_costs.h"
 #include "core/fields/snap_guide.h"
@@ -23,6 +24,12 @@ void MeshFields::setOptions(const FieldOptions& next) {
   options_ = next;
 }
 
+void MeshFields::setVertexColors(std::vector<std::array<uint8_t, 3>> colors) {
+  colors_ = std::move(colors);
+  colorValid_ = false;
+  costValid_ = false;
+}
+
 const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   auto report = [&](double fraction) {
     if (progress && !progress(fraction)) throw Cancelled();
@@ -33,7 +40,9 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
   const bool costWillRun = !costValid_ || !blurValid_ || !curvatureValid_;
   const bool curvatureNeedsNormals =
       !curvatureValid_ && curvatureReadsFaceNormals(options_.curvature.kind);
-  const bool costNeedsNormals = costWillRun && options_.cost.mode == CostMode::Default;
+  const CostMode costMode = resolveCostMode(options_.cost.mode);
+  const bool costNeedsNormals =
+      costWillRun && costMode != CostMode::Paper && costMode != CostMode::Length;
   HugePageVector<Vec3> normals;
   if (curvatureNeedsNormals) normals = faceNormalArray(mesh_);
   if (!curvatureValid_) {
@@ -52,9 +61,21 @@ const FieldSet& MeshFields::update(const ProgressCallback& progress) {
     costValid_ = false;
   }
   report(0.6);
+  // The colour field exists only while the term is on: 4 bytes a vertex otherwise saved.
+  const bool colorOn = options_.cost.colorWeight > 0.0 && !colors_.empty();
+  if (!colorOn && !fields_.colorEdge.empty()) {
+    std::vector<float>().swap(fields_.colorEdge);
+    colorValid_ = false;
+  }
+  if (colorOn && !colorValid_) {
+    fields_.colorEdge = colorEdgeField(mesh_, colors_);
+    ++colorRuns_;
+    colorValid_ = true;
+    costValid_ = false;
+  }
   if (!costValid_) {
     if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
-    storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals),
+    storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
                options_.cost);
     HugePageVector<Vec3>().swap(normals);
     ++costRuns_;

@@ -2,6 +2,7 @@
 // Changing a weight recomputes the costs only; changing the curvature kind recomputes all.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -16,6 +17,7 @@ struct FieldSet {
   std::vector<float> ac;             // normalised approximate curvature, [0, 1]
   std::vector<float> bac;            // blurred AC ([0, 1] except in paper blur mode)
   std::vector<float> snapGuide;      // wide smoothing of AC that guides snapping coarse-to-fine
+  std::vector<float> colorEdge;      // colour edge field, [0, 1]; empty with the colour term off
   std::vector<uint8_t> featureMask;  // fz: BAC > threshold
   // Eq. 5 cost(u, v) per directed edge, only when someone stores it: MeshFields leaves it
   // empty (24 bytes a vertex on a scan) and readers evaluate edgeCost() (edge_costs.h) with the
@@ -41,6 +43,8 @@ class MeshFields {
   explicit MeshFields(const Mesh& mesh, FieldOptions options = {});
 
   void setOptions(const FieldOptions& options);
+  // Per-vertex colours for the colour term (CostOptions::colorWeight); empty = none.
+  void setVertexColors(std::vector<std::array<uint8_t, 3>> colors);
   const FieldOptions& options() const { return options_; }
   // Brings every field up to date and returns them.
   const FieldSet& update(const ProgressCallback& progress = {});
@@ -50,13 +54,15 @@ class MeshFields {
   int curvatureRuns() const { return curvatureRuns_; }
   int blurRuns() const { return blurRuns_; }
   int costRuns() const { return costRuns_; }
+  int colorRuns() const { return colorRuns_; }
 
  private:
   const Mesh& mesh_;
   FieldOptions options_;
   FieldSet fields_;
-  bool curvatureValid_ = false, blurValid_ = false, costValid_ = false;
-  int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0;
+  std::vector<std::array<uint8_t, 3>> colors_;
+  bool curvatureValid_ = false, blurValid_ = false, costValid_ = false, colorValid_ = false;
+  int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0, colorRuns_ = 0;
 };
 
 }  // namespace meshwire::core

@@ -56,7 +56,7 @@ TEST(CreaseTracing, FandiskDefaultCostFollowsCreases) {
   const CreaseScore length = scoreCreases(mesh, weightsFor(mesh, CostMode::Length));
   const CreaseScore paper = scoreCreases(mesh, weightsFor(mesh, CostMode::Paper));
   EXPECT_EQ(defaults.chains, 12);
-  EXPECT_GE(defaults.mean, 0.95);
+  EXPECT_GE(defaults.mean, 0.9995);
   // The anchors of the issue, measured here on the same protocol.
   EXPECT_NEAR(length.mean, 0.63, 0.02);
   EXPECT_LT(paper.mean, length.mean);
@@ -75,7 +75,33 @@ TEST_P(UnseenCadMesh, DefaultCostBeatsLengthAndStaysOnCreases) {
   ASSERT_GT(defaults.chains, 0);
   EXPECT_GE(defaults.mean, 0.95) << GetParam();
   EXPECT_GE(defaults.mean, length.mean) << GetParam();
+  // README's table: 1.000 on every mesh the default was chosen on.
+  EXPECT_GE(defaults.mean, 0.9995) << GetParam();
 }
+
+// README's held-out row: the default must not drop below the figures measured before the
+// noise-scaled default (the scale reads no noise on these, so the weights are unchanged).
+struct HeldOut {
+  const char* name;
+  double share;
+};
+
+class HeldOutCadMesh : public ::testing::TestWithParam<HeldOut> {};
+
+TEST_P(HeldOutCadMesh, DefaultKeepsItsFigure) {
+  const Mesh mesh = loadCgal(GetParam().name);
+  if (mesh.vertexCount() == 0) GTEST_SKIP() << "libcgal-demo is not installed";
+  const CreaseScore defaults = scoreCreases(mesh, weightsFor(mesh, CostMode::Default));
+  ASSERT_GT(defaults.chains, 0);
+  EXPECT_GE(defaults.mean, GetParam().share - 0.0005) << GetParam().name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal, HeldOutCadMesh,
+                         ::testing::Values(HeldOut{"rotor_small.off", 1.0},
+                                           HeldOut{"ALSTOM_TEST4.off", 1.0},
+                                           HeldOut{"fandisk_large.off", 1.0},
+                                           HeldOut{"b9_mesh.off", 0.949},
+                                           HeldOut{"mech-holes-shark.off", 0.250}));
 
 INSTANTIATE_TEST_SUITE_P(Cgal, UnseenCadMesh,
                          ::testing::Values("anchor.off", "joint.off", "part.off", "couplingdown.off",

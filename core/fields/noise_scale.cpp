@@ -1,0 +1,94 @@
+// Noise estimate and face-normal smoothing for the scaled cost modes; both run in parallel
+// over vertices and faces and keep no state.
+#include "core/fields/noise_scale.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/mesh/parallel_for.h"
+
+namespace meshwire::core {
+
+// Below this offset (in L) a ring counts as flat and takes no side.
+constexpr double kFlat = 1e-4;
+
+namespace {
+
+// Signed umbrella offset of v along its normal, in L; nullopt for a ring too small to say.
+std::optional<double> bend(const Mesh& mesh, VertexId v, double L) {
+  const auto ring = mesh.neighbors(v);
+  if (ring.size() < 3) return std::nullopt;
+  Vec3 mean = Vec3::Zero();
+  for (VertexId u : ring) mean += mesh.point(u);
+  mean /= static_cast<double>(ring.size());
+  return mesh.vertexNormal(v).dot(mesh.point(v) - mean) / L;
+}
+
+}  // namespace
+
+double estimateNoise(const Mesh& mesh) {
+  const int n = mesh.vertexCount();
+  const double L = mesh.meanEdgeLength();
+  if (n == 0 || !(L > 0.0)) return 0.0;
+  const int stride = std::max(1, n / 65536);
+  std::vector<double> roughness;
+  roughness.reserve(n / stride + 1);
+  long opposite = 0, pairs = 0;
+  for (VertexId v = 0; v < n; v += stride) {
+    const std::optional<double> r = bend(mesh, v, L);
+    if (!r) continue;
+    roughness.push_back(std::abs(*r));
+    if (std::abs(*r) < kFlat) continue;
+    for (VertexId u : mesh.neighbors(v)) {
+      const std::optional<double> ru = bend(mesh, u, L);
+      if (!ru || std::abs(*ru) < kFlat) continue;
+      ++pairs;
+      if (*r * *ru < 0.0) ++opposite;
+    }
+  }
+  if (roughness.empty() || pairs == 0) return 0.0;
+  auto middle = roughness.begin() + roughness.size() / 2;
+  std::nth_element(roughness.begin(), middle, roughness.end());
+  const double flips = static_cast<double>(opposite) / pairs;
+  return *middle * std::clamp((flips - 0.5) / 0.05, 0.0, 1.0);
+}
+
+int smoothingPasses(double noise) {
+  if (noise < 0.01) return 0;
+  return std::min(10, static_cast<int>(std::ceil(noise / 0.03)));
+}
+
+HugePageVector<Vec3> smoothFaceNormals(const Mesh& mesh, std::span<const Vec3> faceNormals,
+                                       int passes) {
+  const int nf = mesh.triangleCount();
+  HugePageVector<Vec3> faces(faceNormals.begin(), faceNormals.end());
+  if (passes <= 0) return faces;
+  std::vector<float> area(nf);
+  parallelFor(nf, [&](int begin, int end) {
+    for (int f = begin; f < end; ++f) area[f] = static_cast<float>(mesh.faceArea(f));
+  });
+  std::vector<Eigen::Vector3f> vertex(mesh.vertexCount());
+  for (int pass = 0; pass < passes; ++pass) {
+    parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+      for (VertexId v = begin; v < end; ++v) {
+        Vec3 sum = Vec3::Zero();
+        for (int f : mesh.ringFaces(v)) sum += area[f] * faces[f];
+        const double norm = sum.norm();
+        vertex[v] = norm > 0.0 ? Eigen::Vector3f((sum / norm).cast<float>()) : Eigen::Vector3f::Zero();
+      }
+    });
+    parallelFor(nf, [&](int begin, int end) {
+      for (int f = begin; f < end; ++f) {
+        if (faces[f].isZero()) continue;  // a degenerate face stays without a direction
+        const Triangle& t = mesh.triangle(f);
+        const Vec3 sum = (vertex[t[0]] + vertex[t[1]] + vertex[t[2]]).cast<double>();
+        const double norm = sum.norm();
+        if (norm > 0.0) faces[f] = sum / norm;
+      }
+    });
+  }
+  return faces;
+}
+
+}  // namespace meshwire::core

@@ -1,0 +1,190 @@
+// Tracing accuracy on scan-like data (the scan-part generator's analytic centre-lines, paper
+// section 3.4): scissors between each line's two end seeds, distance of every path vertex.
+#include "core/fields/mesh_fields.h"
+#include "core/fields/noise_scale.h"
+#include "core/sample/scan_part_generator.h"
+#include "core/wrap/live_path.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace meshwire::core {
+namespace {
+
+double distanceToPolyline(const Vec3& p, const Polyline& line) {
+  double best = 1e300;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec3 ab = line[i + 1] - line[i];
+    const double t =
+        std::clamp((p - line[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (line[i] + t * ab - p).norm());
+  }
+  return best;
+}
+
+struct Deviation {
+  double mean = 0.0, max = 0.0;  // in L
+};
+
+Deviation deviation(const Mesh& mesh, const std::vector<VertexId>& path, const Polyline& line) {
+  Deviation d;
+  const double L = mesh.meanEdgeLength();
+  for (VertexId v : path) {
+    const double x = distanceToPolyline(mesh.point(v), line) / L;
+    d.mean += x;
+    d.max = std::max(d.max, x);
+  }
+  d.mean /= std::max<size_t>(1, path.size());
+  return d;
+}
+
+std::vector<VertexId> scissors(const Mesh& mesh, std::span<const float> weights,
+                               const std::array<int, 2>& seeds) {
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {seeds[0], seeds[1]};
+  TraceResult result = traceFeature(mesh, weights, options);
+  EXPECT_TRUE(result.found);
+  return result.vertexPath;
+}
+
+// The floor for any vertex path: the path minimising the integral of (d / L)^2 + 0.01 along
+// it, d the distance to the analytic line (the small constant keeps it from wandering).
+Deviation oracle(const Mesh& mesh, const ScanPart& part, size_t f) {
+  const Polyline& line = part.sample.features[f];
+  const double L = mesh.meanEdgeLength();
+  Vec3 lo = line.front(), hi = line.front();
+  for (const Vec3& p : line) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  lo.array() -= 12 * L, hi.array() += 12 * L;
+  std::vector<float> d(mesh.vertexCount());
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    const Vec3& p = mesh.point(v);
+    const bool near = (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+    d[v] = near ? static_cast<float>(distanceToPolyline(p, line) / L) : 12.0f;
+  }
+  std::vector<float> weights(mesh.directedEdgeCount());
+  for (VertexId u = 0; u < mesh.vertexCount(); ++u)
+    for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+      const VertexId v = mesh.edgeTarget(e);
+      const double m = 0.5 * (d[u] + d[v]);
+      weights[e] = static_cast<float>((mesh.point(v) - mesh.point(u)).norm() / L * (m * m + 0.01));
+    }
+  return deviation(mesh, scissors(mesh, weights, part.info[f].seeds), line);
+}
+
+struct Scan {
+  ScanPart part;
+  Mesh mesh;
+  explicit Scan(double noise) : part(generateScanPart({200, 1, noise})), mesh(part.sample.geometry) {}
+};
+
+std::vector<float> weightsFor(const Scan& scan, CostMode mode, double colorWeight = 0.0) {
+  FieldOptions options;
+  options.cost.mode = mode;
+  options.cost.colorWeight = colorWeight;
+  MeshFields fields(scan.mesh, options);
+  fields.setVertexColors(scan.part.sample.vertexColors);
+  return fields.update().weight;
+}
+
+const char* kinds(const ScanFeatureInfo& info) {
+  return info.kind == ScanFeatureKind::Painted ? "painted" : info.roundingInL > 0 ? "fissure"
+                                                                                  : "crease";
+}
+
+class ScanPartDefault : public ::testing::TestWithParam<double> {};
+
+// The targets for the default cost, at every noise level.
+TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
+  const double noise = GetParam();
+  const Scan scan(noise);
+  const std::vector<float> weights = weightsFor(scan, CostMode::Default);
+  for (size_t f = 0; f < scan.part.info.size(); ++f) {
+    const ScanFeatureInfo& info = scan.part.info[f];
+    if (info.kind == ScanFeatureKind::Painted || info.bendDegrees < 20) continue;
+    const std::string& name = scan.part.sample.featureNames[f];
+    const Deviation d =
+        deviation(scan.mesh, scissors(scan.mesh, weights, info.seeds), scan.part.sample.features[f]);
+    RecordProperty(name + "_mean_L", std::to_string(d.mean));
+    if (info.weakOfClosePair) {
+      EXPECT_LE(d.mean, 0.5) << name << " at noise " << noise;
+    } else if (noise <= 0.10 + 1e-9) {
+      EXPECT_LE(d.mean, 0.3) << name << " at noise " << noise;
+      EXPECT_LE(d.max, 1.5) << name << " at noise " << noise;
+    } else {
+      EXPECT_LE(d.mean, 0.5) << name << " at noise " << noise;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Noise, ScanPartDefault, ::testing::Values(0.0, 0.05, 0.10, 0.15));
+
+class ScanPartPainted : public ::testing::TestWithParam<double> {};
+
+// A painted stroke on a smooth surface: only the colour term can hold it; without it the path
+// cuts the curve (the distance is to the stroke's centre line).
+TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
+  const Scan scan(GetParam());
+  const std::vector<float> on = weightsFor(scan, CostMode::Default, 1.0);
+  const std::vector<float> off = weightsFor(scan, CostMode::Default, 0.0);
+  int checked = 0;
+  for (size_t f = 0; f < scan.part.info.size(); ++f) {
+    const ScanFeatureInfo& info = scan.part.info[f];
+    if (info.kind != ScanFeatureKind::Painted) continue;
+    const Polyline& line = scan.part.sample.features[f];
+    const Deviation with = deviation(scan.mesh, scissors(scan.mesh, on, info.seeds), line);
+    const Deviation without = deviation(scan.mesh, scissors(scan.mesh, off, info.seeds), line);
+    EXPECT_LE(with.mean, 0.3);
+    EXPECT_LE(with.max, 1.5);
+    EXPECT_GE(without.max, 2.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Noise, ScanPartPainted, ::testing::Values(0.0, 0.10));
+
+// Every variant at every noise level beside the oracle, as docs/scan-accuracy.md reports it
+// (run with --gtest_also_run_disabled_tests; it prints markdown rows).
+TEST(ScanPartVariants, DISABLED_Table) {
+  const std::vector<CostMode> modes = {CostMode::Length,  CostMode::Paper,
+                                       CostMode::EdgeBac, CostMode::Robust,
+                                       CostMode::Scaled,  CostMode::ScaledRobust,
+                                       CostMode::Aniso,   CostMode::Default};
+  for (double noise : {0.0, 0.05, 0.10, 0.15}) {
+    const Scan scan(noise);
+    std::printf("\nnoise %.2f L\n| variant |", noise);
+    for (size_t f = 0; f < scan.part.info.size(); ++f)
+      std::printf(" %s |", scan.part.sample.featureNames[f].c_str());
+    std::printf("\n");
+    auto row = [&](const std::string& name, auto&& deviationOf) {
+      std::printf("| %s |", name.c_str());
+      for (size_t f = 0; f < scan.part.info.size(); ++f) {
+        const Deviation d = deviationOf(f);
+        std::printf(" %.2f / %.2f |", d.mean, d.max);
+      }
+      std::printf("\n");
+    };
+    for (CostMode mode : modes) {
+      const std::vector<float> weights = weightsFor(scan, mode);
+      row(toString(mode), [&](size_t f) {
+        return deviation(scan.mesh, scissors(scan.mesh, weights, scan.part.info[f].seeds),
+                         scan.part.sample.features[f]);
+      });
+    }
+    const std::vector<float> painted = weightsFor(scan, CostMode::Default, 1.0);
+    row("default, --color-weight 1", [&](size_t f) {
+      return deviation(scan.mesh, scissors(scan.mesh, painted, scan.part.info[f].seeds),
+                       scan.part.sample.features[f]);
+    });
+    row("oracle", [&](size_t f) { return oracle(scan.mesh, scan.part, f); });
+    (void)kinds;
+  }
+}
+
+}  // namespace
+}  // namespace meshwire::core
