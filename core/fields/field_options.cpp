@@ -63,7 +63,7 @@ CostMode parseCostMode(const std::string& name) {
 }
 
 CostMode resolveCostMode(CostMode mode) {
-  return mode == CostMode::Default ? CostMode::Scaled : mode;
+  return mode == CostMode::Default ? CostMode::ScaledRobust : mode;
 }
 
 double effectiveLengthWeight(const CostOptions& options) {

@@ -10,7 +10,7 @@ namespace meshwire::core {
 
 enum class CurvatureKind { Normal, Circle, CirclePaper, Mean, Gauss };
 enum class BlurMode { Normalized, Paper, None };
-// Default is one of the measured variants below (docs/scan-accuracy.md): EdgeBac is the CAD
+// Default is ScaledRobust, chosen by measurement (docs/scan-accuracy.md): EdgeBac is the CAD
 // design (edge dihedral + BAC, normalised by the maximum); Robust normalises by the 99th
 // percentile instead; Scaled reads curvature from face normals averaged at a scale set by
 // the mesh's own noise; ScaledRobust is both; Aniso adds to ScaledRobust a penalty on edges

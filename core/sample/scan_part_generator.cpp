@@ -28,9 +28,22 @@ struct FeatureSpec {
   std::function<Vector2d(double)> curve;  // t in [0, 1] -> (x, y) as fractions of kWidth
 };
 
+// The close pair's centre curve and the walls' offset from it (fractions of kWidth): the
+// walls run 0.035 apart, about 6 L at the default resolution.
+constexpr double kChannelHalfWidth = 0.0175;
+constexpr double kChannelFadeInL = 6.0;  // the stronger wall's; the weaker fades longer
+Vector2d channelCentre(double t) {
+  return Vector2d(0.06 + 0.46 * t, 0.52 + 0.025 * std::sin(2 * kPi * t));
+}
+Vector2d channelWall(double t, double side) {
+  const double dt = 1e-6;
+  const Vector2d tangent = (channelCentre(t + dt) - channelCentre(t - dt)).normalized();
+  return channelCentre(t) + side * kChannelHalfWidth * Vector2d(-tangent.y(), tangent.x());
+}
+
 // Layout at the default resolution (200 cells along x, L about 1.14 cells): every line is
 // 70 to 130 edges long, curved (radii 30 to 60 edges), and at least 10 edges from the others
-// except the close pair, whose lines run about 6.6 edges apart.
+// except the close pair, whose lines run about 6 edges apart.
 std::vector<FeatureSpec> featureSpecs() {
   using K = ScanFeatureKind;
   return {
@@ -45,10 +58,13 @@ std::vector<FeatureSpec> featureSpecs() {
        [](double t) { return Vector2d(0.06 + 0.46 * t, 0.36 + 0.03 * std::sin(3 * kPi * t)); }},
       {"ridge-convex-arc-15deg", K::Convex, 15, 0, 5, false,
        [](double t) { return Vector2d(0.60 + 0.34 * t, 0.32 + 0.06 * std::sin(kPi * t)); }},
-      {"pair-strong-concave-35deg", K::Concave, 35, 0, 3, false,
-       [](double t) { return Vector2d(0.06 + 0.46 * t, 0.50 + 0.025 * std::sin(2 * kPi * t)); }},
-      {"pair-weak-concave-20deg", K::Concave, 20, 0, 3, true,
-       [](double t) { return Vector2d(0.06 + 0.46 * t, 0.535 + 0.025 * std::sin(2 * kPi * t)); }},
+      // The close pair: the walls of one channel, a flat floor between (see channelHeight); the
+      // weaker wall spans the middle 80% of the stronger, so its seeds lie beside the strong
+      // wall rather than where the two walls' end caps meet.
+      {"pair-strong-concave-35deg", K::Concave, 35, 0, kChannelFadeInL, false,
+       [](double t) { return channelWall(t, +1.0); }},
+      {"pair-weak-concave-20deg", K::Concave, 20, 0, kChannelFadeInL, true,
+       [](double t) { return channelWall(0.1 + 0.8 * t, -1.0); }},
       {"crease-concave-40deg", K::Concave, 40, 0, 5, false,
        [](double t) {
          return Vector2d(0.62 + 0.32 * t, 0.52 + 0.04 * std::cos(1.5 * kPi * t));
@@ -155,7 +171,9 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
   const size_t n = xy.size();
   std::vector<std::vector<float>> dist(specs.size());
   for (size_t f = 0; f < specs.size(); ++f) {
-    const double reach = std::max(specs[f].fadeInL, 1.5) * L + h;
+    // The pair's walls are read as far as the weaker one fades (tan 35 / tan 20 times 8 L).
+    const double fade = specs[f].fadeInL * (f == 4 || f == 5 ? 2.0 : 1.0);
+    const double reach = std::max(fade, 1.5) * L + 2.0 * kChannelHalfWidth * kWidth + h;
     dist[f].assign(n, std::numeric_limits<float>::infinity());
     const Curve& c = curves[f];
     for (size_t s = 0; s + 1 < c.points.size(); ++s) {
@@ -172,16 +190,41 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
         }
     }
   }
+  // The close pair is one profile: t = (d1 + d2 - D) / 2 is 0 on the floor between the walls
+  // and the distance to the nearer wall outside (continuous everywhere, also beyond the
+  // ends), and the wall's slope blends from one wall's to the other's across the floor, so
+  // each wall bends by its own angle against the flat floor.
+  const size_t strong = 4, weak = 5;
+  const double gap = 2.0 * kChannelHalfWidth * kWidth;
+  auto channelHeight = [&](double d1, double d2) {
+    const double t = std::max(0.0, 0.5 * (d1 + d2 - gap));
+    const double u = std::clamp((d1 - d2) / (2.0 * gap) + 0.5, 0.0, 1.0);
+    const double k1 = std::tan(specs[strong].bendDegrees * kPi / 180.0);
+    const double k2 = std::tan(specs[weak].bendDegrees * kPi / 180.0);
+    const double k = k1 + (k2 - k1) * u * u * (3.0 - 2.0 * u);
+    // Both sides level out at the same height k w / 2 (the weaker wall fades over longer),
+    // so far from the channel, where no distance is known, the height is that constant.
+    const double level = k1 * kChannelFadeInL * L / 2.0;
+    const double w = 2.0 * level / k;
+    return std::isfinite(t) ? k * profile(std::min(t, w), 0.0, w) : level;
+  };
+  auto k1Level = [&] {
+    return std::tan(specs[strong].bendDegrees * kPi / 180.0) * kChannelFadeInL * L / 2.0;
+  };
   auto heightFrom = [&](const Vector2d& p, auto&& distanceTo) {
     double z = base(p.x(), p.y());
     for (size_t f = 0; f < specs.size(); ++f) {
       const FeatureSpec& s = specs[f];
-      if (s.kind == ScanFeatureKind::Painted) continue;
+      if (s.kind == ScanFeatureKind::Painted || f == strong || f == weak) continue;
       const double w = s.fadeInL * L, d = distanceTo(f);
       const double sign = s.kind == ScanFeatureKind::Concave ? 1.0 : -1.0;
       const double slope = std::tan(s.bendDegrees * kPi / 360.0);
       z += sign * slope * profile(std::min(d, w), s.roundingInL * L, w);
     }
+    const double d1 = distanceTo(strong), d2 = distanceTo(weak);
+    z += std::isfinite(d1) && std::isfinite(d2)
+             ? channelHeight(d1, d2)
+             : k1Level();
     return z;
   };
 
@@ -208,7 +251,7 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
       const double z = heightFrom(p, [&](size_t k) {
         if (k == f) return 0.0;
         const Curve& other = curves[k];
-        const double reach = specs[k].fadeInL * L;
+        const double reach = 2.0 * specs[k].fadeInL * L + gap;
         if ((p.array() < other.lo.array() - reach).any() ||
             (p.array() > other.hi.array() + reach).any())
           return std::numeric_limits<double>::infinity();

@@ -1,0 +1,139 @@
+// The scan terms beyond the paper (sections 3.2-3.3 read at a noise-chosen scale, and the
+// colour edge field): the noise estimate, the scaled modes' identity on clean meshes, the
+// colour field's shape and the symmetry of every mode with colours on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/fields/approximate_curvature.h"
+#include "core/fields/color_field.h"
+#include "core/fields/edge_costs.h"
+#include "core/fields/mesh_fields.h"
+#include "core/fields/noise_scale.h"
+#include "core/mesh/errors.h"
+#include "tests/support/test_meshes.h"
+
+namespace meshwire::core {
+namespace {
+
+MeshGeometry noisyGrid(int n, double sigma, uint32_t seed) {
+  MeshGeometry g = test::grid(n, n, true);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const double L = (2.0 + std::sqrt(2.0)) / 3.0;  // unit grid with one diagonal per cell
+  for (Vec3& p : g.points) p.z() += sigma * L * noise(rng);
+  return g;
+}
+
+TEST(NoiseScale, ReadsGaussianHeightNoiseOnAPlane) {
+  for (double sigma : {0.05, 0.10, 0.15}) {
+    const Mesh mesh(noisyGrid(80, sigma, 3));
+    const double estimate = estimateNoise(mesh);
+    // About 0.7 sigma (the header's figure), whatever the level.
+    EXPECT_NEAR(estimate / sigma, 0.7, 0.15) << sigma;
+    EXPECT_GT(smoothingPasses(estimate), 0);
+  }
+}
+
+TEST(NoiseScale, CleanSurfacesReadNoNoise) {
+  EXPECT_EQ(estimateNoise(Mesh(test::cube(2.0, 8))), 0.0);
+  EXPECT_EQ(estimateNoise(Mesh(test::grid(20, 20))), 0.0);
+  // A sphere bends every ring the same way: curvature, not noise.
+  EXPECT_EQ(smoothingPasses(estimateNoise(Mesh(test::icosphere(1.0, 3)))), 0);
+}
+
+TEST(NoiseScale, SmoothingKeepsUnitNormalsAndZeroPassesIsTheInput) {
+  const Mesh mesh(noisyGrid(20, 0.1, 5));
+  const auto normals = faceNormalArray(mesh);
+  const auto same = smoothFaceNormals(mesh, normals, 0);
+  ASSERT_EQ(same.size(), normals.size());
+  for (size_t f = 0; f < normals.size(); ++f) EXPECT_EQ(same[f], normals[f]);
+  const auto smooth = smoothFaceNormals(mesh, normals, 3);
+  double before = 0, after = 0;
+  for (size_t f = 0; f < normals.size(); ++f) {
+    EXPECT_NEAR(smooth[f].norm(), 1.0, 1e-9);
+    before += 1.0 - normals[f].z();
+    after += 1.0 - smooth[f].z();
+  }
+  EXPECT_LT(after, 0.25 * before);  // the plane's normal comes back
+}
+
+std::vector<float> weights(const Mesh& mesh, CostMode mode, double colorWeight = 0.0,
+                           std::vector<Rgb> colors = {}) {
+  FieldOptions options;
+  options.cost.mode = mode;
+  options.cost.colorWeight = colorWeight;
+  MeshFields fields(mesh, options);
+  fields.setVertexColors(std::move(colors));
+  return fields.update().weight;
+}
+
+TEST(ScaledCost, IsTheUnscaledModeBitForBitWithoutNoise) {
+  const Mesh mesh(test::cube(2.0, 6));
+  EXPECT_EQ(weights(mesh, CostMode::Scaled), weights(mesh, CostMode::EdgeBac));
+  EXPECT_EQ(weights(mesh, CostMode::ScaledRobust), weights(mesh, CostMode::Robust));
+}
+
+// A stripe of paint two cells wide across a grid.
+std::vector<Rgb> stripe(const Mesh& mesh, double y0, double halfWidth) {
+  std::vector<Rgb> colors(mesh.vertexCount(), Rgb{230, 220, 200});
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (std::abs(mesh.point(v).y() - y0) <= halfWidth) colors[v] = Rgb{40, 70, 200};
+  return colors;
+}
+
+TEST(ColorField, OneColourIsZeroAndAStripePeaksOnItsCentreLine) {
+  const Mesh mesh(test::grid(30, 30, true));
+  const std::vector<Rgb> plain(mesh.vertexCount(), Rgb{200, 10, 10});
+  for (float x : colorEdgeField(mesh, plain)) EXPECT_EQ(x, 0.0f);
+  const std::vector<float> field = colorEdgeField(mesh, stripe(mesh, 15.0, 1.0));
+  // Along a column, the largest value sits on the stripe's centre row.
+  for (int column : {5, 15, 25}) {
+    int best = 0;
+    for (int row = 0; row <= 30; ++row)
+      if (field[row * 31 + column] > field[best * 31 + column]) best = row;
+    EXPECT_EQ(best, 15) << column;
+  }
+  EXPECT_THROW(colorEdgeField(mesh, std::vector<Rgb>(3)), InvalidArgument);
+}
+
+TEST(ColorTerm, EveryModeStaysSymmetricAndTheStripeGetsCheaper) {
+  const Mesh mesh(noisyGrid(30, 0.05, 9));
+  const std::vector<Rgb> colors = stripe(mesh, 15.0, 1.0);
+  for (CostMode mode : {CostMode::Default, CostMode::Length, CostMode::EdgeBac, CostMode::Robust,
+                        CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso}) {
+    const std::vector<float> w = weights(mesh, mode, 1.0, colors);
+    const std::vector<float> off = weights(mesh, mode, 0.0, colors);
+    for (VertexId u = 0; u < mesh.vertexCount(); ++u)
+      for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+        const VertexId v = mesh.edgeTarget(e);
+        ASSERT_EQ(w[e], w[mesh.findEdge(v, u)]) << toString(mode);
+        ASSERT_GT(w[e], 0.0f) << toString(mode);
+        ASSERT_LE(w[e], off[e]) << toString(mode);  // paint only attracts
+      }
+    // On the stripe's centre row the colour term makes edges cheaper.
+    const VertexId a = 15 * 31 + 10, b = a + 1;
+    EXPECT_LT(w[mesh.findEdge(a, b)], off[mesh.findEdge(a, b)]) << toString(mode);
+  }
+}
+
+TEST(ColorTerm, FieldIsKeptOnlyWhileTheTermIsOn) {
+  const Mesh mesh(test::grid(10, 10, true));
+  FieldOptions options;
+  options.cost.colorWeight = 1.0;
+  MeshFields fields(mesh, options);
+  fields.setVertexColors(stripe(mesh, 5.0, 1.0));
+  EXPECT_EQ(fields.update().colorEdge.size(), static_cast<size_t>(mesh.vertexCount()));
+  EXPECT_EQ(fields.colorRuns(), 1);
+  options.cost.colorWeight = 2.0;
+  fields.setOptions(options);
+  fields.update();
+  EXPECT_EQ(fields.colorRuns(), 1);  // a weight change re-costs only
+  options.cost.colorWeight = 0.0;
+  fields.setOptions(options);
+  EXPECT_TRUE(fields.update().colorEdge.empty());
+}
+
+}  // namespace
+}  // namespace meshwire::core
