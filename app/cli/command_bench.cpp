@@ -215,6 +215,7 @@ nlohmann::json runBench(const BenchArgs& args) {
     fields.reset();
     Stopwatch clock;
     fields.emplace(mesh, fieldOptions);
+    if (fieldOptions.cost.colorWeight > 0.0) fields->setVertexColors(loaded->vertexColors);
     fields->update();
     ms.push_back(clock.ms());
   }

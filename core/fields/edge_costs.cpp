@@ -188,7 +188,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   const bool scaled =
       mode == CostMode::Scaled || mode == CostMode::ScaledRobust || mode == CostMode::Aniso;
   if (isEdgeFamily(mode)) {
-    const int passes = scaled ? smoothingPasses(estimateNoise(mesh)) : 0;
+    const int passes = scaled ? smoothingPasses(estimateNoise(mesh, faceNormals)) : 0;
     HugePageVector<Vec3> own;
     std::span<const Vec3> normals = faceNormals;
     if (passes > 0 || mode == CostMode::Aniso) {

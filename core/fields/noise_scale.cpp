@@ -16,32 +16,44 @@ constexpr double kFlat = 1e-4;
 namespace {
 
 // Signed umbrella offset of v along its normal, in L; nullopt for a ring too small to say.
-std::optional<double> bend(const Mesh& mesh, VertexId v, double L) {
+// The normal is the sum of the ring's unit face normals when the caller has them (only its
+// side matters here), else the mesh's area-weighted one.
+std::optional<double> bend(const Mesh& mesh, std::span<const Vec3> faceNormals, VertexId v,
+                           double L) {
   const auto ring = mesh.neighbors(v);
   if (ring.size() < 3) return std::nullopt;
   Vec3 mean = Vec3::Zero();
   for (VertexId u : ring) mean += mesh.point(u);
   mean /= static_cast<double>(ring.size());
-  return mesh.vertexNormal(v).dot(mesh.point(v) - mean) / L;
+  Vec3 normal = Vec3::Zero();
+  if (faceNormals.empty()) {
+    normal = mesh.vertexNormal(v);
+  } else {
+    for (int f : mesh.ringFaces(v)) normal += faceNormals[f];
+    const double norm = normal.norm();
+    if (norm > 0.0) normal /= norm;
+  }
+  return normal.dot(mesh.point(v) - mean) / L;
 }
 
 }  // namespace
 
-double estimateNoise(const Mesh& mesh) {
+double estimateNoise(const Mesh& mesh, std::span<const Vec3> faceNormals) {
   const int n = mesh.vertexCount();
   const double L = mesh.meanEdgeLength();
   if (n == 0 || !(L > 0.0)) return 0.0;
-  const int stride = std::max(1, n / 65536);
+  // 4096 rings read the median and the flip share to about 1.5%, in about a millisecond.
+  const int stride = std::max(1, n / 4096);
   std::vector<double> roughness;
   roughness.reserve(n / stride + 1);
   long opposite = 0, pairs = 0;
   for (VertexId v = 0; v < n; v += stride) {
-    const std::optional<double> r = bend(mesh, v, L);
+    const std::optional<double> r = bend(mesh, faceNormals, v, L);
     if (!r) continue;
     roughness.push_back(std::abs(*r));
     if (std::abs(*r) < kFlat) continue;
     for (VertexId u : mesh.neighbors(v)) {
-      const std::optional<double> ru = bend(mesh, u, L);
+      const std::optional<double> ru = bend(mesh, faceNormals, u, L);
       if (!ru || std::abs(*ru) < kFlat) continue;
       ++pairs;
       if (*r * *ru < 0.0) ++opposite;

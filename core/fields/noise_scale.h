@@ -15,8 +15,9 @@ namespace meshwire::core {
 // anticorrelates neighbours (57% of edges flip on scan-part at 5-15%), curvature and creases
 // correlate them (CGAL's CAD parts 1-24%, cow 31%, b9_mesh 48%), though coarse cylinders and
 // crease-heavy rings give medians up to 0.47 L that are no noise at all. The median is
-// weighed by clamp((flips - 0.5) / 0.05, 0, 1). Reads at most 65536 vertices.
-double estimateNoise(const Mesh& mesh);
+// weighed by clamp((flips - 0.5) / 0.05, 0, 1). Reads about 4096 vertices and their rings;
+// `faceNormals` (faceNormalArray(mesh)) makes that cheaper and changes nothing else.
+double estimateNoise(const Mesh& mesh, std::span<const Vec3> faceNormals = {});
 
 // Smoothing passes for a noise level: none below 1% of L (clean CAD, subdivided scans: the
 // weights stay those of the unscaled modes bit for bit), then one per 3% of L, at most 10

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace meshwire::core {
 namespace {
 
@@ -106,6 +108,32 @@ INSTANTIATE_TEST_SUITE_P(Cgal, HeldOutCadMesh,
 INSTANTIATE_TEST_SUITE_P(Cgal, UnseenCadMesh,
                          ::testing::Values("anchor.off", "joint.off", "part.off", "couplingdown.off",
                                            "turbine.off", "spool.off", "rotor.off", "cheese.off"));
+
+// Every cost variant on every CAD mesh above, as README and docs/scan-accuracy.md report them
+// (run with --gtest_also_run_disabled_tests; prints markdown rows).
+TEST(CreaseTracing, DISABLED_VariantTable) {
+  const char* meshes[] = {"fandisk.off",     "anchor.off",       "joint.off",         "part.off",
+                          "couplingdown.off", "turbine.off",      "spool.off",         "rotor.off",
+                          "cheese.off",      "rotor_small.off",  "ALSTOM_TEST4.off",  "fandisk_large.off",
+                          "b9_mesh.off",     "mech-holes-shark.off"};
+  std::printf("| variant |");
+  for (const char* name : meshes) std::printf(" %s |", name);
+  std::printf("\n");
+  std::vector<Mesh> loaded;
+  for (const char* name : meshes) loaded.push_back(loadCgal(name));
+  for (CostMode mode : {CostMode::Length, CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled,
+                        CostMode::ScaledRobust, CostMode::Aniso, CostMode::Default}) {
+    std::printf("| %s |", toString(mode).c_str());
+    for (const Mesh& mesh : loaded) {
+      if (mesh.vertexCount() == 0) {
+        std::printf(" - |");
+        continue;
+      }
+      std::printf(" %.3f |", scoreCreases(mesh, weightsFor(mesh, mode)).mean);
+    }
+    std::printf("\n");
+  }
+}
 
 }  // namespace
 }  // namespace meshwire::core
