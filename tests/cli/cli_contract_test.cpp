@@ -76,6 +76,27 @@ TEST_F(CliContract, SampleWritesMeshAndGroundTruth) {
   ASSERT_FALSE(truth.empty());
 }
 
+TEST_F(CliContract, ScanPartSampleIsColouredAndTracesWithTheColourTerm) {
+  const std::string out = dir_ + "/scan.off";
+  const json j = parseSuccess(runCli(
+      {"sample", "scan-part", "-o", out, "--resolution", "60", "--noise", "0.05", "--seed", "2"}));
+  EXPECT_EQ(j.at("vertices"), 61 * 49);  // 60 cells along x, 16 / (20 / 60) = 48 along y
+  EXPECT_EQ(j.at("triangles"), 2 * 60 * 48);
+  EXPECT_EQ(j.at("vertex_colors"), true);
+  EXPECT_EQ(j.at("features").size(), 8u);
+  EXPECT_EQ(readBytes(out).rfind("COFF\n", 0), 0u);
+  const json info = parseSuccess(runCli({"info", out}));
+  EXPECT_EQ(info.at("vertices"), j.at("vertices"));
+  const json truth = json::parse(readBytes(out + ".json"));
+  EXPECT_EQ(truth.at("features").size(), 8u);
+  for (const std::string cost : {"default", "edge-bac", "robust", "scaled", "scaled-robust", "aniso"})
+    parseSuccess(runCli({"trace", out, "--seeds", "0,2988", "--cost", cost, "--color-weight", "1"}));
+  expectFailure(runCli({"trace", out, "--seeds", "0,2988", "--color-weight", "-1"}), 2,
+                "--color-weight");
+  expectFailure(runCli({"sample", "molar", "-o", dir_ + "/m.off", "--noise", "0.1"}), 2, "--noise");
+  expectFailure(runCli({"sample", "scan-part", "-o", dir_ + "/s.off", "--noise", "2"}), 2, "noise");
+}
+
 TEST_F(CliContract, FieldsStatistics) {
   for (const std::string kind : {"normal", "circle", "circle-paper", "mean", "gauss"}) {
     SCOPED_TRACE(kind);
