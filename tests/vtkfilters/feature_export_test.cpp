@@ -161,6 +161,7 @@ TEST(FeatureExport, ReadBackHasEveryArrayWithItsValues) {
   EXPECT_EQ(fieldString(data, "param.threshold"), "0.75");
   EXPECT_EQ(fieldString(data, "param.cost"), "default");
   EXPECT_EQ(fieldString(data, "param.length-weight"), "0");
+  EXPECT_EQ(fieldString(data, "param.color-weight"), "0");
   EXPECT_EQ(fieldString(data, "param.window"), "8L");
   EXPECT_EQ(fieldString(data, "param.smooth"), "bspline");
 }
@@ -228,7 +229,7 @@ TEST(FeatureExport, Python3VtkReadsTheExport) {
       out,
       "3\n['Closed', 'FeatureId', 'Kind', 'Method']\n['BAC', 'IsSeed', 'MeshVertexId']\n"
       "['MeshWireVersion', 'MethodNames', 'SchemaVersion', 'param.blur', 'param.blur-rings', "
-      "'param.cost', 'param.curvature', 'param.length-weight', 'param.sigma', "
+      "'param.color-weight', 'param.cost', 'param.curvature', 'param.length-weight', 'param.sigma', "
       "'param.sigma-table', 'param.smooth', 'param.threshold', 'param.weights', 'param.window']\n");
 }
 
