@@ -34,7 +34,7 @@ struct FieldArgs {
   int blurRings = 1;
   std::optional<double> sigma;
   std::vector<double> sigmaTable = {0.85, 1.7, 2.5, 3.5};
-  std::vector<double> weights = {0.43, 0.43, 0.14};
+  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd, core::Eq5Weights{}.wg};
   double threshold = 0.75;
   std::string cost = "default";
   std::optional<double> lengthWeight;

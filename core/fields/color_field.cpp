@@ -24,9 +24,7 @@ Eigen::Vector3f toLab(const Rgb& rgb) {
   const float x = (0.4124f * r + 0.3576f * g + 0.1805f * b) / 0.95047f;
   const float y = 0.2126f * r + 0.7152f * g + 0.0722f * b;
   const float z = (0.0193f * r + 0.1192f * g + 0.9505f * b) / 1.08883f;
-  auto f = [](float t) {
-    return t > 0.008856f ? std::cbrt(t) : 7.787f * t + 16.0f / 116.0f;
-  };
+  auto f = [](float t) { return t > 0.008856f ? std::cbrt(t) : 7.787f * t + 16.0f / 116.0f; };
   const float fx = f(x), fy = f(y), fz = f(z);
   return {116.0f * fy - 16.0f, 500.0f * (fx - fy), 200.0f * (fy - fz)};
 }

@@ -89,9 +89,7 @@ void storeCosts(FieldSet& fields, EdgeCosts costs, const CostOptions& options) {
   fields.featureMask = std::move(costs.featureMask);
   fields.weight = std::move(costs.weight);
   fields.maxCost = costs.maxCost;
-  fields.wz = options.wz;
-  fields.wd = options.wd;
-  fields.wg = options.wg;
+  static_cast<Eq5Weights&>(fields) = options;
 }
 
 float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3& a, EdgeId e) {

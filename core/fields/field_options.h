@@ -35,9 +35,16 @@ struct BlurOptions {
   bool operator==(const BlurOptions&) const = default;
 };
 
-struct CostOptions {
+// Eq. 5's weights with the paper's defaults, the one place they are spelled: CostOptions
+// carries the chosen ones, FieldSet the ones its costs were computed with, and snapping's
+// direction weight defaults to wd.
+struct Eq5Weights {
+  double wz = 0.43, wd = 0.43, wg = 0.14;
+  bool operator==(const Eq5Weights&) const = default;
+};
+
+struct CostOptions : Eq5Weights {
   CostMode mode = CostMode::Default;
-  double wz = 0.43, wd = 0.43, wg = 0.14;  // eq. 5
   double threshold = 0.75;                 // fz: BAC > threshold
   // Additive edge-length term lambda * |uv| / L; nullopt = the mode's own default.
   std::optional<double> lengthWeight;

@@ -13,7 +13,7 @@
 namespace meshwire::core {
 
 // Everything wrapping and snapping read. Arrays are indexed by VertexId or EdgeId (CSR).
-struct FieldSet {
+struct FieldSet : Eq5Weights {  // the eq. 5 weights the fields were computed with
   std::vector<float> ac;             // normalised approximate curvature, [0, 1]
   std::vector<float> bac;            // blurred AC ([0, 1] except in paper blur mode)
   std::vector<float> snapGuide;      // wide smoothing of AC that guides snapping coarse-to-fine
@@ -27,7 +27,6 @@ struct FieldSet {
   float maxCost = 0.0f;       // the largest eq. 5 cost over all edges
   // Snapping potential F(v) = wz fz(v) + wg fg(v) (ALGORITHMS.md section 4).
   float potential(VertexId v) const;
-  double wz = 0.43, wd = 0.43, wg = 0.14;  // eq. 5 weights the fields were computed with
 };
 
 // Progress in [0, 1]; return false to cancel (the computation then throws Cancelled).

@@ -87,7 +87,8 @@ HugePageVector<Vec3> smoothFaceNormals(const Mesh& mesh, std::span<const Vec3> f
         Vec3 sum = Vec3::Zero();
         for (int f : mesh.ringFaces(v)) sum += area[f] * faces[f];
         const double norm = sum.norm();
-        vertex[v] = norm > 0.0 ? Eigen::Vector3f((sum / norm).cast<float>()) : Eigen::Vector3f::Zero();
+        vertex[v] =
+            norm > 0.0 ? Eigen::Vector3f((sum / norm).cast<float>()) : Eigen::Vector3f::Zero();
       }
     });
     parallelFor(nf, [&](int begin, int end) {

@@ -66,9 +66,7 @@ std::vector<FeatureSpec> featureSpecs() {
       {"pair-weak-concave-20deg", K::Concave, 20, 0, kChannelFadeInL, true,
        [](double t) { return channelWall(0.1 + 0.8 * t, -1.0); }},
       {"crease-concave-40deg", K::Concave, 40, 0, 5, false,
-       [](double t) {
-         return Vector2d(0.62 + 0.32 * t, 0.52 + 0.04 * std::cos(1.5 * kPi * t));
-       }},
+       [](double t) { return Vector2d(0.62 + 0.32 * t, 0.52 + 0.04 * std::cos(1.5 * kPi * t)); }},
       {"painted-stroke", K::Painted, 0, 0, 0, false,
        [](double t) { return Vector2d(0.10 + 0.60 * t, 0.68 + 0.06 * std::sin(kPi * t)); }},
   };
@@ -161,7 +159,8 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
   for (size_t f = 0; f < specs.size(); ++f) {
     Curve& c = curves[f];
     const int samples = 8 * nx;
-    for (int s = 0; s <= samples; ++s) c.points.push_back(kWidth * specs[f].curve(double(s) / samples));
+    for (int s = 0; s <= samples; ++s)
+      c.points.push_back(kWidth * specs[f].curve(double(s) / samples));
     c.lo = c.hi = c.points.front();
     for (const Vector2d& p : c.points) c.lo = c.lo.cwiseMin(p), c.hi = c.hi.cwiseMax(p);
   }
@@ -222,9 +221,7 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
       z += sign * slope * profile(std::min(d, w), s.roundingInL * L, w);
     }
     const double d1 = distanceTo(strong), d2 = distanceTo(weak);
-    z += std::isfinite(d1) && std::isfinite(d2)
-             ? channelHeight(d1, d2)
-             : k1Level();
+    z += std::isfinite(d1) && std::isfinite(d2) ? channelHeight(d1, d2) : k1Level();
     return z;
   };
 
@@ -242,7 +239,8 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
   for (size_t f = 0; f < specs.size(); ++f) {
     const Curve& c = curves[f];
     Polyline line;
-    const size_t step = std::max<size_t>(1, static_cast<size_t>(0.5 * L / (c.points[1] - c.points[0]).norm()));
+    const size_t step =
+        std::max<size_t>(1, static_cast<size_t>(0.5 * L / (c.points[1] - c.points[0]).norm()));
     std::vector<size_t> picks;
     for (size_t s = 0; s + 1 < c.points.size(); s += step) picks.push_back(s);
     picks.push_back(c.points.size() - 1);
@@ -266,7 +264,8 @@ ScanPart generateScanPart(const ScanPartOptions& options) {
     info.weakOfClosePair = specs[f].weak;
     for (int e = 0; e < 2; ++e) {
       const Vector2d& p = e == 0 ? c.points.front() : c.points.back();
-      const int ci = static_cast<int>(std::lround(p.x() / h)), cj = static_cast<int>(std::lround(p.y() / h));
+      const int ci = static_cast<int>(std::lround(p.x() / h)),
+                cj = static_cast<int>(std::lround(p.y() / h));
       int best = -1;
       for (int j = std::max(0, cj - 2); j <= std::min(ny, cj + 2); ++j)
         for (int i = std::max(0, ci - 2); i <= std::min(nx, ci + 2); ++i) {

@@ -31,9 +31,9 @@ struct ScanFeatureInfo {
 };
 
 struct ScanPart {
-  SampleMesh sample;                   // features in the order of `info`
-  std::vector<ScanFeatureInfo> info;   // one per feature
-  double edgeLength = 0.0;             // mean edge length of the triangulation, before noise
+  SampleMesh sample;                  // features in the order of `info`
+  std::vector<ScanFeatureInfo> info;  // one per feature
+  double edgeLength = 0.0;            // mean edge length of the triangulation, before noise
 };
 
 // z = base(x, y) + sum_f s_f tan(bend_f / 2) F_f(d_f(x, y)) + noise, with d_f the distance in

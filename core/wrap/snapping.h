@@ -30,7 +30,7 @@ struct SnapOptions {
   bool coarseToFine = true;
   // eq. 5's direction weight for candidates that are not neighbours of u; neighbours use
   // eq. 5 of their edge as the fields define it (FieldSet::cost if stored, else edgeCost()).
-  double wd = 0.43;
+  double wd = Eq5Weights{}.wd;
 };
 
 struct SnapResult {

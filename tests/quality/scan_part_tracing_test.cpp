@@ -1,16 +1,16 @@
 // Tracing accuracy on scan-like data (the scan-part generator's analytic centre-lines, paper
 // section 3.4): scissors between each line's two end seeds, distance of every path vertex.
-#include "core/fields/mesh_fields.h"
-#include "core/fields/noise_scale.h"
-#include "core/sample/scan_part_generator.h"
-#include "core/wrap/live_path.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+
+#include "core/fields/mesh_fields.h"
+#include "core/fields/noise_scale.h"
+#include "core/sample/scan_part_generator.h"
+#include "core/wrap/live_path.h"
 
 namespace meshwire::core {
 namespace {
@@ -79,7 +79,8 @@ Deviation oracle(const Mesh& mesh, const ScanPart& part, size_t f) {
 struct Scan {
   ScanPart part;
   Mesh mesh;
-  explicit Scan(double noise) : part(generateScanPart({200, 1, noise})), mesh(part.sample.geometry) {}
+  explicit Scan(double noise)
+      : part(generateScanPart({200, 1, noise})), mesh(part.sample.geometry) {}
 };
 
 std::vector<float> weightsFor(const Scan& scan, CostMode mode, double colorWeight = 0.0) {
@@ -92,8 +93,9 @@ std::vector<float> weightsFor(const Scan& scan, CostMode mode, double colorWeigh
 }
 
 const char* kinds(const ScanFeatureInfo& info) {
-  return info.kind == ScanFeatureKind::Painted ? "painted" : info.roundingInL > 0 ? "fissure"
-                                                                                  : "crease";
+  return info.kind == ScanFeatureKind::Painted ? "painted"
+         : info.roundingInL > 0                ? "fissure"
+                                               : "crease";
 }
 
 class ScanPartDefault : public ::testing::TestWithParam<double> {};
@@ -162,10 +164,9 @@ INSTANTIATE_TEST_SUITE_P(Noise, ScanPartPainted, ::testing::Values(0.0, 0.05, 0.
 // Every variant at every noise level beside the oracle, as docs/scan-accuracy.md reports it
 // (run with --gtest_also_run_disabled_tests; it prints markdown rows).
 TEST(ScanPartVariants, DISABLED_Table) {
-  const std::vector<CostMode> modes = {CostMode::Length,  CostMode::Paper,
-                                       CostMode::EdgeBac, CostMode::Robust,
-                                       CostMode::Scaled,  CostMode::ScaledRobust,
-                                       CostMode::Aniso,   CostMode::Default};
+  const std::vector<CostMode> modes = {CostMode::Length, CostMode::Paper,  CostMode::EdgeBac,
+                                       CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust,
+                                       CostMode::Aniso,  CostMode::Default};
   for (double noise : {0.0, 0.05, 0.10, 0.15}) {
     const Scan scan(noise);
     std::printf("\nnoise %.2f L\n| variant |", noise);

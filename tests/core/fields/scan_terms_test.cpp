@@ -4,9 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <random>
 
 #include "core/fields/approximate_curvature.h"
@@ -139,35 +136,4 @@ TEST(ColorTerm, FieldIsKeptOnlyWhileTheTermIsOn) {
 }
 
 }  // namespace
-}  // namespace meshwire::core
-
-namespace meshwire::core {
-TEST(ScanTermsTiming, DISABLED_CleanMeshOverhead) {
-  const Mesh mesh(test::icosphere(1.0, 6));
-  FieldOptions options;
-  MeshFields fields(mesh, options);
-  fields.update();
-  const auto normals = faceNormalArray(mesh);
-  for (CostMode mode : {CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust}) {
-    CostOptions cost;
-    cost.mode = mode;
-    std::vector<double> ms;
-    for (int i = 0; i < 15; ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      computeEdgeCosts(mesh, fields.update().bac, cost, normals);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    std::printf("%d vertices, %s: %.2f ms (min %.2f)\n", mesh.vertexCount(), toString(mode).c_str(), ms[7], ms[0]);
-  }
-  std::vector<double> ms;
-  for (int i = 0; i < 15; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    volatile double x = estimateNoise(mesh);
-    (void)x;
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  std::printf("estimateNoise: %.2f ms (min %.2f)\n", ms[7], ms[0]);
-}
 }  // namespace meshwire::core
