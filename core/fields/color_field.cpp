@@ -3,6 +3,7 @@
 #include "core/fields/color_field.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/fields/curvature_blur.h"
@@ -12,9 +13,21 @@
 namespace meshwire::core {
 namespace {
 
+// sRGB decoding of one 8-bit channel, tabulated: pow() per channel was most of the field's
+// cost.
+struct LinearTable {
+  std::array<float, 256> value;
+  LinearTable() {
+    for (int c = 0; c < 256; ++c) {
+      const double x = c / 255.0;
+      value[c] = static_cast<float>(x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4));
+    }
+  }
+};
+
 float linear(uint8_t c) {
-  const double x = c / 255.0;
-  return static_cast<float>(x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4));
+  static const LinearTable table;
+  return table.value[c];
 }
 
 // Perceptual: equal distances are about equally visible, so a faint pencil line on a light
@@ -53,6 +66,8 @@ std::vector<float> colorEdgeField(const Mesh& mesh, std::span<const Rgb> colors)
       }
     });
   }
+  // Two rings: repeated one-ring passes are cheaper but flatten the ridge (measured on the
+  // scan-part stroke: 0.29-0.47 L from its centre line with six passes, 0.27-0.34 L so).
   BlurOptions blur;
   blur.rings = 2;
   return blurCurvature(mesh, gradient, blur);
