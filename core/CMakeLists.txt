@@ -1,6 +1,8 @@
 # core/: pure C++17/20 + Eigen. No VTK and no Qt may appear here; the link lines enforce it.
 meshwire_library(meshwire_core_mesh DIR mesh DEPS Eigen3::Eigen Threads::Threads)
 meshwire_library(meshwire_core_fields DIR fields DEPS meshwire_core_mesh)
+# Mesh file readers and their checks, one file per format (VTK's own formats stay in vtkfilters).
+meshwire_library(meshwire_core_io DIR io DEPS meshwire_core_mesh)
 meshwire_library(meshwire_core_sample DIR sample DEPS meshwire_core_mesh)
 meshwire_library(meshwire_core_wrap DIR wrap DEPS meshwire_core_fields)
 meshwire_library(meshwire_core_smooth DIR smooth DEPS meshwire_core_mesh)
@@ -8,6 +10,6 @@ meshwire_library(meshwire_core_region DIR region DEPS meshwire_core_mesh)
 meshwire_library(meshwire_core_feature DIR feature DEPS meshwire_core_wrap meshwire_core_smooth
   meshwire_core_region)
 add_library(meshwire_core INTERFACE)
-target_link_libraries(meshwire_core INTERFACE meshwire_core_mesh meshwire_core_fields
+target_link_libraries(meshwire_core INTERFACE meshwire_core_mesh meshwire_core_io meshwire_core_fields
   meshwire_core_sample meshwire_core_wrap meshwire_core_smooth meshwire_core_region
   meshwire_core_feature)

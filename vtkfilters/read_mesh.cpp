@@ -1,59 +1,31 @@
-// readMesh: format dispatch, VTK readers behind pre-flight checks and error capture, and the
-// exact coincident-point merge that keeps the file-id map of the CLI contract.
+// readMesh: dispatch to core/io for the VTK-free formats, and the adapter for VTK's own formats
+// (VTP, legacy VTK): VTK's readers behind pre-flight checks and error capture.
 #include "vtkfilters/read_mesh.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstring>
-#include <numeric>
 
+#include "core/io/file_checks.h"
+#include "core/io/vtk_format_checks.h"
 #include "core/mesh/errors.h"
-#include "core/mesh/off_reader.h"
-#include "core/mesh/vertex_order.h"
-#include "vtkfilters/mesh_file_checks.h"
-#include "vtkfilters/obj_reader.h"
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/vtk_error_capture.h"
 
 namespace meshwire::vtk {
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  const size_t dot = path.find_last_of('.');
-  const size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-// Exact-coordinate hash; +0.0 folds -0 into +0 so equal doubles hash equally.
-uint64_t hashPoint(const core::Vec3& p) {
-  uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (int k = 0; k < 3; ++k) {
-    uint64_t bits = std::bit_cast<uint64_t>(p[k] + 0.0);
-    h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdULL;
-    h ^= h >> 33;
-  }
-  return h;
-}
 
 // Checks cells before any VTK filter touches them (legacy VTK and PLY store indices as read).
 void validateCells(const std::string& path, vtkCellArray* cells, vtkIdType pointCount,
@@ -156,112 +128,22 @@ FileGeometry readWithVtk(const std::string& path, vtkSmartPointer<Reader> reader
 
 }  // namespace
 
-core::LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
-                                 bool mergedIdsAreFileIds) {
-  const size_t n = geometry.points.size();
-  if (n > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
-    throw core::InvalidMesh(path + ": too many vertices (" + std::to_string(n) + ")");
-  core::LoadedMesh loaded;
-  loaded.path = path;
-  // Open addressing over merged vertex ids; the table stays at most half full.
-  size_t capacity = 16;
-  while (capacity < 2 * n) capacity *= 2;
-  std::vector<int> table(capacity, -1);
-  core::MeshGeometry merged;
-  merged.points.reserve(n);
-  loaded.vertexOfFileId.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const core::Vec3& p = geometry.points[i];
-    size_t slot = hashPoint(p) & (capacity - 1);
-    while (table[slot] >= 0 && merged.points[static_cast<size_t>(table[slot])] != p)
-      slot = (slot + 1) & (capacity - 1);
-    if (table[slot] < 0) {
-      table[slot] = static_cast<int>(merged.points.size());
-      merged.points.push_back(p);
-      loaded.fileIdOfVertex.push_back(static_cast<int64_t>(i));
-      if (!geometry.colors.empty()) loaded.vertexColors.push_back(geometry.colors[i]);
-    }
-    loaded.vertexOfFileId[i] = table[slot];
-  }
-  std::vector<int>().swap(table);
-  std::vector<core::Vec3>().swap(geometry.points);
-  merged.points.shrink_to_fit();
-  merged.triangles.reserve(geometry.triangles.size());
-  for (const core::Triangle& t : geometry.triangles) {
-    core::Triangle m{loaded.vertexOfFileId[static_cast<size_t>(t[0])],
-                     loaded.vertexOfFileId[static_cast<size_t>(t[1])],
-                     loaded.vertexOfFileId[static_cast<size_t>(t[2])]};
-    if (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]) continue;  // collapsed by the merge
-    merged.triangles.push_back(m);
-  }
-  std::vector<core::Triangle>().swap(geometry.triangles);
-  if (merged.triangles.empty())
-    throw core::InvalidMesh(path + ": the mesh has no triangles (" + std::to_string(n) +
-                            " vertices, no face with three distinct vertices)");
-  if (mergedIdsAreFileIds) {
-    const size_t m = merged.points.size();
-    loaded.vertexOfFileId.resize(m);
-    std::iota(loaded.vertexOfFileId.begin(), loaded.vertexOfFileId.end(), 0);
-    std::iota(loaded.fileIdOfVertex.begin(), loaded.fileIdOfVertex.end(), int64_t{0});
-    loaded.vertexOfFileId.shrink_to_fit();
-  }
-  // Number vertices along a Morton curve: graph neighbours then share cache lines, which
-  // makes the wrapping searches about 1.5x faster on scans (the file-id maps follow).
-  const std::vector<int> newOfOld = core::mortonOrder(merged.points);
-  core::applyVertexOrder(merged, newOfOld);
-  for (auto& v : loaded.vertexOfFileId) v = newOfOld[static_cast<size_t>(v)];
-  {
-    std::vector<int64_t> fileIds(loaded.fileIdOfVertex.size());
-    for (size_t old = 0; old < fileIds.size(); ++old)
-      fileIds[newOfOld[old]] = loaded.fileIdOfVertex[old];
-    loaded.fileIdOfVertex.swap(fileIds);
-    if (!loaded.vertexColors.empty()) {
-      std::vector<std::array<uint8_t, 3>> colors(loaded.vertexColors.size());
-      for (size_t old = 0; old < colors.size(); ++old)
-        colors[newOfOld[old]] = loaded.vertexColors[old];
-      loaded.vertexColors.swap(colors);
-    }
-  }
-  try {
-    loaded.mesh = core::Mesh(std::move(merged));
-  } catch (const core::InvalidMesh& e) {
-    throw core::InvalidMesh(path + ": " + e.what());
-  }
-  return loaded;
-}
-
 core::LoadedMesh readMesh(const std::string& path) {
-  const uint64_t size = checkReadableFile(path);
-  const std::string ext = lowerExtension(path);
+  if (core::io::isNativeFormat(path)) return core::io::readNativeMesh(path);
+  const uint64_t size = core::io::checkReadableFile(path);
+  const std::string ext = core::io::lowerExtension(path);
   FileGeometry geometry;
-  bool stl = false;
-  if (ext == ".off") {
-    core::OffData off = core::readOff(path);
-    geometry.points = std::move(off.geometry.points);
-    geometry.triangles = std::move(off.geometry.triangles);
-    geometry.colors = std::move(off.colors);
-  } else if (ext == ".obj") {
-    geometry = readObj(path);
-  } else if (ext == ".stl") {
-    validateStl(path, size);
-    auto reader = vtkSmartPointer<vtkSTLReader>::New();
-    reader->MergingOn();  // exact-duplicate merge in order of first appearance = STL file ids
-    geometry = readWithVtk(path, reader);
-    stl = true;
-  } else if (ext == ".ply") {
-    validatePly(path, size);
-    geometry = readWithVtk(path, vtkSmartPointer<vtkPLYReader>::New());
-  } else if (ext == ".vtp") {
-    validateVtp(path, size);
+  if (ext == ".vtp") {
+    core::io::validateVtp(path, size);
     geometry = readWithVtk(path, vtkSmartPointer<vtkXMLPolyDataReader>::New());
   } else if (ext == ".vtk") {
-    validateLegacyVtk(path, size);
+    core::io::validateLegacyVtk(path, size);
     geometry = readWithVtk(path, vtkSmartPointer<vtkPolyDataReader>::New());
   } else {
     throw core::InvalidMesh(path + ": unknown mesh format '" + ext +
                             "' (expected .off, .obj, .stl, .ply, .vtp or .vtk)");
   }
-  return buildLoadedMesh(path, std::move(geometry), stl);
+  return buildLoadedMesh(path, std::move(geometry));
 }
 
 }  // namespace meshwire::vtk

@@ -3,6 +3,7 @@
 #include "bench_anchors.h"
 
 #include <vtkActor.h>
+#include <vtkAlgorithm.h>
 #include <vtkCellPicker.h>
 #include <vtkCurvatures.h>
 #include <vtkDijkstraGraphGeodesicPath.h>
@@ -11,11 +12,14 @@
 #include <vtkIdList.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
+#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSTLReader.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <Eigen/Core>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -28,8 +32,36 @@
 
 #include "bench_stats.h"
 #include "cli_support.h"
+#include "core/io/file_checks.h"
 
 namespace meshwire::cli {
+
+VtkReaderRun timeVtkReader(const std::string& path) {
+  const std::string ext = core::io::lowerExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == ".ply") {
+    reader = vtkSmartPointer<vtkPLYReader>::New();
+    vtkPLYReader::SafeDownCast(reader)->SetFileName(path.c_str());
+  } else if (ext == ".stl") {
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->MergingOn();  // its default, stated: the merge is what the contract's STL ids need
+    stl->SetFileName(path.c_str());
+    reader = stl;
+  } else if (ext == ".vtp") {
+    reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    vtkXMLPolyDataReader::SafeDownCast(reader)->SetFileName(path.c_str());
+  } else {
+    throw std::runtime_error("bench: no VTK reader anchor for " + path);
+  }
+  VtkReaderRun run;
+  Stopwatch clock;
+  reader->Update();
+  run.ms = clock.ms();
+  run.anchor = reader->GetClassName();
+  auto* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  run.points = output ? output->GetNumberOfPoints() : 0;
+  return run;
+}
 
 double timeVtkCurvatures(vtkPolyData* data, bool mean) {
   vtkNew<vtkCurvatures> curvatures;

@@ -16,6 +16,15 @@ class vtkPolyData;
 
 namespace meshwire::cli {
 
+// VTK's reader alone on a mesh file (vtkPLYReader; vtkSTLReader with its default merging;
+// vtkXMLPolyDataReader), a new reader each call: the anchor of the load rows.
+struct VtkReaderRun {
+  double ms = 0.0;
+  std::string anchor;  // the reader's class name
+  int64_t points = 0;
+};
+VtkReaderRun timeVtkReader(const std::string& path);
+
 // One vtkCurvatures run (mean or Gauss) on `data`, in ms; the filter is new every call.
 double timeVtkCurvatures(vtkPolyData* data, bool mean);
 

@@ -2,7 +2,9 @@
 // snapping, picking) against its VTK/Boost anchor in the same process (issues 2, 3, 5, 6).
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkNew.h>
+#include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
+#include <vtkSTLWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include "bench_stats.h"
 #include "cli_support.h"
 #include "core/fields/mesh_fields.h"
+#include "core/io/file_checks.h"
 #include "core/mesh/parallel_for.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/shortest_path_tree.h"
@@ -36,6 +39,8 @@ struct BenchArgs {
   int minMoves = 200;
   bool noRender = false;
   bool noTrace = false;
+  // Hidden: files timed by the load rows (`info` as a whole process against VTK's reader).
+  std::vector<std::string> loadFiles;
   // Hidden: the benchmark mesh generator of scripts/bench.
   std::optional<int> subdivide;
   std::string write;
@@ -160,14 +165,30 @@ nlohmann::json runGenerator(const BenchArgs& args) {
   const double subdivideMs = clock.ms();
   clock.restart();
   writeOutput(args.write, [&] {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(args.write.c_str());
-    writer->SetInputData(data);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToNone();  // the bench times loading, not decompression
-    writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1) throw std::runtime_error("vtkXMLPolyDataWriter failed");
+    // The load rows time each format a scanner writes: binary PLY and STL beside the VTP.
+    const std::string ext = core::io::lowerExtension(args.write);
+    if (ext == ".ply") {
+      vtkNew<vtkPLYWriter> writer;
+      writer->SetFileName(args.write.c_str());
+      writer->SetInputData(data);
+      writer->SetFileTypeToBinary();
+      if (writer->Write() != 1) throw std::runtime_error("vtkPLYWriter failed");
+    } else if (ext == ".stl") {
+      vtkNew<vtkSTLWriter> writer;
+      writer->SetFileName(args.write.c_str());
+      writer->SetInputData(data);
+      writer->SetFileTypeToBinary();
+      if (writer->Write() != 1) throw std::runtime_error("vtkSTLWriter failed");
+    } else {
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetFileName(args.write.c_str());
+      writer->SetInputData(data);
+      writer->SetDataModeToAppended();
+      writer->EncodeAppendedDataOff();
+      writer->SetCompressorTypeToNone();  // the bench times loading, not decompression
+      writer->SetHeaderTypeToUInt64();
+      if (writer->Write() != 1) throw std::runtime_error("vtkXMLPolyDataWriter failed");
+    }
   });
   return {{"schema", 1},
           {"vertices", data->GetNumberOfPoints()},
@@ -188,7 +209,7 @@ nlohmann::json runBench(const BenchArgs& args) {
   const core::FieldOptions fieldOptions = args.fields.toOptions();
   // Forked while this process holds no mesh, so the trace's peak is its own.
   std::optional<ChildSpawner> spawner;
-  if (!args.noTrace) spawner.emplace();
+  if (!args.noTrace || !args.loadFiles.empty()) spawner.emplace();
 
   const int64_t baselineRss = currentRssBytes();
   Samples samples;
@@ -309,7 +330,7 @@ nlohmann::json runBench(const BenchArgs& args) {
                  {"livelane_window", *livelane.window}};
 
   // The whole process of `meshwire-cli trace --method scissors` between the walk's ends.
-  if (spawner) {
+  if (spawner && !args.noTrace) {
     const ChildRun trace =
         spawner->run({selfExecutable(), "trace", args.path, "--method", "scissors", "--seeds",
                       std::to_string(loaded->toFileId(walk.a)) + "," +
@@ -321,8 +342,37 @@ nlohmann::json runBench(const BenchArgs& args) {
         static_cast<double>(trace.maxRssBytes) / mesh.vertexCount();
     timings["trace_scissors_wall"] = trace.wallMs;
     memory["trace_spawner_rss_bytes"] = spawner->helperRssBytes();
-    spawner.reset();
   }
+
+  // Load rows: `meshwire-cli info FILE` as a whole process (the helper spawns it) against VTK's
+  // reader alone in this process, alternated so both see the same machine. In-process VTK
+  // readers raise this process's peak, so they run after the core peak was taken.
+  nlohmann::json loadRows = nlohmann::json::array();
+  for (const std::string& file : args.loadFiles) {
+    std::vector<double> info, reader;
+    VtkReaderRun anchor;
+    for (int i = 0; i < n; ++i) {
+      const ChildRun run = spawner->run({selfExecutable(), "info", file});
+      if (run.exitCode != 0)
+        throw CliError(
+            1, "bench: meshwire-cli info " + file + " exited with " + std::to_string(run.exitCode));
+      info.push_back(run.wallMs);
+      anchor = timeVtkReader(file);
+      reader.push_back(anchor.ms);
+    }
+    const std::string key = "load_" + core::io::lowerExtension(file).substr(1);
+    nlohmann::json row = {{"file", file},
+                          {"format", core::io::lowerExtension(file).substr(1)},
+                          {"info_process_ms", samples.add(key + "_info", info)},
+                          {"anchor", anchor.anchor},
+                          {"anchor_ms", samples.add(key + "_" + anchor.anchor, reader)},
+                          {"anchor_points", anchor.points}};
+    row["ratio"] = row["anchor_ms"].get<double>() > 0
+                       ? row["info_process_ms"].get<double>() / row["anchor_ms"].get<double>()
+                       : 0.0;
+    loadRows.push_back(row);
+  }
+  spawner.reset();
 
   // Anchors. From here on the peak is the anchors' (the mesh and fields stay resident).
   const bool peakReset = resetPeakRss();
@@ -419,6 +469,7 @@ nlohmann::json runBench(const BenchArgs& args) {
   out["ratios"] = ratios;
   out["memory"] = memory;
   out["checks"] = checks;
+  out["load_formats"] = loadRows;
   out["runs_ms"] = samples.runs;
   return out;
 }
@@ -442,6 +493,9 @@ void registerBench(CLI::App& app, CommandRunner& runner) {
       ->capture_default_str();
   command->add_flag("--no-render", args->noRender, "pick by ray casting even with a display");
   command->add_flag("--no-trace", args->noTrace, "skip the peak memory of a scissors trace");
+  command->add_option("--load-files", args->loadFiles, "load rows: files timed against VTK")
+      ->delimiter(',')
+      ->group("");
   // The mesh generator of scripts/bench: Loop-subdivide MESH N times and write a VTP.
   command->add_option("--subdivide", args->subdivide, "generator: Loop subdivisions")->group("");
   command->add_option("--write", args->write, "generator: output VTP")->group("");

@@ -3,12 +3,15 @@
 #include "core/mesh/mesh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <string>
 
 #include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
+#include "core/mesh/large_array.h"
+#include "core/mesh/parallel_for.h"
 
 namespace meshwire::core {
 namespace {
@@ -16,12 +19,14 @@ namespace {
 // Vertex -> incident faces, as CSR (counting sort: linear time, no hashing).
 void buildVertexFaces(int vertexCount, const std::vector<Triangle>& triangles,
                       std::vector<int>& offsets, std::vector<int>& faces) {
-  offsets.assign(vertexCount + 1, 0);
+  assignLarge(offsets, static_cast<size_t>(vertexCount) + 1, 0);
   for (const Triangle& t : triangles)
     for (int v : t) ++offsets[v + 1];
   for (int v = 0; v < vertexCount; ++v) offsets[v + 1] += offsets[v];
-  faces.resize(offsets.back());
-  std::vector<int> cursor(offsets.begin(), offsets.end() - 1);
+  assignLarge(faces, static_cast<size_t>(offsets.back()));
+  std::vector<int> cursor;
+  assignLarge(cursor, static_cast<size_t>(vertexCount));
+  std::copy(offsets.begin(), offsets.end() - 1, cursor.begin());
   for (int f = 0; f < static_cast<int>(triangles.size()); ++f)
     for (int v : triangles[f]) faces[cursor[v]++] = f;
 }
@@ -73,28 +78,24 @@ EdgeId Mesh::findEdge(VertexId u, VertexId v) const {
 }
 
 // Breadth-first over faces across manifold edges: a neighbour that traverses the shared edge
-// in the same direction is flipped. A conflict marks the component non-orientable.
+// in the same direction is flipped. A conflict marks the component non-orientable. Finding the
+// face across each edge is most of the work and does not depend on the flips (a flip swaps two
+// corners, not the face's vertex set), so it is done first, on every core; the search itself
+// is one serial pass over that table.
 std::vector<uint8_t> Mesh::orientFaces(const std::vector<int>& vfOffsets,
                                        const std::vector<int>& vfFaces) {
   const int faceCount = triangleCount();
-  std::vector<uint8_t> orientable;
-  std::vector<int> faceComponent(faceCount, -1);
-  std::vector<int> queue;
-  queue.reserve(faceCount);
-  int components = 0;
-  for (int seed = 0; seed < faceCount; ++seed) {
-    if (faceComponent[seed] >= 0) continue;
-    const int c = components++;
-    orientable.push_back(1);
-    faceComponent[seed] = c;
-    queue.clear();
-    queue.push_back(seed);
-    for (size_t head = 0; head < queue.size(); ++head) {
-      const int f = queue[head];
+  // across[3f + k]: 2 g + s for the one other face g on edge (t[k], t[k+1]) of face f as
+  // given, s = 1 when g runs along the edge in the same direction; kNoFace for a boundary or
+  // non-manifold edge (orientation does not cross it).
+  constexpr uint32_t kNoFace = ~uint32_t{0};
+  std::vector<uint32_t> across;
+  assignLarge(across, size_t{3} * faceCount);
+  parallelFor(faceCount, [&](int fb, int fe) {
+    for (int f = fb; f < fe; ++f) {
       const Triangle& t = triangles_[f];
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
-        // Faces on edge {a, b} other than f.
         int other = -1, count = 0;
         for (int i = vfOffsets[a]; i < vfOffsets[a + 1]; ++i) {
           const int g = vfFaces[i];
@@ -103,143 +104,248 @@ std::vector<uint8_t> Mesh::orientFaces(const std::vector<int>& vfOffsets,
             ++count;
           }
         }
-        if (count != 1) continue;  // boundary or non-manifold edge: orientation does not cross
-        Triangle& u = triangles_[other];
-        const int ca = cornerOf(u, a);
-        const bool sameDirection = u[(ca + 1) % 3] == b;
+        uint32_t entry = kNoFace;
+        if (count == 1) {
+          const Triangle& u = triangles_[other];
+          const bool same = u[(cornerOf(u, a) + 1) % 3] == b;
+          entry = 2 * static_cast<uint32_t>(other) + (same ? 1 : 0);
+        }
+        across[3 * size_t(f) + k] = entry;
+      }
+    }
+  });
+  std::vector<uint8_t> orientable;
+  std::vector<int> faceComponent;
+  assignLarge(faceComponent, static_cast<size_t>(faceCount), -1);
+  std::vector<uint8_t> flipped;
+  assignLarge(flipped, static_cast<size_t>(faceCount), uint8_t{0});
+  std::vector<int> queue;
+  assignLarge(queue, static_cast<size_t>(faceCount));
+  size_t queued = 0;
+  int components = 0;
+  // The search reads only face-indexed tables: a flip reverses the face's run along each of
+  // its edges, so two faces agree as given unless exactly one of them is flipped.
+  for (int seed = 0; seed < faceCount; ++seed) {
+    if (faceComponent[seed] >= 0) continue;
+    const int c = components++;
+    orientable.push_back(1);
+    faceComponent[seed] = c;
+    // `queue` is one array for every component: each face enters it once.
+    size_t head = queued;
+    queue[queued++] = seed;
+    for (; head < queued; ++head) {
+      const int f = queue[head];
+      for (int k = 0; k < 3; ++k) {
+        // Edges in the order of the face's current corners (after a flip, edge k is edge
+        // 2 - k as given), so faces are reached in the same order as by walking its corners.
+        const uint32_t entry = across[3 * size_t(f) + (flipped[f] ? 2 - k : k)];
+        if (entry == kNoFace) continue;
+        const int other = static_cast<int>(entry >> 1);
+        const bool sameDirection = ((entry & 1) != 0) != (flipped[f] != flipped[other]);
         if (faceComponent[other] < 0) {
           if (sameDirection) {
-            std::swap(u[1], u[2]);
+            flipped[other] = 1;
             ++flippedFaces_;
           }
           faceComponent[other] = c;
-          queue.push_back(other);
+          queue[queued++] = other;
         } else if (sameDirection) {
           orientable[c] = 0;
         }
       }
     }
   }
-  std::vector<uint8_t> faceOrientable(faceCount);
-  for (int f = 0; f < faceCount; ++f) faceOrientable[f] = orientable[faceComponent[f]];
+  parallelFor(faceCount, [&](int b, int e) {
+    for (int f = b; f < e; ++f)
+      if (flipped[f]) std::swap(triangles_[f][1], triangles_[f][2]);
+  });
+  std::vector<uint8_t> faceOrientable;
+  assignLarge(faceOrientable, static_cast<size_t>(faceCount));
+  parallelFor(faceCount, [&](int b, int e) {
+    for (int f = b; f < e; ++f) faceOrientable[f] = orientable[faceComponent[f]];
+  });
   return faceOrientable;
 }
 
 // One-rings: around v each face (v, a, b) in CCW order links a -> b; the next face CCW is
 // the one whose `a` is this face's `b`. Fans are chained from their open ends first. Lookups
-// go through sorted (key, face) pairs so a vertex of valence k costs O(k log k).
+// go through sorted (key, face) pairs so a vertex of valence k costs O(k log k). Vertices are
+// independent, so fixed chunks of them are built on every core, each into its own neighbour
+// list; the lists are then concatenated in vertex order (the result does not depend on the
+// number of threads).
 void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces) {
   const int n = vertexCount();
-  ringOffsets_ = vfOffsets;
-  ringFaces_.resize(vfFaces.size());
-  ringLinked_.assign(vfFaces.size(), 0);
-  vertexFlags_.assign(n, 0);
-  edgeOffsets_.assign(n + 1, 0);
-  edgeTargets_.clear();
-  edgeTargets_.reserve(vfFaces.size() + vfFaces.size() / 8);
+  assignLarge(ringOffsets_, vfOffsets.size());
+  std::copy(vfOffsets.begin(), vfOffsets.end(), ringOffsets_.begin());
+  assignLarge(ringFaces_, vfFaces.size());
+  assignLarge(ringLinked_, vfFaces.size(), uint8_t{0});
+  assignLarge(vertexFlags_, static_cast<size_t>(n), uint8_t{0});
+  assignLarge(edgeOffsets_, static_cast<size_t>(n) + 1, 0);
 
-  std::vector<int> aOf, bOf, order;
-  std::vector<std::pair<int, int>> byA, byB;
-  std::vector<uint8_t> used, linked;
-  std::vector<int> seen(n, -1);  // seen[x] == v: x already listed as a neighbour of v
-  for (int v = 0; v < n; ++v) {
-    const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
-    aOf.resize(count);
-    bOf.resize(count);
-    byA.resize(count);
-    byB.resize(count);
-    for (int i = 0; i < count; ++i) {
-      const Triangle& t = triangles_[vfFaces[begin + i]];
-      const int c = cornerOf(t, v);
-      aOf[i] = t[(c + 1) % 3];
-      bOf[i] = t[(c + 2) % 3];
-      byA[i] = {aOf[i], i};
-      byB[i] = {bOf[i], i};
-    }
-    std::sort(byA.begin(), byA.end());
-    std::sort(byB.begin(), byB.end());
-    auto range = [](const std::vector<std::pair<int, int>>& sorted, int key) {
-      return std::equal_range(sorted.begin(), sorted.end(), std::make_pair(key, -1),
-                              [](const auto& x, const auto& y) { return x.first < y.first; });
-    };
-    bool nonManifold = false, boundary = false;
-    used.assign(count, 0);
-    order.clear();
-    linked.clear();
-    auto pushNeighbour = [&](int x) {
-      if (seen[x] == v) return;
-      seen[x] = v;
-      edgeTargets_.push_back(x);
-    };
-    // Open fan ends (no face precedes them) first, in face order, then whatever is left.
-    std::vector<int> starts;
-    for (int i = 0; i < count; ++i) {
-      auto [lo, hi] = range(byB, aOf[i]);
-      if (lo == hi) starts.push_back(i);
-      if (hi - lo > 1) nonManifold = true;
-    }
-    for (int i = 0; i < count; ++i) starts.push_back(i);
-    int fans = 0;
-    for (int start : starts) {
-      if (used[start]) continue;
-      ++fans;
-      int i = start;
-      const size_t fanBegin = order.size();
-      pushNeighbour(aOf[i]);
-      while (true) {
-        used[i] = 1;
-        order.push_back(i);
-        pushNeighbour(bOf[i]);
-        auto [lo, hi] = range(byA, bOf[i]);
-        if (hi - lo > 1) nonManifold = true;
-        const int next = hi - lo == 1 ? lo->second : -1;
-        if (next >= 0 && !used[next]) {
-          linked.push_back(1);
-          i = next;
-          continue;
+  const int chunks = std::max(1, std::min(64, n / 16384));
+  const int chunkSize = (n + chunks - 1) / chunks;
+  std::vector<std::vector<VertexId>> chunkTargets(static_cast<size_t>(chunks));
+  std::vector<std::vector<uint8_t>> chunkFaceCounts(static_cast<size_t>(chunks));
+  std::vector<int> boundaryEdges(static_cast<size_t>(chunks), 0);
+  std::vector<int> nonManifoldEdges(static_cast<size_t>(chunks), 0);
+  parallelFor(
+      chunks,
+      [&](int cb, int ce) {
+        std::vector<int> aOf, bOf, order, starts;
+        std::vector<std::pair<int, int>> byA, byB;
+        std::vector<uint8_t> used, linked;
+        for (int chunk = cb; chunk < ce; ++chunk) {
+          const int vBegin = std::min(n, chunk * chunkSize), vEnd = std::min(n, vBegin + chunkSize);
+          std::vector<VertexId>& targets = chunkTargets[chunk];
+          std::vector<uint8_t>& faceCounts = chunkFaceCounts[chunk];
+          // Closed manifold vertices have as many neighbours as faces; boundaries one more.
+          const size_t expected = static_cast<size_t>(vfOffsets[vEnd] - vfOffsets[vBegin]);
+          targets.reserve(expected + expected / 8 + 16);
+          adviseHugePages(targets.data(), targets.capacity() * sizeof(VertexId));
+          faceCounts.reserve(targets.capacity());
+          for (int v = vBegin; v < vEnd; ++v) {
+            const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
+            const size_t ringBegin = targets.size();
+            aOf.resize(count);
+            bOf.resize(count);
+            byA.resize(count);
+            byB.resize(count);
+            for (int i = 0; i < count; ++i) {
+              const Triangle& t = triangles_[vfFaces[begin + i]];
+              const int c = cornerOf(t, v);
+              aOf[i] = t[(c + 1) % 3];
+              bOf[i] = t[(c + 2) % 3];
+              byA[i] = {aOf[i], i};
+              byB[i] = {bOf[i], i};
+            }
+            // Rings of scans hold about six faces: a linear scan beats sorting them.
+            const bool small = count <= 16;
+            if (!small) {
+              std::sort(byA.begin(), byA.end());
+              std::sort(byB.begin(), byB.end());
+            }
+            // How many ring faces have `key` as their a (b); `first` is the smallest such index.
+            auto matches = [&](const std::vector<int>& keys,
+                               const std::vector<std::pair<int, int>>& sorted, int key,
+                               int& first) -> int {
+              if (small) {
+                int found = 0;
+                first = -1;
+                for (int i = 0; i < count; ++i)
+                  if (keys[i] == key && found++ == 0) first = i;
+                return found;
+              }
+              const auto [lo, hi] =
+                  std::equal_range(sorted.begin(), sorted.end(), std::make_pair(key, -1),
+                                   [](const auto& x, const auto& y) { return x.first < y.first; });
+              first = lo != hi ? lo->second : -1;
+              return static_cast<int>(hi - lo);
+            };
+            bool nonManifold = false, boundary = false;
+            used.assign(count, 0);
+            order.clear();
+            linked.clear();
+            // A neighbour is listed once, where it first appears (a ring holds a few dozen).
+            auto pushNeighbour = [&](int x) {
+              if (std::find(targets.begin() + ringBegin, targets.end(), x) == targets.end())
+                targets.push_back(x);
+            };
+            // Open fan ends (no face precedes them) first, in face order, then whatever is left.
+            starts.clear();
+            for (int i = 0; i < count; ++i) {
+              int first = -1;
+              const int found = matches(bOf, byB, aOf[i], first);
+              if (found == 0) starts.push_back(i);
+              if (found > 1) nonManifold = true;
+            }
+            for (int i = 0; i < count; ++i) starts.push_back(i);
+            int fans = 0;
+            for (int start : starts) {
+              if (used[start]) continue;
+              ++fans;
+              int i = start;
+              const size_t fanBegin = order.size();
+              pushNeighbour(aOf[i]);
+              while (true) {
+                used[i] = 1;
+                order.push_back(i);
+                pushNeighbour(bOf[i]);
+                int first = -1;
+                const int found = matches(aOf, byA, bOf[i], first);
+                if (found > 1) nonManifold = true;
+                const int next = found == 1 ? first : -1;
+                if (next >= 0 && !used[next]) {
+                  linked.push_back(1);
+                  i = next;
+                  continue;
+                }
+                const bool closes = next == start && order.size() - fanBegin > 1;
+                linked.push_back(closes ? 1 : 0);
+                if (!closes) boundary = true;
+                break;
+              }
+            }
+            if (fans > 1) nonManifold = true;
+            for (int i = 0; i < count; ++i) {
+              ringFaces_[begin + i] = vfFaces[begin + order[i]];
+              ringLinked_[begin + i] = linked[i];
+            }
+            vertexFlags_[v] = (boundary ? kBoundary : 0) | (nonManifold ? kNonManifold : 0);
+            edgeOffsets_[v + 1] = static_cast<int>(targets.size() - ringBegin);  // valence
+            // Faces on edge v -> x: the ring faces (v, a, b) with a == x or b == x.
+            for (size_t j = ringBegin; j < targets.size(); ++j) {
+              const int x = targets[j];
+              int faces = 0;
+              for (int i = 0; i < count; ++i) faces += aOf[i] == x || bOf[i] == x;
+              faceCounts.push_back(static_cast<uint8_t>(std::min(faces, 255)));
+              if (v < x) {
+                if (faces == 1) ++boundaryEdges[chunk];
+                if (faces > 2) ++nonManifoldEdges[chunk];
+              }
+            }
+          }
         }
-        const bool closes = next == start && order.size() - fanBegin > 1;
-        linked.push_back(closes ? 1 : 0);
-        if (!closes) boundary = true;
-        break;
-      }
-    }
-    if (fans > 1) nonManifold = true;
-    for (int i = 0; i < count; ++i) {
-      ringFaces_[begin + i] = vfFaces[begin + order[i]];
-      ringLinked_[begin + i] = linked[i];
-    }
-    vertexFlags_[v] = (boundary ? kBoundary : 0) | (nonManifold ? kNonManifold : 0);
-    edgeOffsets_[v + 1] = static_cast<int>(edgeTargets_.size());
+      },
+      1);
+  for (int v = 0; v < n; ++v) edgeOffsets_[v + 1] += edgeOffsets_[v];
+  assignLarge(edgeTargets_, static_cast<size_t>(edgeOffsets_[n]));
+  assignLarge(edgeFaceCounts_, static_cast<size_t>(edgeOffsets_[n]), uint8_t{0});
+  boundaryEdges_ = nonManifoldEdges_ = 0;
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    boundaryEdges_ += boundaryEdges[chunk];
+    nonManifoldEdges_ += nonManifoldEdges[chunk];
   }
-  edgeTargets_.shrink_to_fit();
+  parallelFor(
+      chunks,
+      [&](int cb, int ce) {
+        for (int chunk = cb; chunk < ce; ++chunk) {
+          const int vBegin = std::min(n, chunk * chunkSize);
+          std::copy(chunkTargets[chunk].begin(), chunkTargets[chunk].end(),
+                    edgeTargets_.begin() + edgeOffsets_[vBegin]);
+          std::copy(chunkFaceCounts[chunk].begin(), chunkFaceCounts[chunk].end(),
+                    edgeFaceCounts_.begin() + edgeOffsets_[vBegin]);
+          std::vector<VertexId>().swap(chunkTargets[chunk]);
+          std::vector<uint8_t>().swap(chunkFaceCounts[chunk]);
+        }
+      },
+      1);
 }
 
+// The mean edge length (the face counts per edge come with the rings): one serial loop, so
+// its rounding does not depend on the thread count.
 void Mesh::buildEdgeData() {
   const int n = vertexCount();
   const int m = directedEdgeCount();
-  edgeFaceCounts_.resize(m);
   double lengthSum = 0.0;
-  for (int u = 0; u < n; ++u) {
-    for (EdgeId e = edgeBegin(u); e < edgeEnd(u); ++e) {
-      const int v = edgeTargets_[e];
-      int faces = 0;
-      for (int f : ringFaces(u))
-        if (cornerOf(triangles_[f], v) >= 0) ++faces;
-      edgeFaceCounts_[e] = static_cast<uint8_t>(std::min(faces, 255));
-      if (u < v) {
-        lengthSum += (points_[u] - points_[v]).norm();
-        if (faces == 1) ++boundaryEdges_;
-        if (faces > 2) ++nonManifoldEdges_;
-      }
-    }
-  }
+  for (int u = 0; u < n; ++u)
+    for (EdgeId edge = edgeBegin(u); edge < edgeEnd(u); ++edge)
+      if (const int v = edgeTargets_[edge]; u < v) lengthSum += (points_[u] - points_[v]).norm();
   meanEdgeLength_ = m > 0 ? lengthSum / (m / 2) : 0.0;
 }
 
 void Mesh::buildComponents(const std::vector<uint8_t>& faceOrientable) {
   const int n = vertexCount();
-  component_.assign(n, -1);
+  assignLarge(component_, static_cast<size_t>(n), -1);
   std::vector<int> stack;
   int next = 0;
   componentCount_ = 0;

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <numeric>
 
+#include "core/mesh/large_array.h"
+#include "core/mesh/parallel_for.h"
+
 namespace meshwire::core {
 namespace {
 
@@ -22,8 +25,9 @@ uint64_t spreadBits(uint64_t x) {
 }  // namespace
 
 std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
-  const size_t n = points.size();
-  std::vector<int> newOfOld(n);
+  const int n = static_cast<int>(points.size());
+  std::vector<int> newOfOld;
+  assignLarge(newOfOld, points.size());
   if (n == 0) return newOfOld;
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) {
@@ -32,28 +36,62 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
   }
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   const double scale = double((1 << 21) - 1) / extent;
-  std::vector<std::pair<uint64_t, int>> keys(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3 q = (points[i] - lo) * scale;
-    keys[i] = {spreadBits(uint64_t(q.x())) | spreadBits(uint64_t(q.y())) << 1 |
-                   spreadBits(uint64_t(q.z())) << 2,
-               static_cast<int>(i)};
-  }
-  std::sort(keys.begin(), keys.end());
-  for (size_t i = 0; i < n; ++i) newOfOld[keys[i].second] = static_cast<int>(i);
+  std::vector<std::pair<uint64_t, int>> keys;
+  assignLarge(keys, points.size());
+  parallelFor(n, [&](int b, int e) {
+    for (int i = b; i < e; ++i) {
+      const Vec3 q = (points[i] - lo) * scale;
+      keys[i] = {spreadBits(uint64_t(q.x())) | spreadBits(uint64_t(q.y())) << 1 |
+                     spreadBits(uint64_t(q.z())) << 2,
+                 i};
+    }
+  });
+  // Each worker sorts a slice, then the slices are merged pairwise: the same order as one
+  // sort (the pairs are distinct), on every core.
+  const int parts = std::max(1, std::min(workerCount(), n / 65536));
+  std::vector<int> bounds(static_cast<size_t>(parts) + 1);
+  for (int p = 0; p <= parts; ++p) bounds[p] = static_cast<int>(int64_t{n} * p / parts);
+  parallelFor(
+      parts,
+      [&](int b, int e) {
+        for (int p = b; p < e; ++p)
+          std::sort(keys.begin() + bounds[p], keys.begin() + bounds[p + 1]);
+      },
+      1);
+  for (int width = 1; width < parts; width *= 2)
+    for (int p = 0; p + width < parts; p += 2 * width)
+      std::inplace_merge(keys.begin() + bounds[p], keys.begin() + bounds[p + width],
+                         keys.begin() + bounds[std::min(parts, p + 2 * width)]);
+  parallelFor(n, [&](int b, int e) {
+    for (int i = b; i < e; ++i) newOfOld[keys[i].second] = i;
+  });
   return newOfOld;
 }
 
 void applyVertexOrder(MeshGeometry& geometry, const std::vector<int>& newOfOld) {
-  std::vector<Vec3> points(geometry.points.size());
-  for (size_t i = 0; i < points.size(); ++i) points[newOfOld[i]] = geometry.points[i];
+  const int n = static_cast<int>(geometry.points.size());
+  std::vector<Vec3> points;
+  assignLarge(points, geometry.points.size());
+  parallelFor(n, [&](int b, int e) {
+    for (int i = b; i < e; ++i) points[newOfOld[i]] = geometry.points[i];
+  });
   geometry.points.swap(points);
-  for (Triangle& t : geometry.triangles)
-    for (int& v : t) v = newOfOld[v];
-  std::stable_sort(geometry.triangles.begin(), geometry.triangles.end(),
-            [](const Triangle& a, const Triangle& b) {
-              return std::min({a[0], a[1], a[2]}) < std::min({b[0], b[1], b[2]});
-            });
+  std::vector<Vec3>().swap(points);
+  const int m = static_cast<int>(geometry.triangles.size());
+  parallelFor(m, [&](int b, int e) {
+    for (int f = b; f < e; ++f)
+      for (int& v : geometry.triangles[f]) v = newOfOld[v];
+  });
+  // Triangles by their smallest vertex, ties in input order: a counting sort gives what a
+  // stable sort does in linear time.
+  std::vector<int> start(static_cast<size_t>(n) + 1, 0);
+  auto key = [](const Triangle& t) { return std::min({t[0], t[1], t[2]}); };
+  for (const Triangle& t : geometry.triangles) ++start[key(t) + 1];
+  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Triangle> sorted;
+  assignLarge(sorted, geometry.triangles.size());
+  for (const Triangle& t : geometry.triangles) sorted[start[key(t)]++] = t;
+  geometry.triangles.swap(sorted);
 }
 
 }  // namespace meshwire::core

@@ -1,9 +1,9 @@
-# libFuzzer targets (issue 7): built only with -DMESHWIRE_FUZZ=ON and clang (scripts/fuzz).
+# libFuzzer targets: built only with -DMESHWIRE_FUZZ=ON and clang (scripts/fuzz).
 # The core libraries get coverage instrumentation; the fuzzers link libFuzzer's main.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MESHWIRE_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
 endif()
-foreach(lib meshwire_core_mesh meshwire_core_fields meshwire_core_sample meshwire_core_wrap
+foreach(lib meshwire_core_mesh meshwire_core_io meshwire_core_fields meshwire_core_sample meshwire_core_wrap
     meshwire_core_smooth meshwire_core_region meshwire_core_feature)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -19,6 +19,7 @@ endfunction()
 
 meshwire_fuzzer(fuzz_off_reader off_reader_fuzzer.cpp)
 meshwire_fuzzer(fuzz_mesh_algorithms mesh_algorithms_fuzzer.cpp fuzz_mesh_decoder.cpp)
-# The pre-flight header checks and the OBJ parser are VTK-free: compiled in directly.
-meshwire_fuzzer(fuzz_file_checks file_checks_fuzzer.cpp
-  ${PROJECT_SOURCE_DIR}/vtkfilters/mesh_file_checks.cpp ${PROJECT_SOURCE_DIR}/vtkfilters/obj_reader.cpp)
+# The readers and the pre-flight checks of VTK's formats live in core/io, which links no VTK.
+meshwire_fuzzer(fuzz_file_checks file_checks_fuzzer.cpp)
+meshwire_fuzzer(fuzz_ply_reader ply_reader_fuzzer.cpp)
+meshwire_fuzzer(fuzz_stl_reader stl_reader_fuzzer.cpp)

@@ -1,6 +1,7 @@
-// libFuzzer target: the pre-flight checks that stand before VTK's readers (PLY, STL, VTP,
-// legacy VTK) and the OBJ parser, on arbitrary bytes written to a scratch file (issue 7).
-// Rejection must be core::InvalidMesh; an accepted OBJ must hold valid indices.
+// libFuzzer target: the file readers of core/io through the file system (PLY, STL, OBJ) and the
+// pre-flight checks that stand before VTK's readers (VTP, legacy VTK), on arbitrary bytes
+// written to a scratch file. Rejection must be core::InvalidMesh; accepted geometry must hold
+// finite points and valid indices.
 #include <unistd.h>
 
 #include <cmath>
@@ -9,9 +10,12 @@
 #include <fstream>
 #include <string>
 
+#include "core/io/file_checks.h"
+#include "core/io/obj.h"
+#include "core/io/ply.h"
+#include "core/io/stl.h"
+#include "core/io/vtk_format_checks.h"
 #include "core/mesh/errors.h"
-#include "vtkfilters/mesh_file_checks.h"
-#include "vtkfilters/obj_reader.h"
 
 namespace meshwire::fuzz {
 
@@ -27,22 +31,18 @@ int fuzzFileChecks(const uint8_t* data, size_t size) {
     out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
   }
   try {
-    const uint64_t bytes = vtk::checkReadableFile(path);
+    const uint64_t bytes = core::io::checkReadableFile(path);
     switch (format) {
-      case 0:
-        vtk::validatePly(path, bytes);
-        break;
-      case 1:
-        vtk::validateStl(path, bytes);
-        break;
       case 2:
-        vtk::validateVtp(path, bytes);
+        core::io::validateVtp(path, bytes);
         break;
       case 3:
-        vtk::validateLegacyVtk(path, bytes);
+        core::io::validateLegacyVtk(path, bytes);
         break;
       default: {
-        const vtk::FileGeometry g = vtk::readObj(path);
+        const core::io::FileGeometry g = format == 0   ? core::io::readPly(path)
+                                         : format == 1 ? core::io::readStl(path)
+                                                       : core::io::readObj(path);
         for (const auto& p : g.points)
           if (!p.allFinite()) __builtin_trap();
         for (const auto& t : g.triangles)

@@ -1,6 +1,6 @@
 // OBJ parsing in two passes (count `v` lines, then read), line by line so a large file is
 // never held whole; every problem is reported as path:line.
-#include "vtkfilters/obj_reader.h"
+#include "core/io/obj.h"
 
 #include <algorithm>
 #include <charconv>
@@ -8,23 +8,23 @@
 #include <fstream>
 #include <string_view>
 
+#include "core/io/file_checks.h"
 #include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
-#include "vtkfilters/mesh_file_checks.h"
 
-namespace meshwire::vtk {
+namespace meshwire::core::io {
 FileGeometry readObj(const std::string& path) {
   checkReadableFile(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::IoError(path + ": cannot be opened for reading");
+  if (!in) throw IoError(path + ": cannot be opened for reading");
   std::string line;
   int64_t vertexLines = 0;
   while (std::getline(in, line)) {
     if (line.find('\0') != std::string::npos)
-      throw core::InvalidMesh(path + ": binary data in an OBJ (text) file");
+      throw InvalidMesh(path + ": binary data in an OBJ (text) file");
     if (line.size() > 1 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++vertexLines;
   }
-  if (in.bad()) throw core::IoError(path + ": read error");
+  if (in.bad()) throw IoError(path + ": read error");
   in.clear();
   in.seekg(0);
 
@@ -35,7 +35,7 @@ FileGeometry readObj(const std::string& path) {
   int lineNo = 0;
   bool allColoured = true;
   auto fail = [&](const std::string& what) -> void {
-    throw core::InvalidMesh(path + ":" + std::to_string(lineNo) + ": " + what);
+    throw InvalidMesh(path + ":" + std::to_string(lineNo) + ": " + what);
   };
   auto parseDouble = [&](std::string_view word) {
     double value = 0;
@@ -52,10 +52,10 @@ FileGeometry readObj(const std::string& path) {
     if (words[0] == "v") {
       const size_t v = geometry.points.size();
       if (words.size() < 4) fail("vertex " + std::to_string(v) + " has fewer than 3 coordinates");
-      core::Vec3 p;
+      Vec3 p;
       for (int k = 0; k < 3; ++k) {
         p[k] = parseDouble(words[1 + k]);
-        if (auto problem = core::coordinateProblem(p[k]))
+        if (auto problem = coordinateProblem(p[k]))
           fail("vertex " + std::to_string(v) + " has " + *problem);
       }
       geometry.points.push_back(p);
@@ -96,4 +96,4 @@ FileGeometry readObj(const std::string& path) {
   return geometry;
 }
 
-}  // namespace meshwire::vtk
+}  // namespace meshwire::core::io

@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "vtkfilters/read_mesh.h"
+#include "core/io/load_mesh.h"
 
-namespace meshwire::vtk {
+namespace meshwire::core::io {
 
 // Polygons are fan-triangulated; every `v` line is a vertex (file id = its 0-based order).
 // Throws core::IoError or core::InvalidMesh naming path:line.
 FileGeometry readObj(const std::string& path);
 
-}  // namespace meshwire::vtk
+}  // namespace meshwire::core::io

@@ -1,6 +1,6 @@
-// Pre-flight checks of mesh files: headers and claimed counts are verified against the bytes
-// actually present, so nothing is allocated for a count the file cannot hold.
-#include "vtkfilters/mesh_file_checks.h"
+// Pre-flight checks of VTK's own formats (legacy VTK, VTP): headers and claimed counts are
+// verified against the bytes present, so nothing is allocated for a count the file cannot hold.
+#include "core/io/vtk_format_checks.h"
 
 #include <algorithm>
 #include <bit>
@@ -14,31 +14,20 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/file_checks.h"
 #include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 
-namespace meshwire::vtk {
-void splitWords(std::string_view line, std::vector<std::string_view>& words) {
-  words.clear();
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-    size_t j = i;
-    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
-    if (j > i) words.push_back(line.substr(i, j - i));
-    i = j;
-  }
-}
-
+namespace meshwire::core::io {
 namespace {
 
 [[noreturn]] void invalid(const std::string& path, const std::string& what) {
-  throw core::InvalidMesh(path + ": " + what);
+  throw InvalidMesh(path + ": " + what);
 }
 
 std::string readPrefix(const std::string& path, size_t bytes) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::IoError(path + ": cannot be opened for reading");
+  if (!in) throw IoError(path + ": cannot be opened for reading");
   std::string text(bytes, '\0');
   in.read(text.data(), static_cast<std::streamsize>(bytes));
   text.resize(static_cast<size_t>(in.gcount()));
@@ -47,7 +36,7 @@ std::string readPrefix(const std::string& path, size_t bytes) {
 
 std::vector<std::string_view> splitWords(std::string_view line) {
   std::vector<std::string_view> words;
-  vtk::splitWords(line, words);  // the shared one, not this overload
+  io::splitWords(line, words);  // the shared one, not this overload
   return words;
 }
 
@@ -56,45 +45,11 @@ bool parseCount(std::string_view word, uint64_t& value) {
   return ec == std::errc() && ptr == word.data() + word.size();
 }
 
-// ---- PLY ------------------------------------------------------------------------------------
-
-struct PlyProperty {
-  std::string name;
-  int size = 0;       // bytes of a scalar, or of each list item
-  int countSize = 0;  // list: bytes of the count; 0 for a scalar property
-  bool countSigned = false;
-  bool integer = false;  // item type is an integer type
-};
-
-struct PlyElement {
-  std::string name;
-  uint64_t count = 0;
-  int line = 0;
-  std::vector<PlyProperty> properties;
-};
-
-int plyTypeSize(std::string_view type, bool& isSigned, bool& isInteger) {
-  isInteger = true;
-  isSigned = true;
-  if (type == "char" || type == "int8") return 1;
-  if (type == "short" || type == "int16") return 2;
-  if (type == "int" || type == "int32") return 4;
-  isSigned = false;
-  if (type == "uchar" || type == "uint8") return 1;
-  if (type == "ushort" || type == "uint16") return 2;
-  if (type == "uint" || type == "uint32") return 4;
-  isInteger = false;
-  isSigned = true;
-  if (type == "float" || type == "float32") return 4;
-  if (type == "double" || type == "float64") return 8;
-  return 0;
-}
-
 // Sequential reader over the body with a fixed buffer (the body is never held whole).
 class ByteStream {
  public:
   ByteStream(const std::string& path, uint64_t offset) : in_(path, std::ios::binary) {
-    if (!in_) throw core::IoError(path + ": cannot be opened for reading");
+    if (!in_) throw IoError(path + ": cannot be opened for reading");
     in_.seekg(static_cast<std::streamoff>(offset));
   }
   // False at end of file.
@@ -192,89 +147,6 @@ int64_t decodeCount(const unsigned char* bytes, int size, bool isSigned, bool bi
   if (isSigned && size < 8 && (raw >> (8 * size - 1)) & 1)
     return static_cast<int64_t>(raw) - (int64_t{1} << (8 * size));
   return static_cast<int64_t>(raw);
-}
-
-std::string elementName(const PlyElement& e, uint64_t i) {
-  return "element '" + e.name + "' number " + std::to_string(i) + " (of " +
-         std::to_string(e.count) + ", declared on line " + std::to_string(e.line) + ")";
-}
-
-void walkBinaryPly(const std::string& path, const std::vector<PlyElement>& elements,
-                   uint64_t headerBytes, bool bigEndian) {
-  ByteStream in(path, headerBytes);
-  unsigned char countBytes[8];
-  for (const PlyElement& e : elements) {
-    bool fixed = std::all_of(e.properties.begin(), e.properties.end(),
-                             [](const PlyProperty& p) { return p.countSize == 0; });
-    if (fixed) {
-      uint64_t row = 0;
-      for (const PlyProperty& p : e.properties) row += static_cast<uint64_t>(p.size);
-      if (!in.skip(row * e.count))
-        invalid(path, "the file is truncated inside " + elementName(e, 0) + " or later");
-      continue;
-    }
-    for (uint64_t i = 0; i < e.count; ++i) {
-      for (const PlyProperty& p : e.properties) {
-        if (p.countSize == 0) {
-          if (!in.skip(static_cast<uint64_t>(p.size)))
-            invalid(path, "the file ends inside " + elementName(e, i));
-          continue;
-        }
-        if (!in.read(countBytes, static_cast<size_t>(p.countSize)))
-          invalid(path, "the file ends inside " + elementName(e, i));
-        int64_t n = decodeCount(countBytes, p.countSize, p.countSigned, bigEndian);
-        if (n < 0)
-          invalid(path, elementName(e, i) + " has a negative list length " + std::to_string(n));
-        if (e.name == "face" && n < 3)
-          invalid(path, "face " + std::to_string(i) + " has " + std::to_string(n) +
-                            " vertices (at least 3 needed)");
-        if (!in.skip(static_cast<uint64_t>(n) * static_cast<uint64_t>(p.size)))
-          invalid(path, "the file ends inside " + elementName(e, i));
-      }
-    }
-  }
-}
-
-void walkAsciiPly(const std::string& path, const std::vector<PlyElement>& elements,
-                  uint64_t headerBytes, int headerLines) {
-  ByteStream in(path, headerBytes);
-  in.setLine(headerLines + 1);
-  std::string word;
-  int line = 0;
-  auto next = [&](const PlyElement& e, uint64_t i) {
-    if (!in.word(word, line)) invalid(path, "the file ends inside " + elementName(e, i));
-  };
-  auto number = [&](const PlyElement& e, uint64_t i) {
-    double value = 0;
-    auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-    if (ec != std::errc() || ptr != word.data() + word.size())
-      invalid(path, std::to_string(line) + ": expected a number in " + elementName(e, i) +
-                        ", found '" + word.substr(0, 40) + "'");
-    return value;
-  };
-  for (const PlyElement& e : elements) {
-    for (uint64_t i = 0; i < e.count; ++i) {
-      for (const PlyProperty& p : e.properties) {
-        next(e, i);
-        double value = number(e, i);
-        if (p.countSize == 0) continue;
-        // The length must be a whole number that fits the declared count type (255 for
-        // uchar); checking the range before the cast keeps 3e64 from overflowing int64.
-        const double largest = std::ldexp(1.0, 8 * p.countSize - (p.countSigned ? 1 : 0)) - 1;
-        if (!(value >= 0 && value <= largest) || value != std::floor(value))
-          invalid(path, std::to_string(line) + ": bad list length '" + word.substr(0, 40) +
-                            "' in " + elementName(e, i));
-        const auto n = static_cast<int64_t>(value);
-        if (e.name == "face" && n < 3)
-          invalid(path, std::to_string(line) + ": face " + std::to_string(i) + " has " +
-                            std::to_string(n) + " vertices (at least 3 needed)");
-        for (int64_t k = 0; k < n; ++k) {
-          next(e, i);
-          number(e, i);
-        }
-      }
-    }
-  }
 }
 
 // ---- legacy VTK -----------------------------------------------------------------------------
@@ -382,7 +254,7 @@ class LegacyVtkWalker {
         fail(in_.line(), "the file ends inside " + section + " after " + std::to_string(i) +
                              " of " + std::to_string(n) + " values");
       if (!coordinates) continue;
-      if (auto problem = core::coordinateProblem(v))
+      if (auto problem = coordinateProblem(v))
         fail(line_, "vertex " + std::to_string(i / 3) + " has " + *problem);
     }
   }
@@ -502,113 +374,6 @@ class LegacyVtkWalker {
 
 }  // namespace
 
-uint64_t checkReadableFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::file_status status = fs::status(path, ec);
-  // ENOTDIR, ELOOP, EACCES on a parent...: say why rather than "no such file".
-  if (ec && ec != std::errc::no_such_file_or_directory)
-    throw core::IoError(path + ": cannot be opened (" + ec.message() + ")");
-  if (!fs::exists(status)) throw core::IoError(path + ": no such file");
-  if (fs::is_directory(status)) throw core::IoError(path + ": is a directory, not a mesh file");
-  if (!fs::is_regular_file(status)) throw core::IoError(path + ": is not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::IoError(path + ": cannot be opened for reading");
-  const uint64_t size = fs::file_size(path, ec);
-  if (ec) throw core::IoError(path + ": cannot read the file size");
-  if (size == 0) throw core::InvalidMesh(path + ": the file is empty (0 bytes)");
-  return size;
-}
-
-void validatePly(const std::string& path, uint64_t fileSize) {
-  const std::string head = readPrefix(path, std::min<uint64_t>(fileSize, 1 << 20));
-  if (head.rfind("ply", 0) != 0 || (head.size() > 3 && head[3] != '\n' && head[3] != '\r'))
-    invalid(path, "not a PLY file: the first line must be 'ply'");
-  size_t pos = 0;
-  int lineNo = 0;
-  bool ascii = false, bigEndian = false, haveFormat = false, ended = false;
-  std::vector<PlyElement> elements;
-  while (pos < head.size()) {
-    size_t end = head.find('\n', pos);
-    if (end == std::string::npos) break;
-    std::string_view line(head.data() + pos, end - pos);
-    pos = end + 1;
-    ++lineNo;
-    if (lineNo == 1) continue;
-    auto words = splitWords(line);
-    auto here = [&] { return std::to_string(lineNo) + ": "; };
-    if (words.empty() || words[0] == "comment" || words[0] == "obj_info") continue;
-    if (words[0] == "end_header") {
-      ended = true;
-      break;
-    }
-    if (words[0] == "format") {
-      if (words.size() < 2) invalid(path, here() + "incomplete format line");
-      ascii = words[1] == "ascii";
-      bigEndian = words[1] == "binary_big_endian";
-      if (!ascii && !bigEndian && words[1] != "binary_little_endian")
-        invalid(path, here() + "unknown PLY format '" + std::string(words[1]) + "'");
-      haveFormat = true;
-    } else if (words[0] == "element") {
-      PlyElement e;
-      if (words.size() != 3 || !parseCount(words[2], e.count))
-        invalid(path, here() + "expected 'element NAME COUNT'");
-      e.name = std::string(words[1]);
-      e.line = lineNo;
-      if (e.count > static_cast<uint64_t>(std::numeric_limits<int>::max()))
-        invalid(path, here() + "element '" + e.name + "' claims " + std::to_string(e.count) +
-                          " entries, more than a mesh can hold");
-      elements.push_back(e);
-    } else if (words[0] == "property") {
-      if (elements.empty()) invalid(path, here() + "property before any element");
-      PlyProperty p;
-      bool isSigned = false, isInteger = false;
-      if (words.size() == 5 && words[1] == "list") {
-        p.countSize = plyTypeSize(words[2], p.countSigned, isInteger);
-        if (p.countSize == 0 || !isInteger)
-          invalid(path, here() + "bad list count type '" + std::string(words[2]) + "'");
-        p.size = plyTypeSize(words[3], isSigned, p.integer);
-        p.name = std::string(words[4]);
-      } else if (words.size() == 3) {
-        p.size = plyTypeSize(words[1], isSigned, p.integer);
-        p.name = std::string(words[2]);
-      } else {
-        invalid(path, here() + "expected 'property TYPE NAME' or 'property list T T NAME'");
-      }
-      if (p.size == 0) invalid(path, here() + "unknown property type");
-      elements.back().properties.push_back(p);
-    } else {
-      invalid(path, here() + "unexpected header line '" + std::string(line.substr(0, 40)) + "'");
-    }
-  }
-  if (!ended) invalid(path, "the PLY header has no end_header line");
-  if (!haveFormat) invalid(path, "the PLY header has no format line");
-  const PlyElement* vertex = nullptr;
-  for (const PlyElement& e : elements)
-    if (e.name == "vertex") vertex = &e;
-  if (!vertex) invalid(path, "the PLY header declares no vertex element");
-  for (const char* axis : {"x", "y", "z"})
-    if (std::none_of(vertex->properties.begin(), vertex->properties.end(),
-                     [&](const PlyProperty& p) { return p.name == axis && p.countSize == 0; }))
-      invalid(path, std::string("the vertex element has no '") + axis + "' property");
-  // Lower bound on the body size before walking it: a claim the file cannot hold is named here.
-  const uint64_t body = fileSize - pos;
-  for (const PlyElement& e : elements) {
-    uint64_t minRow = 0;
-    for (const PlyProperty& p : e.properties)
-      minRow += ascii ? 2 : static_cast<uint64_t>(p.countSize ? p.countSize : p.size);
-    if (minRow > 0 && e.count > body / minRow)
-      invalid(path, std::to_string(e.line) + ": the header claims " + std::to_string(e.count) +
-                        " '" + e.name + "' entries, but the " + std::to_string(body) +
-                        " bytes after the header can hold at most " +
-                        std::to_string(body / minRow));
-  }
-  if (ascii)
-    walkAsciiPly(path, elements, pos, lineNo);
-  else
-    walkBinaryPly(path, elements, pos, bigEndian);
-}
-
 void validateLegacyVtk(const std::string& path, uint64_t fileSize) {
   const std::string head = readPrefix(path, std::min<uint64_t>(fileSize, 4096));
   std::istringstream lines(head);
@@ -656,32 +421,6 @@ void validateLegacyVtk(const std::string& path, uint64_t fileSize) {
   LegacyVtkWalker(path, words3[0] == "BINARY").walk();
 }
 
-bool validateStl(const std::string& path, uint64_t fileSize) {
-  const std::string head = readPrefix(path, std::min<uint64_t>(fileSize, 512));
-  if (fileSize >= 84) {
-    uint32_t count = 0;
-    const auto* b = reinterpret_cast<const unsigned char*>(head.data()) + 80;
-    count = uint32_t{b[0]} | uint32_t{b[1]} << 8 | uint32_t{b[2]} << 16 | uint32_t{b[3]} << 24;
-    if (84 + 50 * uint64_t{count} == fileSize) {
-      if (count == 0) invalid(path, "the binary STL file has no triangles");
-      return true;
-    }
-    const size_t first = head.find_first_not_of(" \t\r\n");
-    if (first == std::string::npos || head.compare(first, 5, "solid") != 0 ||
-        head.find('\0') != std::string::npos)
-      invalid(path, "not an STL file: the binary header claims " + std::to_string(count) +
-                        " triangles (84 + 50 * " + std::to_string(count) + " = " +
-                        std::to_string(84 + 50 * uint64_t{count}) + " bytes), but the file has " +
-                        std::to_string(fileSize) + " bytes, and it does not start with 'solid'");
-    return false;
-  }
-  const size_t first = head.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos || head.compare(first, 5, "solid") != 0)
-    invalid(path, "not an STL file: too short for binary STL (" + std::to_string(fileSize) +
-                      " bytes) and it does not start with 'solid'");
-  return false;
-}
-
 void validateVtp(const std::string& path, uint64_t fileSize) {
   const std::string head = readPrefix(path, std::min<uint64_t>(fileSize, 1 << 20));
   const size_t first = head.find_first_not_of(" \t\r\n");
@@ -717,4 +456,4 @@ void validateVtp(const std::string& path, uint64_t fileSize) {
   }
 }
 
-}  // namespace meshwire::vtk
+}  // namespace meshwire::core::io
