@@ -41,6 +41,7 @@ struct BenchArgs {
   bool noTrace = false;
   // Hidden: files timed by the load rows (`info` as a whole process against VTK's reader).
   std::vector<std::string> loadFiles;
+  bool loadOnly = false;  // hidden: only the load rows (quick checks of a reader change)
   // Hidden: the benchmark mesh generator of scripts/bench.
   std::optional<int> subdivide;
   std::string write;
@@ -198,6 +199,38 @@ nlohmann::json runGenerator(const BenchArgs& args) {
           {"timings_ms", {{"load", loadMs}, {"subdivide", subdivideMs}, {"write", clock.ms()}}}};
 }
 
+// Load rows: `meshwire-cli info FILE` as a whole process (the helper spawns it) against VTK's
+// reader alone in this process, alternated so both see the same machine. In-process VTK
+// readers raise this process's peak, so they run after the core peak was taken.
+nlohmann::json runLoadRows(const BenchArgs& args, ChildSpawner& spawner, Samples& samples, int n) {
+  nlohmann::json loadRows = nlohmann::json::array();
+  for (const std::string& file : args.loadFiles) {
+    std::vector<double> info, reader;
+    VtkReaderRun anchor;
+    for (int i = 0; i < n; ++i) {
+      const ChildRun run = spawner.run({selfExecutable(), "info", file});
+      if (run.exitCode != 0)
+        throw CliError(
+            1, "bench: meshwire-cli info " + file + " exited with " + std::to_string(run.exitCode));
+      info.push_back(run.wallMs);
+      anchor = timeVtkReader(file);
+      reader.push_back(anchor.ms);
+    }
+    const std::string key = "load_" + core::io::lowerExtension(file).substr(1);
+    nlohmann::json row = {{"file", file},
+                          {"format", core::io::lowerExtension(file).substr(1)},
+                          {"info_process_ms", samples.add(key + "_info", info)},
+                          {"anchor", anchor.anchor},
+                          {"anchor_ms", samples.add(key + "_" + anchor.anchor, reader)},
+                          {"anchor_points", anchor.points}};
+    row["ratio"] = row["anchor_ms"].get<double>() > 0
+                       ? row["info_process_ms"].get<double>() / row["anchor_ms"].get<double>()
+                       : 0.0;
+    loadRows.push_back(row);
+  }
+  return loadRows;
+}
+
 nlohmann::json runBench(const BenchArgs& args) {
   if (args.subdivide || !args.write.empty()) {
     if (!args.subdivide) throw CliError(kUsage, "--write needs --subdivide N");
@@ -210,6 +243,12 @@ nlohmann::json runBench(const BenchArgs& args) {
   // Forked while this process holds no mesh, so the trace's peak is its own.
   std::optional<ChildSpawner> spawner;
   if (!args.noTrace || !args.loadFiles.empty()) spawner.emplace();
+  if (args.loadOnly) {
+    if (args.loadFiles.empty()) throw CliError(kUsage, "--load-only needs --load-files");
+    Samples samples;
+    const nlohmann::json rows = runLoadRows(args, *spawner, samples, args.repeat);
+    return {{"schema", 1}, {"load_formats", rows}, {"runs_ms", samples.runs}};
+  }
 
   const int64_t baselineRss = currentRssBytes();
   Samples samples;
@@ -344,34 +383,8 @@ nlohmann::json runBench(const BenchArgs& args) {
     memory["trace_spawner_rss_bytes"] = spawner->helperRssBytes();
   }
 
-  // Load rows: `meshwire-cli info FILE` as a whole process (the helper spawns it) against VTK's
-  // reader alone in this process, alternated so both see the same machine. In-process VTK
-  // readers raise this process's peak, so they run after the core peak was taken.
-  nlohmann::json loadRows = nlohmann::json::array();
-  for (const std::string& file : args.loadFiles) {
-    std::vector<double> info, reader;
-    VtkReaderRun anchor;
-    for (int i = 0; i < n; ++i) {
-      const ChildRun run = spawner->run({selfExecutable(), "info", file});
-      if (run.exitCode != 0)
-        throw CliError(
-            1, "bench: meshwire-cli info " + file + " exited with " + std::to_string(run.exitCode));
-      info.push_back(run.wallMs);
-      anchor = timeVtkReader(file);
-      reader.push_back(anchor.ms);
-    }
-    const std::string key = "load_" + core::io::lowerExtension(file).substr(1);
-    nlohmann::json row = {{"file", file},
-                          {"format", core::io::lowerExtension(file).substr(1)},
-                          {"info_process_ms", samples.add(key + "_info", info)},
-                          {"anchor", anchor.anchor},
-                          {"anchor_ms", samples.add(key + "_" + anchor.anchor, reader)},
-                          {"anchor_points", anchor.points}};
-    row["ratio"] = row["anchor_ms"].get<double>() > 0
-                       ? row["info_process_ms"].get<double>() / row["anchor_ms"].get<double>()
-                       : 0.0;
-    loadRows.push_back(row);
-  }
+  const nlohmann::json loadRows =
+      spawner ? runLoadRows(args, *spawner, samples, n) : nlohmann::json::array();
   spawner.reset();
 
   // Anchors. From here on the peak is the anchors' (the mesh and fields stay resident).
@@ -496,6 +509,7 @@ void registerBench(CLI::App& app, CommandRunner& runner) {
   command->add_option("--load-files", args->loadFiles, "load rows: files timed against VTK")
       ->delimiter(',')
       ->group("");
+  command->add_flag("--load-only", args->loadOnly, "only the load rows")->group("");
   // The mesh generator of scripts/bench: Loop-subdivide MESH N times and write a VTP.
   command->add_option("--subdivide", args->subdivide, "generator: Loop subdivisions")->group("");
   command->add_option("--write", args->write, "generator: output VTP")->group("");

@@ -57,66 +57,41 @@ LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
     throw InvalidMesh(path + ": too many vertices (" + std::to_string(n) + ")");
   LoadedMesh loaded;
   loaded.path = path;
+  // The merge and the vertex order come from one sort. Vertices follow a Morton curve: graph
+  // neighbours then share cache lines, which makes the wrapping searches about 1.5x faster on
+  // scans (the file-id maps follow).
+  MergedOrder order = mergeInMortonOrder(geometry.points);
+  std::vector<Vec3>().swap(geometry.points);
   MeshGeometry merged;
-  std::vector<int> idOf;
-  if (geometry.pointsDistinct) {
-    merged.points = std::move(geometry.points);
-    loaded.vertexColors = std::move(geometry.colors);
-    assignLarge(idOf, n);
-    std::iota(idOf.begin(), idOf.end(), 0);
-    assignLarge(loaded.fileIdOfVertex, n);
-    std::iota(loaded.fileIdOfVertex.begin(), loaded.fileIdOfVertex.end(), int64_t{0});
-  } else {
-    WeldResult weld = weldExact(std::span<const Vec3>(geometry.points), n);
-    const size_t m = weld.firstOf.size();
-    assignLarge(merged.points, m);
-    assignLarge(loaded.fileIdOfVertex, m);
-    if (!geometry.colors.empty()) assignLarge(loaded.vertexColors, m);
-    parallelFor(static_cast<int>(m), [&](int b, int e) {
-      for (int j = b; j < e; ++j) {
-        const int i = weld.firstOf[j];
-        merged.points[j] = geometry.points[i];
-        loaded.fileIdOfVertex[j] = i;
-        if (!geometry.colors.empty()) loaded.vertexColors[j] = geometry.colors[i];
-      }
-    });
-    idOf = std::move(weld.idOf);
-    std::vector<Vec3>().swap(geometry.points);
-    std::vector<std::array<uint8_t, 3>>().swap(geometry.colors);
-  }
-  merged.triangles = remapTriangles(geometry.triangles, idOf);
+  merged.points = std::move(order.points);
+  merged.triangles = remapTriangles(geometry.triangles, order.vertexOfPoint);
   std::vector<Triangle>().swap(geometry.triangles);
   if (merged.triangles.empty())
     throw InvalidMesh(path + ": the mesh has no triangles (" + std::to_string(n) +
                       " vertices, no face with three distinct vertices)");
-  loaded.vertexOfFileId = std::move(idOf);
-  if (mergedIdsAreFileIds) {
-    const size_t m = merged.points.size();
-    loaded.vertexOfFileId.resize(m);
-    std::iota(loaded.vertexOfFileId.begin(), loaded.vertexOfFileId.end(), 0);
-    std::iota(loaded.fileIdOfVertex.begin(), loaded.fileIdOfVertex.end(), int64_t{0});
-    loaded.vertexOfFileId.shrink_to_fit();
-  }
-  // Number vertices along a Morton curve: graph neighbours then share cache lines, which
-  // makes the wrapping searches about 1.5x faster on scans (the file-id maps follow).
-  const std::vector<int> newOfOld = mortonOrder(merged.points);
-  applyVertexOrder(merged, newOfOld);
-  parallelFor(static_cast<int>(loaded.vertexOfFileId.size()), [&](int b, int e) {
-    for (int i = b; i < e; ++i) loaded.vertexOfFileId[i] = newOfOld[loaded.vertexOfFileId[i]];
-  });
-  {
-    std::vector<int64_t> fileIds;
-    assignLarge(fileIds, loaded.fileIdOfVertex.size());
-    std::vector<std::array<uint8_t, 3>> colors;
-    assignLarge(colors, loaded.vertexColors.size());
-    parallelFor(static_cast<int>(fileIds.size()), [&](int b, int e) {
-      for (int old = b; old < e; ++old) {
-        fileIds[newOfOld[old]] = loaded.fileIdOfVertex[old];
-        if (!colors.empty()) colors[newOfOld[old]] = loaded.vertexColors[old];
-      }
+  sortTrianglesBySmallestVertex(merged.triangles, static_cast<int>(merged.points.size()));
+  if (!geometry.colors.empty()) {
+    assignLarge(loaded.vertexColors, merged.points.size());
+    parallelFor(static_cast<int>(merged.points.size()), [&](int b, int e) {
+      for (int v = b; v < e; ++v)
+        loaded.vertexColors[v] = geometry.colors[order.firstPointOfVertex[v]];
     });
-    loaded.fileIdOfVertex.swap(fileIds);
-    loaded.vertexColors.swap(colors);
+  }
+  if (mergedIdsAreFileIds && !geometry.pointsDistinct) {
+    // File ids are the merged ids in order of first appearance: the vertices ranked by their
+    // first point. (STL readers weld before, so this is for other callers asking for it.)
+    std::vector<int64_t> firsts = order.firstPointOfVertex;
+    std::sort(firsts.begin(), firsts.end());
+    std::vector<int> vertexOfRank(firsts.size());
+    for (size_t r = 0; r < firsts.size(); ++r)
+      vertexOfRank[r] = order.vertexOfPoint[static_cast<size_t>(firsts[r])];
+    loaded.vertexOfFileId = std::move(vertexOfRank);
+    loaded.fileIdOfVertex.resize(firsts.size());
+    for (size_t r = 0; r < firsts.size(); ++r)
+      loaded.fileIdOfVertex[loaded.vertexOfFileId[r]] = static_cast<int64_t>(r);
+  } else {
+    loaded.vertexOfFileId = std::move(order.vertexOfPoint);
+    loaded.fileIdOfVertex = std::move(order.firstPointOfVertex);
   }
   try {
     loaded.mesh = Mesh(std::move(merged));

@@ -22,13 +22,13 @@ uint64_t spreadBits(uint64_t x) {
   return x;
 }
 
-}  // namespace
-
-std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
+// (Morton key, index) of every point, sorted: each worker sorts a slice, then the slices are
+// merged pairwise (the same order as one sort: the pairs are distinct).
+std::vector<std::pair<uint64_t, int>> sortedMortonKeys(const std::vector<Vec3>& points) {
   const int n = static_cast<int>(points.size());
-  std::vector<int> newOfOld;
-  assignLarge(newOfOld, points.size());
-  if (n == 0) return newOfOld;
+  std::vector<std::pair<uint64_t, int>> keys;
+  assignLarge(keys, points.size());
+  if (n == 0) return keys;
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) {
     lo = lo.cwiseMin(p);
@@ -36,8 +36,6 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
   }
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   const double scale = double((1 << 21) - 1) / extent;
-  std::vector<std::pair<uint64_t, int>> keys;
-  assignLarge(keys, points.size());
   parallelFor(n, [&](int b, int e) {
     for (int i = b; i < e; ++i) {
       const Vec3 q = (points[i] - lo) * scale;
@@ -46,8 +44,6 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
                  i};
     }
   });
-  // Each worker sorts a slice, then the slices are merged pairwise: the same order as one
-  // sort (the pairs are distinct), on every core.
   const int parts = std::max(1, std::min(workerCount(), n / 65536));
   std::vector<int> bounds(static_cast<size_t>(parts) + 1);
   for (int p = 0; p <= parts; ++p) bounds[p] = static_cast<int>(int64_t{n} * p / parts);
@@ -62,10 +58,101 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
     for (int p = 0; p + width < parts; p += 2 * width)
       std::inplace_merge(keys.begin() + bounds[p], keys.begin() + bounds[p + width],
                          keys.begin() + bounds[std::min(parts, p + 2 * width)]);
+  return keys;
+}
+
+}  // namespace
+
+std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
+  const int n = static_cast<int>(points.size());
+  std::vector<int> newOfOld;
+  assignLarge(newOfOld, points.size());
+  const std::vector<std::pair<uint64_t, int>> keys = sortedMortonKeys(points);
   parallelFor(n, [&](int b, int e) {
     for (int i = b; i < e; ++i) newOfOld[keys[i].second] = i;
   });
   return newOfOld;
+}
+
+MergedOrder mergeInMortonOrder(const std::vector<Vec3>& points) {
+  const std::vector<std::pair<uint64_t, int>> keys = sortedMortonKeys(points);
+  const size_t n = points.size();
+  MergedOrder out;
+  assignLarge(out.vertexOfPoint, n);
+  std::vector<int> firstOfVertex;
+  assignLarge(firstOfVertex, n);
+  // Runs of equal keys hold a point or two; within one, a point is compared with the distinct
+  // points already met there (in index order, so the first one met has the smallest index).
+  // A long run (many copies of one point) is sorted by position instead of compared pairwise.
+  int vertices = 0;
+  std::vector<std::pair<int, int>> longRun;  // (index, representative)
+  for (size_t runBegin = 0, runEnd = 0; runBegin < n; runBegin = runEnd) {
+    runEnd = runBegin + 1;
+    while (runEnd < n && keys[runEnd].first == keys[runBegin].first) ++runEnd;
+    if (runEnd - runBegin <= 32) {
+      for (size_t s = runBegin; s < runEnd; ++s) {
+        const int i = keys[s].second;
+        int vertex = -1;
+        for (size_t r = runBegin; r < s && vertex < 0; ++r) {
+          const int j = keys[r].second;
+          if (firstOfVertex[out.vertexOfPoint[j]] == j && points[j] == points[i])
+            vertex = out.vertexOfPoint[j];
+        }
+        if (vertex < 0) {
+          vertex = vertices++;
+          firstOfVertex[vertex] = i;
+        }
+        out.vertexOfPoint[i] = vertex;
+      }
+      continue;
+    }
+    std::vector<int> byPosition;
+    for (size_t s = runBegin; s < runEnd; ++s) byPosition.push_back(keys[s].second);
+    auto less = [&](int a, int b) {
+      const Vec3 &p = points[a], &q = points[b];
+      if (p.x() != q.x()) return p.x() < q.x();
+      if (p.y() != q.y()) return p.y() < q.y();
+      if (p.z() != q.z()) return p.z() < q.z();
+      return a < b;
+    };
+    std::sort(byPosition.begin(), byPosition.end(), less);
+    longRun.clear();
+    for (size_t k = 0; k < byPosition.size(); ++k) {
+      const bool first = k == 0 || points[byPosition[k]] != points[byPosition[k - 1]];
+      longRun.push_back({byPosition[k], first ? byPosition[k] : longRun.back().second});
+    }
+    std::sort(longRun.begin(), longRun.end());
+    for (const auto& [i, representative] : longRun) {
+      if (representative == i) {
+        firstOfVertex[vertices] = i;
+        out.vertexOfPoint[i] = vertices++;
+      } else {
+        out.vertexOfPoint[i] = out.vertexOfPoint[representative];  // representative < i
+      }
+    }
+  }
+  firstOfVertex.resize(static_cast<size_t>(vertices));
+  assignLarge(out.points, static_cast<size_t>(vertices));
+  assignLarge(out.firstPointOfVertex, static_cast<size_t>(vertices));
+  parallelFor(vertices, [&](int b, int e) {
+    for (int v = b; v < e; ++v) {
+      out.points[v] = points[firstOfVertex[v]];
+      out.firstPointOfVertex[v] = firstOfVertex[v];
+    }
+  });
+  return out;
+}
+
+void sortTrianglesBySmallestVertex(std::vector<Triangle>& triangles, int vertexCount) {
+  // A counting sort gives what a stable sort does, in linear time.
+  std::vector<int> start(static_cast<size_t>(vertexCount) + 1, 0);
+  auto key = [](const Triangle& t) { return std::min({t[0], t[1], t[2]}); };
+  for (const Triangle& t : triangles) ++start[key(t) + 1];
+  for (int v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+  std::vector<Triangle> sorted;
+  assignLarge(sorted, triangles.size());
+  for (const Triangle& t : triangles) sorted[start[key(t)]++] = t;
+  triangles.swap(sorted);
 }
 
 void applyVertexOrder(MeshGeometry& geometry, const std::vector<int>& newOfOld) {
@@ -82,16 +169,8 @@ void applyVertexOrder(MeshGeometry& geometry, const std::vector<int>& newOfOld) 
     for (int f = b; f < e; ++f)
       for (int& v : geometry.triangles[f]) v = newOfOld[v];
   });
-  // Triangles by their smallest vertex, ties in input order: a counting sort gives what a
-  // stable sort does in linear time.
-  std::vector<int> start(static_cast<size_t>(n) + 1, 0);
-  auto key = [](const Triangle& t) { return std::min({t[0], t[1], t[2]}); };
-  for (const Triangle& t : geometry.triangles) ++start[key(t) + 1];
-  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<Triangle> sorted;
-  assignLarge(sorted, geometry.triangles.size());
-  for (const Triangle& t : geometry.triangles) sorted[start[key(t)]++] = t;
-  geometry.triangles.swap(sorted);
+  // Triangles by their smallest vertex, ties in input order.
+  sortTrianglesBySmallestVertex(geometry.triangles, n);
 }
 
 }  // namespace meshwire::core
