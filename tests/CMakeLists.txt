@@ -8,6 +8,7 @@ target_compile_definitions(meshwire_test_support PRIVATE
 
 meshwire_test(meshwire_tests_core_mesh DIR core/mesh DEPS meshwire_core_mesh)
 meshwire_test(meshwire_tests_core_fields DIR core/fields DEPS meshwire_core_fields)
+meshwire_test(meshwire_tests_core_io DIR core/io DEPS meshwire_core_io)
 meshwire_test(meshwire_tests_core_sample DIR core/sample DEPS meshwire_core_sample meshwire_core_fields)
 meshwire_test(meshwire_tests_core_wrap DIR core/wrap DEPS meshwire_core_wrap meshwire_core_sample)
 meshwire_test(meshwire_tests_core_smooth DIR core/smooth DEPS meshwire_core_smooth meshwire_core_wrap)

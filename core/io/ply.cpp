@@ -460,7 +460,8 @@ class BinaryBody {
         at += cs;
         if (n < 0)
           invalid(path_, elementName(e, i) + " has a negative list length " + std::to_string(n));
-        if (isFace && n < 3)
+        // Only the id list is a polygon: a face's texture-coordinate list may hold two.
+        if (isFace && static_cast<int>(k) == l_.indices && n < 3)
           invalid(path_, "face " + std::to_string(i) + " has " + std::to_string(n) +
                              " vertices (at least 3 needed)");
         const size_t s = sizeOf(prop.type);
@@ -558,7 +559,7 @@ class AsciiBody {
             invalid(path_, std::to_string(wordLine_) + ": bad list length '" +
                                std::string(word_.substr(0, 40)) + "' in " + elementName(e, i));
           const auto n = static_cast<int64_t>(value);
-          if (isFace && n < 3)
+          if (isFace && ki == l_.indices && n < 3)
             invalid(path_, std::to_string(wordLine_) + ": face " + std::to_string(i) + " has " +
                                std::to_string(n) + " vertices (at least 3 needed)");
           const bool ids = isFace && ki == l_.indices;

@@ -102,10 +102,10 @@ class AsciiStl {
         if (!sameWord(word_, "vertex"))
           fail("facet " + std::to_string(facet) + " has " + std::to_string(k) +
                " vertices (at least 3 needed): expected 'vertex', found '" + shown() + "'");
-        const int vertexLine = line_;
+        const int vertexLine = wordLine_;
         Corner c;
         for (int a = 0; a < 3; ++a) {
-          if (!next() || line_ != vertexLine)
+          if (!next() || wordLine_ != vertexLine)
             fail(vertexLine, "vertex " + std::to_string(k) + " of facet " + std::to_string(facet) +
                                  " has fewer than 3 coordinates");
           c[a] = number(k, facet);
@@ -124,7 +124,8 @@ class AsciiStl {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what) const { fail(line_, what); }
+  // Problems are placed on the line of the last word read (at the end of the file too).
+  [[noreturn]] void fail(const std::string& what) const { fail(wordLine_, what); }
   [[noreturn]] void fail(int line, const std::string& what) const {
     invalid(path_, "line " + std::to_string(line) + ": " + what);
   }
@@ -142,6 +143,7 @@ class AsciiStl {
     const size_t start = pos_;
     while (pos_ < n && !std::isspace(static_cast<unsigned char>(bytes_[pos_]))) ++pos_;
     word_ = bytes_.substr(start, pos_ - start);
+    wordLine_ = line_;
     return true;
   }
   void skipLine() {
@@ -171,6 +173,7 @@ class AsciiStl {
   std::string_view bytes_;
   size_t pos_ = 0;
   int line_ = 1;
+  int wordLine_ = 1;
   std::string_view word_;
   std::string firstBad_;
 };

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -43,12 +44,19 @@ std::string bytesOf(T value) {
 
 // Binary little-endian PLY: three vertices, then faces given as (count, ids...).
 std::string binaryPly(const std::string& nv, const std::vector<float>& xyz,
-                      const std::vector<std::vector<int>>& faces, size_t cut = 0) {
-  std::string s = plyHeader("binary_little_endian", nv, std::to_string(faces.size()));
-  for (float f : xyz) s += bytesOf(f);
+                      const std::vector<std::vector<int>>& faces, size_t cut = 0,
+                      bool bigEndian = false) {
+  std::string s = plyHeader(bigEndian ? "binary_big_endian" : "binary_little_endian", nv,
+                            std::to_string(faces.size()));
+  auto put = [&](auto value) {
+    std::string b = bytesOf(value);
+    if (bigEndian) std::reverse(b.begin(), b.end());
+    s += b;
+  };
+  for (float f : xyz) put(f);
   for (const auto& face : faces) {
     s += static_cast<char>(face.size());
-    for (int id : face) s += bytesOf(static_cast<int32_t>(id));
+    for (int id : face) put(static_cast<int32_t>(id));
   }
   return cut ? s.substr(0, s.size() - cut) : s;
 }
@@ -185,6 +193,15 @@ std::vector<BadCase> badCases() {
       {"binary-negative.ply", binaryPly("3", xyz, {{0, -1, 2}}), {"face 0", "vertex -1"}},
       {"binary-small-face.ply", binaryPly("3", xyz, {{0, 1}}), {"face 0", "2 vertices"}},
       {"binary-counts.ply", binaryPly("4", xyz, {{0, 1, 2}}), {"face 0", "0 vertices"}},
+      {"big-endian-range.ply",
+       binaryPly("3", xyz, {{0, 1, 2}, {2, 1, 9}}, 0, true),
+       {"face 1", "vertex 9"}},
+      {"big-endian-truncated.ply",
+       binaryPly("3", xyz, {{0, 1, 2}}, 3, true),
+       {"ends inside", "'face' number 0"}},
+      {"big-endian-nan.ply",
+       binaryPly("3", {0, 0, 0, 1, 0, 0, 1, nan, 0}, {{0, 1, 2}}, 0, true),
+       {"vertex 2", "non-finite"}},
       {"garbage.ply", garbage(3000), {"not a PLY file"}},
       {"no-triangles.ply", plyHeader(ascii, "3", "0") + tri, {"no triangles"}},
       // ---- STL ascii ----
@@ -199,6 +216,10 @@ std::vector<BadCase> badCases() {
        {"vertex 1", "beyond +-1e15"}},
       {"small-face.stl", asciiStl({"0 0 0", "1 0 0"}), {"line 6", "'endloop'"}},
       {"no-triangles.stl", "solid t\nendsolid t\n", {"no vertices"}},
+      {"no-outer.stl",
+       "solid t\nfacet normal 0 0 1\nloop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n",
+       {"line 3", "facet 0", "'outer'"}},
+      {"ends-in-facet.stl", "solid t\nfacet normal 0 0 1\nouter loop\n", {"line 3", "facet 0"}},
       {"degenerate.stl", asciiStl({"0 0 0", "0 0 0", "0 0 0"}), {"no triangles"}},
       // ---- STL binary ----
       {"binary-counts.stl",

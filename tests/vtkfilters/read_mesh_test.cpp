@@ -3,11 +3,15 @@
 #include "vtkfilters/read_mesh.h"
 
 #include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkOBJWriter.h>
+#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
+#include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -122,6 +126,107 @@ TEST(ReadMesh, EveryFormatGivesTheOffMesh) {
       const core::VertexId v = *read.toVertex(static_cast<int64_t>(i));
       EXPECT_EQ(read.toFileId(v), static_cast<int64_t>(i));
       EXPECT_EQ(read.mesh.point(v), g.points[firstAppearance[i]]) << "file id " << i;
+    }
+  }
+}
+
+// A VTK reader's output in the contract's terms: point i at its coordinates, and the triangles
+// as point-id triples rotated to start at the smallest (orientation kept), sorted.
+struct VtkView {
+  std::vector<Vec3> points;
+  std::vector<std::array<int64_t, 3>> triangles;
+};
+template <typename Reader>
+VtkView readWithVtk(const std::string& path, bool merging = false) {
+  auto reader = vtkSmartPointer<Reader>::New();
+  if constexpr (std::is_same_v<Reader, vtkSTLReader>) reader->SetMerging(merging);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  VtkView view;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i) {
+    double p[3];
+    out->GetPoint(i, p);
+    view.points.emplace_back(p[0], p[1], p[2]);
+  }
+  auto it = ::vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(n, ids);
+    EXPECT_EQ(n, 3);
+    std::array<int64_t, 3> t{ids[0], ids[1], ids[2]};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    view.triangles.push_back(t);
+  }
+  std::sort(view.triangles.begin(), view.triangles.end());
+  return view;
+}
+
+// Ours in the same terms: each file id's point, triangles as file-id triples. Orientation is
+// compared only where the loader kept the file's (it re-orients faces per component).
+VtkView readWithMeshWire(const std::string& path) {
+  const core::LoadedMesh loaded = vtk::readMesh(path);
+  VtkView view;
+  for (size_t i = 0; i < loaded.vertexOfFileId.size(); ++i)
+    view.points.push_back(loaded.mesh.point(loaded.vertexOfFileId[i]));
+  for (const core::Triangle& t : loaded.mesh.triangles()) {
+    std::array<int64_t, 3> f{loaded.toFileId(t[0]), loaded.toFileId(t[1]), loaded.toFileId(t[2])};
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    view.triangles.push_back(f);
+  }
+  std::sort(view.triangles.begin(), view.triangles.end());
+  return view;
+}
+
+// Meshes whose files are read by both: an icosphere (irrational coordinates, rounded to float
+// by STL) and, when libcgal-demo is installed, CGAL's fandisk.
+std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> comparisonMeshes() {
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> meshes;
+  meshes.emplace_back("sphere", vtk::toPolyData(core::Mesh(test::icosphere(1.3, 3))));
+  if (const std::string fandisk = test::cgalMesh("fandisk.off"); !fandisk.empty())
+    meshes.emplace_back("fandisk", vtk::toPolyData(vtk::readMesh(fandisk).mesh));
+  return meshes;
+}
+
+TEST(ReadMesh, StlWeldMatchesVtkStlReaderMerging) {
+  for (const auto& [name, data] : comparisonMeshes()) {
+    for (bool binary : {true, false}) {
+      SCOPED_TRACE(name + (binary ? " binary" : " ascii"));
+      auto writer = vtkSmartPointer<vtkSTLWriter>::New();
+      if (binary)
+        writer->SetFileTypeToBinary();
+      else
+        writer->SetFileTypeToASCII();
+      const std::string path = writeWith(writer, name + (binary ? "_b.stl" : "_a.stl"), data);
+      const VtkView theirs = readWithVtk<vtkSTLReader>(path, true);
+      const VtkView ours = readWithMeshWire(path);
+      ASSERT_EQ(ours.points.size(), theirs.points.size());
+      for (size_t i = 0; i < ours.points.size(); ++i)
+        ASSERT_EQ(ours.points[i], theirs.points[i]) << "file id " << i;
+      ASSERT_EQ(ours.triangles.size(), theirs.triangles.size());
+      // The loader orients faces consistently; these meshes are oriented already, so the
+      // triples match with their orientation.
+      EXPECT_EQ(ours.triangles, theirs.triangles);
+    }
+  }
+}
+
+TEST(ReadMesh, PlyMatchesVtkPlyReaderInEveryByteOrder) {
+  for (const auto& [name, data] : comparisonMeshes()) {
+    for (int order = 0; order < 3; ++order) {
+      SCOPED_TRACE(name + " order " + std::to_string(order));
+      auto writer = vtkSmartPointer<vtkPLYWriter>::New();
+      if (order == 0) writer->SetFileTypeToASCII();
+      if (order == 1) writer->SetDataByteOrderToLittleEndian();
+      if (order == 2) writer->SetDataByteOrderToBigEndian();
+      const std::string path = writeWith(writer, name + std::to_string(order) + ".ply", data);
+      const VtkView theirs = readWithVtk<vtkPLYReader>(path);
+      const VtkView ours = readWithMeshWire(path);
+      ASSERT_EQ(ours.points.size(), theirs.points.size());
+      for (size_t i = 0; i < ours.points.size(); ++i)
+        ASSERT_EQ(ours.points[i], theirs.points[i]) << "file id " << i;
+      EXPECT_EQ(ours.triangles, theirs.triangles);
     }
   }
 }
