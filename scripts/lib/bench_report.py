@@ -87,6 +87,16 @@ def rows_for(r):
                      "-" if ok is None else verdict(ok)))
 
     add("load", t["load"], target="growth only")
+    # Load per format: `meshwire-cli info FILE` (whole process) against VTK's reader alone.
+    limits = {"ply": 0.5, "stl": 0.5, "vtp": 1.5}
+    names = {"ply": "binary PLY", "stl": "binary STL", "vtp": "VTP"}
+    for row in r.get("load_formats", []):
+        fmt, ratio = row["format"], row["ratio"]
+        anchor = row["anchor"] + (" (default merging)" if fmt == "stl" else "") + " alone"
+        limit = limits.get(fmt) if level == 3 else None
+        add(f"`info` on {names.get(fmt, fmt)} (whole process)", row["info_process_ms"], anchor,
+            row["anchor_ms"], ratio, f"<= {limit}x (issue 13)" if limit else "-",
+            ratio <= limit if limit else None)
     f_mean = q["fields_vs_vtkCurvatures_mean"]
     add("fields", t["fields"], "vtkCurvatures mean", a["vtkCurvatures_mean"], f_mean,
         "<= 0.5x (issues 2, 6)", f_mean <= 0.5)
@@ -303,6 +313,12 @@ def write_markdown(results, meta, path, plot_name):
         lines += ["", "## Plot", "", f"![time against vertex count, log-log]({plot_name})"]
     lines += ["", "## What is measured", "",
               "- **load**: `vtk::readMesh` of the VTP (VTK reader, merge of coincident points, core mesh).",
+              "- **`info` on a format**: the 2.4M-vertex mesh also written as binary PLY "
+              "(vtkPLYWriter) and binary STL (vtkSTLWriter); `meshwire-cli info FILE` timed as a "
+              "whole process (spawned by the bench's helper, wall time), alternated with VTK's "
+              "reader alone in the bench process (vtkPLYReader; vtkSTLReader with its default "
+              "merging; vtkXMLPolyDataReader) on the same file, warm page cache; medians of the "
+              "repeats.",
               "- **fields**: `core::MeshFields(mesh).update()` with the default options (AC normal, "
               "normalized blur, default cost), a new `MeshFields` per run.",
               "- **full tree**: `core::ShortestPathTree` `reset` + `growAll` from the walk's first vertex "
