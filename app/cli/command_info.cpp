@@ -1,5 +1,6 @@
 // `meshwire-cli info MESH`: topology and size of a mesh as loaded (after merging).
 #include "cli_support.h"
+#include "core/mesh/large_array.h"
 
 namespace meshwire::cli {
 
@@ -25,7 +26,13 @@ void registerInfo(CLI::App& app, CommandRunner& runner) {
   auto path = std::make_shared<std::string>();
   command->add_option("MESH", *path, "mesh file (OFF, OBJ, PLY, STL, VTP, VTK)")->required();
   command->callback([&runner, path] {
-    runner = [path] { return infoJson(loadMesh(*path)); };
+    runner = [path] {
+      // `info` keeps nothing but the mesh, so the loader's freed arrays are better reused than
+      // unmapped and faulted in anew (commands that go on to fields keep glibc's default,
+      // which returns them: their peak stays lower that way).
+      core::keepFreedMemoryInProcess();
+      return infoJson(loadMesh(*path));
+    };
   });
 }
 

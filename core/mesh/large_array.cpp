@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <cstdlib>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
@@ -40,5 +43,14 @@ void* allocateHugeAligned(size_t bytes) {
 }
 
 void freeHugeAligned(void* data) { std::free(data); }
+
+void keepFreedMemoryInProcess() {
+#if defined(__GLIBC__)
+  // glibc maps every block above 32 MiB on its own and unmaps it on free; with mmap off
+  // they come from the heap, and a high trim threshold keeps the heap's top.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
 
 }  // namespace meshwire::core

@@ -24,6 +24,13 @@ void assignLarge(std::vector<T>& v, size_t n, const T& value = T()) {
   v.swap(fresh);
 }
 
+// Process-wide: large allocations come from the heap and freed memory stays in the process,
+// so the next scan-sized array reuses pages already faulted in instead of mapping and zeroing
+// fresh ones. Measured on `info` of a 2.4M-vertex PLY: system time 0.55 s -> 0.3 s, the same
+// peak. A process that goes on allocating after its load peaks higher this way (a scissors
+// trace: 253 instead of 233 B/vertex), so only `info` asks for it. A no-op outside glibc.
+void keepFreedMemoryInProcess();
+
 // Memory for a transient array of `bytes` (at least 1 MiB): 2 MiB aligned and advised, so
 // even a 1-2 MB array costs one huge-page fault instead of hundreds of 4 KiB ones.
 void* allocateHugeAligned(size_t bytes);

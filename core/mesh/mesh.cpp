@@ -170,9 +170,10 @@ std::vector<uint8_t> Mesh::orientFaces(const std::vector<int>& vfOffsets,
 // One-rings: around v each face (v, a, b) in CCW order links a -> b; the next face CCW is
 // the one whose `a` is this face's `b`. Fans are chained from their open ends first. Lookups
 // go through sorted (key, face) pairs so a vertex of valence k costs O(k log k). Vertices are
-// independent, so fixed chunks of them are built on every core, each into its own neighbour
-// list; the lists are then concatenated in vertex order (the result does not depend on the
-// number of threads).
+// independent, so they are built on every core: a first pass counts each vertex's distinct
+// neighbours (the corners a and b of its faces) to place its edges, the second builds the rings
+// straight into the CSR arrays (no per-thread buffers, which held 60 MB at scan scale and
+// stayed in the heap afterwards).
 void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces) {
   const int n = vertexCount();
   assignLarge(ringOffsets_, vfOffsets.size());
@@ -182,10 +183,29 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
   assignLarge(vertexFlags_, static_cast<size_t>(n), uint8_t{0});
   assignLarge(edgeOffsets_, static_cast<size_t>(n) + 1, 0);
 
+  auto neighbourOf = [&](int f, int v, int step) {
+    const Triangle& t = triangles_[f];
+    return t[(cornerOf(t, v) + step) % 3];
+  };
+  parallelFor(n, [&](int vb, int ve) {
+    std::vector<int> corners;
+    for (int v = vb; v < ve; ++v) {
+      corners.clear();
+      for (int i = vfOffsets[v]; i < vfOffsets[v + 1]; ++i) {
+        corners.push_back(neighbourOf(vfFaces[i], v, 1));
+        corners.push_back(neighbourOf(vfFaces[i], v, 2));
+      }
+      std::sort(corners.begin(), corners.end());
+      edgeOffsets_[v + 1] =
+          static_cast<int>(std::unique(corners.begin(), corners.end()) - corners.begin());
+    }
+  });
+  for (int v = 0; v < n; ++v) edgeOffsets_[v + 1] += edgeOffsets_[v];
+  assignLarge(edgeTargets_, static_cast<size_t>(edgeOffsets_[n]));
+  assignLarge(edgeFaceCounts_, static_cast<size_t>(edgeOffsets_[n]), uint8_t{0});
+
   const int chunks = std::max(1, std::min(64, n / 16384));
   const int chunkSize = (n + chunks - 1) / chunks;
-  std::vector<std::vector<VertexId>> chunkTargets(static_cast<size_t>(chunks));
-  std::vector<std::vector<uint8_t>> chunkFaceCounts(static_cast<size_t>(chunks));
   std::vector<int> boundaryEdges(static_cast<size_t>(chunks), 0);
   std::vector<int> nonManifoldEdges(static_cast<size_t>(chunks), 0);
   parallelFor(
@@ -196,16 +216,11 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
         std::vector<uint8_t> used, linked;
         for (int chunk = cb; chunk < ce; ++chunk) {
           const int vBegin = std::min(n, chunk * chunkSize), vEnd = std::min(n, vBegin + chunkSize);
-          std::vector<VertexId>& targets = chunkTargets[chunk];
-          std::vector<uint8_t>& faceCounts = chunkFaceCounts[chunk];
-          // Closed manifold vertices have as many neighbours as faces; boundaries one more.
-          const size_t expected = static_cast<size_t>(vfOffsets[vEnd] - vfOffsets[vBegin]);
-          targets.reserve(expected + expected / 8 + 16);
-          adviseHugePages(targets.data(), targets.capacity() * sizeof(VertexId));
-          faceCounts.reserve(targets.capacity());
           for (int v = vBegin; v < vEnd; ++v) {
             const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
-            const size_t ringBegin = targets.size();
+            // v's edges, in ring order, go to [edgeOffsets_[v], edgeOffsets_[v + 1]).
+            VertexId* const ring = edgeTargets_.data() + edgeOffsets_[v];
+            VertexId* ringEnd = ring;
             aOf.resize(count);
             bOf.resize(count);
             byA.resize(count);
@@ -247,8 +262,7 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
             linked.clear();
             // A neighbour is listed once, where it first appears (a ring holds a few dozen).
             auto pushNeighbour = [&](int x) {
-              if (std::find(targets.begin() + ringBegin, targets.end(), x) == targets.end())
-                targets.push_back(x);
+              if (std::find(ring, ringEnd, x) == ringEnd) *ringEnd++ = x;
             };
             // Open fan ends (no face precedes them) first, in face order, then whatever is left.
             starts.clear();
@@ -291,14 +305,12 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
               ringLinked_[begin + i] = linked[i];
             }
             vertexFlags_[v] = (boundary ? kBoundary : 0) | (nonManifold ? kNonManifold : 0);
-            edgeOffsets_[v + 1] = static_cast<int>(targets.size() - ringBegin);  // valence
             // Faces on edge v -> x: the ring faces (v, a, b) with a == x or b == x.
-            for (size_t j = ringBegin; j < targets.size(); ++j) {
-              const int x = targets[j];
+            for (VertexId* x = ring; x != ringEnd; ++x) {
               int faces = 0;
-              for (int i = 0; i < count; ++i) faces += aOf[i] == x || bOf[i] == x;
-              faceCounts.push_back(static_cast<uint8_t>(std::min(faces, 255)));
-              if (v < x) {
+              for (int i = 0; i < count; ++i) faces += aOf[i] == *x || bOf[i] == *x;
+              edgeFaceCounts_[x - edgeTargets_.data()] = static_cast<uint8_t>(std::min(faces, 255));
+              if (v < *x) {
                 if (faces == 1) ++boundaryEdges[chunk];
                 if (faces > 2) ++nonManifoldEdges[chunk];
               }
@@ -307,28 +319,11 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
         }
       },
       1);
-  for (int v = 0; v < n; ++v) edgeOffsets_[v + 1] += edgeOffsets_[v];
-  assignLarge(edgeTargets_, static_cast<size_t>(edgeOffsets_[n]));
-  assignLarge(edgeFaceCounts_, static_cast<size_t>(edgeOffsets_[n]), uint8_t{0});
   boundaryEdges_ = nonManifoldEdges_ = 0;
   for (int chunk = 0; chunk < chunks; ++chunk) {
     boundaryEdges_ += boundaryEdges[chunk];
     nonManifoldEdges_ += nonManifoldEdges[chunk];
   }
-  parallelFor(
-      chunks,
-      [&](int cb, int ce) {
-        for (int chunk = cb; chunk < ce; ++chunk) {
-          const int vBegin = std::min(n, chunk * chunkSize);
-          std::copy(chunkTargets[chunk].begin(), chunkTargets[chunk].end(),
-                    edgeTargets_.begin() + edgeOffsets_[vBegin]);
-          std::copy(chunkFaceCounts[chunk].begin(), chunkFaceCounts[chunk].end(),
-                    edgeFaceCounts_.begin() + edgeOffsets_[vBegin]);
-          std::vector<VertexId>().swap(chunkTargets[chunk]);
-          std::vector<uint8_t>().swap(chunkFaceCounts[chunk]);
-        }
-      },
-      1);
 }
 
 // The mean edge length (the face counts per edge come with the rings): one serial loop, so
