@@ -61,9 +61,11 @@ FileGeometry readObj(const std::string& path) {
       geometry.points.push_back(p);
       if (words.size() >= 7 && allColoured) {
         std::array<uint8_t, 3> rgb{};
-        for (int k = 0; k < 3; ++k)
-          rgb[k] =
-              static_cast<uint8_t>(std::clamp(parseDouble(words[4 + k]) * 255.0 + 0.5, 0.0, 255.0));
+        for (int k = 0; k < 3; ++k) {
+          // !(c > 0) catches NaN too, which std::clamp would hand on to the cast (UB).
+          const double c = parseDouble(words[4 + k]) * 255.0 + 0.5;
+          rgb[k] = !(c > 0.0) ? 0 : c >= 255.0 ? 255 : static_cast<uint8_t>(c);
+        }
         geometry.colors.push_back(rgb);
       } else {
         allColoured = false;

@@ -265,7 +265,9 @@ Layout findLayout(const std::string& path, const Header& h) {
 uint8_t toColour(double c, Type t) {
   // Integer channels are 0..255 already; float channels are taken as 0..1.
   const double v = isInteger(t) ? c : c * 255.0 + 0.5;
-  return static_cast<uint8_t>(std::clamp(v, 0.0, 255.0));
+  // NaN fails both tests and becomes 0 (std::clamp would pass it through to the cast: UB).
+  if (!(v > 0.0)) return 0;
+  return v >= 255.0 ? 255 : static_cast<uint8_t>(v);
 }
 
 void atomicMin(std::atomic<int64_t>& a, int64_t v) {
