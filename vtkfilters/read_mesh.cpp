@@ -15,12 +15,16 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "core/io/file_checks.h"
 #include "core/io/vtk_format_checks.h"
 #include "core/mesh/errors.h"
+#include "core/mesh/large_array.h"
+#include "core/mesh/parallel_for.h"
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/vtk_error_capture.h"
 
@@ -55,13 +59,68 @@ bool onlyTriangles(vtkPolyData* data) {
          polys->GetNumberOfConnectivityIds() == 3 * polys->GetNumberOfCells();
 }
 
+// Triangle-only polys (what a writer of a triangle mesh gives) checked and copied straight
+// from the connectivity array on every core: the cell iterator cost about 100 ns a cell, twice.
+// False (nothing done) for any other layout.
+template <typename Ids>
+bool copyTriangles(const std::string& path, const Ids* offsets, const Ids* ids, vtkIdType cells,
+                   vtkIdType points, std::vector<core::Triangle>& out) {
+  const int m = static_cast<int>(cells);
+  // 3 ids in all per cell on average is not enough: a 2-cell and a 4-cell would pass.
+  std::atomic<bool> triangles{true};
+  core::parallelFor(m, [&](int b, int e) {
+    for (int f = b; f < e; ++f)
+      if (offsets[f + 1] - offsets[f] != 3) triangles = false;
+  });
+  if (!triangles) return false;
+  core::assignLarge(out, static_cast<size_t>(cells));
+  std::atomic<int64_t> bad{std::numeric_limits<int64_t>::max()};
+  core::parallelFor(m, [&](int b, int e) {
+    for (int f = b; f < e; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const auto id = ids[3 * int64_t{f} + k];
+        if (id < 0 || id >= points) {
+          int64_t current = bad.load();
+          while (3 * int64_t{f} + k < current && !bad.compare_exchange_weak(current, 3 * f + k)) {
+          }
+          out[f][k] = 0;
+        } else {
+          out[f][k] = static_cast<int>(id);
+        }
+      }
+  });
+  if (const int64_t at = bad.load(); at != std::numeric_limits<int64_t>::max())
+    throw core::InvalidMesh(path + ": face " + std::to_string(at / 3) + " refers to vertex " +
+                            std::to_string(ids[at]) + ", but there are " + std::to_string(points) +
+                            " vertices");
+  return true;
+}
+
+bool copyTriangles(const std::string& path, vtkPolyData* data, std::vector<core::Triangle>& out) {
+  vtkCellArray* polys = data->GetPolys();
+  if (data->GetNumberOfStrips() > 0 || !polys || polys->GetNumberOfCells() == 0 ||
+      polys->GetNumberOfConnectivityIds() != 3 * polys->GetNumberOfCells())
+    return false;
+  const vtkIdType cells = polys->GetNumberOfCells();
+  if (cells > std::numeric_limits<int>::max() / 3) return false;
+  const vtkIdType n = data->GetNumberOfPoints();
+  if (polys->IsStorage64Bit())
+    return copyTriangles(path, polys->GetOffsetsArray64()->GetPointer(0),
+                         polys->GetConnectivityArray64()->GetPointer(0), cells, n, out);
+  return copyTriangles(path, polys->GetOffsetsArray32()->GetPointer(0),
+                       polys->GetConnectivityArray32()->GetPointer(0), cells, n, out);
+}
+
 // Copies points, triangles and RGB colours out of a reader's output, then lets it go.
 FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> data) {
   FileGeometry geometry;
   const vtkIdType n = data->GetNumberOfPoints();
   geometry.points = checkedPoints(data, path + ": ", "vertex");
-  validateCells(path, data->GetPolys(), n, "face");
-  validateCells(path, data->GetStrips(), n, "triangle strip");
+  const bool copied = copyTriangles(path, data, geometry.triangles);
+  if (!copied) {
+    validateCells(path, data->GetPolys(), n, "face");
+    validateCells(path, data->GetStrips(), n, "triangle strip");
+  }
 
   auto* rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("RGB"));
   if (!rgb) rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
@@ -72,6 +131,7 @@ FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> 
         geometry.colors[static_cast<size_t>(i)][k] = rgb->GetTypedComponent(i, k);
   }
 
+  if (copied) return geometry;
   vtkSmartPointer<vtkPolyData> triangles = data;
   if (!onlyTriangles(data)) {
     // vtkTriangleFilter keeps the points (and their ids) and ear-cuts non-convex polygons.
