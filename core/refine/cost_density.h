@@ -1,0 +1,82 @@
+// The cost density rho (cost per unit length, in units of L) whose integral refinement
+// minimises off the edge graph (ALGORITHMS.md section 8; the wrapping weights of paper 3.3).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <span>
+
+#include "core/fields/field_options.h"
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/mesh.h"
+
+namespace meshwire::core {
+
+// How a symmetric mode extends its per-edge weights over each triangle. Both work on
+// g = (rho - lambda)^(-1/2), which for the default cost is the edge strength s + 0.05, so the
+// interpolated field stays bounded and positive.
+enum class DensityInterpolation {
+  // g(x) = sum_e w_e g_e / sum_e w_e with w_e = lambda_i lambda_j for the edge (i, j):
+  // exactly g_e on every edge, so an edge's integral of rho is its graph weight W exactly.
+  EdgeExact,
+  // Quadratic (P2) Lagrange interpolation through the three vertex values (mean g of the
+  // vertex's edges) and the three edge values at the midpoints, clamped to their range: its
+  // maximum may lie between nodes, so a feature between vertices is found between them.
+  Quadratic,
+};
+
+// What a density needs of one triangle, filled once per triangle a refinement visits.
+struct DensityPatch {
+  int triangle = -1;
+  Vec3 corner[3];
+  // Symmetric modes: g at corners 0..2, then g of the edges opposite corners 0..2.
+  // Paper mode: BAC at the corners in [0..2].
+  double value[6] = {0, 0, 0, 0, 0, 0};
+  Vec3 gradient = Vec3::Zero();  // paper mode: gradient of the linear BAC in the triangle
+};
+
+// rho(x, d) > 0 at barycentric x of a triangle, for a curve moving in unit direction d.
+// Only a directed density (the paper's fd) reads d.
+class CostDensity {
+ public:
+  virtual ~CostDensity() = default;
+  virtual void fill(int triangle, DensityPatch& patch) const = 0;
+  virtual double rho(const DensityPatch& patch, const Eigen::Vector3d& barycentric,
+                     const Vec3& direction) const = 0;
+  virtual bool directed() const { return false; }
+  const Mesh& mesh() const { return *mesh_; }
+
+ protected:
+  explicit CostDensity(const Mesh& mesh) : mesh_(&mesh) {}
+  void fillCorners(int triangle, DensityPatch& patch) const;
+
+ private:
+  const Mesh* mesh_;
+};
+
+// rho for a --cost mode on computed fields (fields.weight must be that mode's weights):
+//   length:  rho = 1 (the graph weight |uv| / L is the length in L);
+//   default: rho = g(x)^-2 + lambda, g interpolated from g_e = (W_e L / |e| - lambda)^-1/2,
+//            i.e. g_e = s_e + 0.05 with s_e the edge strength of the default weight;
+//   paper:   rho = (MAX - wz fz(x) - wd fd(x, d) - wg B(x)) / MAX + lambda with B the linear
+//            BAC, fz = [B > threshold] and fd = 1 + |cos(grad B, d)| (the strongest neighbour
+//            read as the gradient): the integral along an edge is W |e| / L up to that reading.
+std::unique_ptr<CostDensity> makeCostDensity(
+    const Mesh& mesh, const FieldSet& fields, const CostOptions& options,
+    DensityInterpolation interpolation = DensityInterpolation::Quadratic);
+
+// rho = 1 everywhere (also what --cost length gives).
+std::unique_ptr<CostDensity> makeUniformDensity(const Mesh& mesh);
+
+// rho(position) from a function (tests: analytic densities such as a two-region plane).
+std::unique_ptr<CostDensity> makeFunctionDensity(const Mesh& mesh,
+                                                 std::function<double(const Vec3&)> rho);
+
+// Integral of rho along the straight piece a -> b inside `patch`'s triangle (barycentric
+// endpoints), in units of L times model length / L: length / L times the mean of rho by
+// three-point Gauss-Legendre (exact for rho polynomial of degree 5 along the piece).
+double pieceCost(const CostDensity& density, const DensityPatch& patch, const Eigen::Vector3d& a,
+                 const Eigen::Vector3d& b, double inverseL);
+
+}  // namespace meshwire::core
