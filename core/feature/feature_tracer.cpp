@@ -4,6 +4,8 @@
 
 #include <chrono>
 
+#include "core/mesh/errors.h"
+
 namespace meshwire::core {
 namespace {
 
@@ -38,6 +40,22 @@ std::vector<int> seedPositionsOf(const TraceResult& trace) {
 }
 
 TracedFeature FeatureTracer::trace(const std::vector<VertexId>& vertices) {
+  return traceWith(vertices, nullptr);
+}
+
+TracedFeature FeatureTracer::trace(const std::vector<SurfacePoint>& seeds) {
+  if (request_.cursorMode) throw InvalidArgument("surface-point seeds are not a cursor walk");
+  std::vector<VertexId> vertices;
+  for (const SurfacePoint& p : seeds) {
+    if (p.triangle < 0 || p.triangle >= mesh_.triangleCount())
+      throw InvalidArgument("a seed point's triangle is not in the mesh");
+    vertices.push_back(p.nearestCorner(mesh_));
+  }
+  return traceWith(vertices, &seeds);
+}
+
+TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
+                                       const std::vector<SurfacePoint>* points) {
   TracedFeature out;
   out.method = request_.method;
   const auto start = std::chrono::steady_clock::now();
@@ -74,10 +92,39 @@ TracedFeature FeatureTracer::trace(const std::vector<VertexId>& vertices) {
     if (automatic) ++nextAuto;
     out.seedKinds.push_back(automatic ? 2 : 1);
   }
+  if (request_.refine.mode == RefineMode::Feature) {
+    const auto refineStart = std::chrono::steady_clock::now();
+    if (!density_)
+      density_ = makeCostDensity(mesh_, fields_, request_.cost, request_.interpolation);
+    // Seeds at the segment joints; a seed given as a surface point (and not moved by
+    // snapping) is joined exactly.
+    std::vector<std::vector<VertexId>> segments;
+    for (const auto& segment : out.trace.segments)
+      if (!segment.empty()) segments.push_back(segment);
+    std::vector<SurfacePoint> seeds;
+    for (const auto& segment : segments) seeds.push_back(SurfacePoint::atVertex(mesh_, segment.front()));
+    if (!out.trace.closed && !segments.empty())
+      seeds.push_back(SurfacePoint::atVertex(mesh_, segments.back().back()));
+    if (points && seeds.size() == points->size()) {
+      for (size_t i = 0; i < seeds.size(); ++i)
+        if (input[i] == vertices[i]) seeds[i] = (*points)[i];
+    }
+    if (!segments.empty())
+      out.refined = refineFeature(mesh_, *density_, segments, seeds, out.trace.closed,
+                                  request_.refine);
+    out.refineMs = msSince(refineStart);
+  }
   if (request_.smooth.mode != SmoothMode::None) {
     const auto smoothStart = std::chrono::steady_clock::now();
-    out.smoothed = smoothFeature(mesh_, surface(), out.trace.vertexPath, out.seedPositions,
+    if (out.refined) {
+      std::vector<SurfacePoint> curve = out.refined->points;
+      std::vector<int> meshVertex = out.refined->meshVertex;
+      out.smoothed = smoothCurve(mesh_, surface(), curve, meshVertex, out.refined->seedPositions,
                                  out.trace.closed, request_.smooth);
+    } else {
+      out.smoothed = smoothFeature(mesh_, surface(), out.trace.vertexPath, out.seedPositions,
+                                   out.trace.closed, request_.smooth);
+    }
     out.smoothMs = msSince(smoothStart);
   }
   return out;

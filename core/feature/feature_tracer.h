@@ -3,6 +3,8 @@
 #pragma once
 
 #include "core/fields/mesh_fields.h"
+#include "core/mesh/surface_point.h"
+#include "core/refine/path_refiner.h"
 #include "core/smooth/closest_point.h"
 #include "core/smooth/feature_spline.h"
 #include "core/wrap/live_path.h"
@@ -22,6 +24,11 @@ struct FeatureRequest {
   SmoothOptions smooth;
   double windowRadius = 0.0;  // livelane wd, model units (0: 8 L)
   bool cursorMode = false;    // the vertex list is livelane's cursor walk, not seeds
+  // Refinement off the edge graph (ALGORITHMS.md section 8). None keeps the edge path only;
+  // `cost` must be the mode the fields were computed with (it chooses rho).
+  RefineOptions refine{.mode = RefineMode::None};
+  CostOptions cost;
+  DensityInterpolation interpolation = DensityInterpolation::EdgeExact;
 };
 
 struct TracedFeature {
@@ -31,8 +38,11 @@ struct TracedFeature {
   // Indices into trace.vertexPath of every seed, and their kinds (1 user, 2 automatic).
   std::vector<int> seedPositions;
   std::vector<uint8_t> seedKinds;
+  // The refined curve (refinement on): first seed first, exactly through every seed point;
+  // smoothing, when on, smooths this curve instead of the vertex path.
+  std::optional<RefinedCurve> refined;
   std::optional<SmoothedCurve> smoothed;
-  double traceMs = 0.0, smoothMs = 0.0;
+  double traceMs = 0.0, refineMs = 0.0, smoothMs = 0.0;
 };
 
 // Holds what is built once per mesh (the closest-point hierarchy) across features.
@@ -44,15 +54,21 @@ class FeatureTracer {
   // trace.found is false (with the reason) when no path exists; throws InvalidArgument on
   // bad ids.
   TracedFeature trace(const std::vector<VertexId>& vertices);
+  // Seeds anywhere on the surface: the graph search runs between the nearest corners of their
+  // triangles, and refinement (when on) joins the exact points. Not for cursor mode.
+  TracedFeature trace(const std::vector<SurfacePoint>& seeds);
   const FeatureRequest& request() const { return request_; }
 
  private:
   const TriangleClosestPoint& surface();
+  TracedFeature traceWith(const std::vector<VertexId>& vertices,
+                          const std::vector<SurfacePoint>* points);
 
   const Mesh& mesh_;
   const FieldSet& fields_;
   FeatureRequest request_;
   std::unique_ptr<TriangleClosestPoint> surface_;
+  std::unique_ptr<CostDensity> density_;
 };
 
 // Indices into `path` at which the segments of a trace start and end, i.e. where its seeds sit.

@@ -64,7 +64,7 @@ class CostDensity {
 //            read as the gradient): the integral along an edge is W |e| / L up to that reading.
 std::unique_ptr<CostDensity> makeCostDensity(
     const Mesh& mesh, const FieldSet& fields, const CostOptions& options,
-    DensityInterpolation interpolation = DensityInterpolation::Quadratic);
+    DensityInterpolation interpolation = DensityInterpolation::EdgeExact);
 
 // rho = 1 everywhere (also what --cost length gives).
 std::unique_ptr<CostDensity> makeUniformDensity(const Mesh& mesh);

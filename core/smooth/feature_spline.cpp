@@ -184,21 +184,13 @@ class CurveBuilder {
     curve_.closed = closed;
   }
 
-  void pinned(VertexId v, int pathIndex, bool seed) {
-    curve_.points.push_back(mesh_.point(v));
-    curve_.meshVertex.push_back(v);
+  void pinned(const SurfacePoint& p, int meshVertex, int pathIndex, bool seed) {
+    curve_.points.push_back(p.position);
+    curve_.meshVertex.push_back(meshVertex);
     curve_.pathIndex.push_back(pathIndex);
     curve_.isSeed.push_back(seed ? 1 : 0);
-    int tri = -1;
-    Eigen::Vector3d bary = Eigen::Vector3d::Zero();
-    const auto faces = mesh_.ringFaces(v);
-    if (!faces.empty()) {
-      tri = faces.front();
-      for (int k = 0; k < 3; ++k)
-        if (mesh_.triangle(tri)[k] == v) bary[k] = 1.0;
-    }
-    curve_.triangle.push_back(tri);
-    curve_.barycentric.push_back(bary);
+    curve_.triangle.push_back(p.triangle);
+    curve_.barycentric.push_back(p.barycentric);
   }
 
   void projected(const Vec3& q) {
@@ -243,6 +235,19 @@ std::string smoothModeName(SmoothMode mode) {
   return "none";
 }
 
+// A vertex pinned on the first triangle of its ring (the rule smoothed exports always had).
+static SurfacePoint pinnedVertex(const Mesh& mesh, VertexId v) {
+  SurfacePoint p;
+  p.position = mesh.point(v);
+  const auto faces = mesh.ringFaces(v);
+  if (!faces.empty()) {
+    p.triangle = faces.front();
+    for (int k = 0; k < 3; ++k)
+      if (mesh.triangle(p.triangle)[k] == v) p.barycentric[k] = 1.0;
+  }
+  return p;
+}
+
 SmoothedCurve smoothFeature(const Mesh& mesh, const TriangleClosestPoint& surface,
                             const std::vector<VertexId>& rawPath,
                             const std::vector<int>& seedPositions, bool closed,
@@ -250,16 +255,33 @@ SmoothedCurve smoothFeature(const Mesh& mesh, const TriangleClosestPoint& surfac
   for (VertexId v : rawPath)
     if (v < 0 || v >= mesh.vertexCount())
       throw InvalidArgument("smoothFeature: vertex id " + std::to_string(v) + " out of range");
+  std::vector<SurfacePoint> points;
+  for (VertexId v : rawPath) points.push_back(pinnedVertex(mesh, v));
+  return smoothCurve(mesh, surface, points, rawPath, seedPositions, closed, options);
+}
+
+SmoothedCurve smoothCurve(const Mesh& mesh, const TriangleClosestPoint& surface,
+                          const std::vector<SurfacePoint>& rawPoints,
+                          const std::vector<int>& rawMeshVertex,
+                          const std::vector<int>& seedPositions, bool closed,
+                          const SmoothOptions& options) {
+  if (rawMeshVertex.size() != rawPoints.size())
+    throw InvalidArgument("smoothCurve: one mesh vertex entry per point expected");
   for (int s : seedPositions)
-    if (s < 0 || s >= static_cast<int>(rawPath.size()))
+    if (s < 0 || s >= static_cast<int>(rawPoints.size()))
       throw InvalidArgument("smoothFeature: seed position " + std::to_string(s) +
                             " outside the path");
   if (options.sampleSpacing && !(*options.sampleSpacing > 0.0))
     throw InvalidArgument("smoothFeature: sample spacing must be positive");
 
-  std::vector<VertexId> path = rawPath;
-  const bool repeatsFirst = closed && path.size() >= 2 && path.front() == path.back();
-  if (repeatsFirst) path.pop_back();
+  std::vector<SurfacePoint> path = rawPoints;
+  std::vector<int> pathVertex = rawMeshVertex;
+  const bool repeatsFirst =
+      closed && path.size() >= 2 && path.front().position == path.back().position;
+  if (repeatsFirst) {
+    path.pop_back();
+    pathVertex.pop_back();
+  }
   const int n = static_cast<int>(path.size());
   if (closed && n < 3)
     throw InvalidArgument("smoothFeature: a closed feature needs at least 3 distinct vertices");
@@ -275,12 +297,12 @@ SmoothedCurve smoothFeature(const Mesh& mesh, const TriangleClosestPoint& surfac
   CurveBuilder out(mesh, surface, closed);
   if (n == 0) return out.finish();
   if (options.mode == SmoothMode::None || n == 1) {
-    for (int i = 0; i < n; ++i) out.pinned(path[i], i, seedSet.count(i) > 0);
+    for (int i = 0; i < n; ++i) out.pinned(path[i], pathVertex[i], i, seedSet.count(i) > 0);
     return out.finish();
   }
 
   std::vector<Vec3> pts(n);
-  for (int i = 0; i < n; ++i) pts[i] = mesh.point(path[i]);
+  for (int i = 0; i < n; ++i) pts[i] = path[i].position;
 
   std::vector<Piece> pieces;
   if (options.mode == SmoothMode::BSpline) {
@@ -307,14 +329,14 @@ SmoothedCurve smoothFeature(const Mesh& mesh, const TriangleClosestPoint& surfac
     const Piece& piece = pieces[k];
     for (int j = 0; j < perPiece[k]; ++j) {
       if (j == 0 && piece.startPath >= 0) {
-        out.pinned(path[piece.startPath], piece.startPath, true);
+        out.pinned(path[piece.startPath], pathVertex[piece.startPath], piece.startPath, true);
         continue;
       }
       const double s = piece.length() * j / perPiece[k];
       out.projected(piece.spline(parameterAt(piece, s)));
     }
   }
-  if (!closed) out.pinned(path[n - 1], n - 1, true);
+  if (!closed) out.pinned(path[n - 1], pathVertex[n - 1], n - 1, true);
   return out.finish();
 }
 

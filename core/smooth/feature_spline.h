@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/mesh/surface_point.h"
 #include "core/smooth/closest_point.h"
 
 namespace meshwire::core {
@@ -55,6 +56,15 @@ SmoothedCurve smoothFeature(const Mesh& mesh, const TriangleClosestPoint& surfac
                             const std::vector<VertexId>& path,
                             const std::vector<int>& seedPositions, bool closed,
                             const SmoothOptions& options);
+
+// The same over a polyline of surface points (a refined curve): `meshVertex` per point (-1 off
+// vertices); pinned samples keep their point's triangle and weights. A closed curve may
+// repeat its first point at the end.
+SmoothedCurve smoothCurve(const Mesh& mesh, const TriangleClosestPoint& surface,
+                          const std::vector<SurfacePoint>& points,
+                          const std::vector<int>& meshVertex,
+                          const std::vector<int>& seedPositions, bool closed,
+                          const SmoothOptions& options);
 
 // Sum of segment lengths; closed adds the segment from the last point back to the first.
 double polylineLength(const std::vector<Vec3>& points, bool closed);

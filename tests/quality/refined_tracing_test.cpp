@@ -1,0 +1,172 @@
+// Refined curves (ALGORITHMS.md section 8) against the generators' analytic ground truth:
+// molar fissures with two seeds each, the whole curve resampled at L / 10, with and without
+// height noise; seeds at surface points are passed exactly.
+#include "core/feature/feature_tracer.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/molar_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+namespace meshwire::core {
+namespace {
+
+double distanceToPolyline(const Vec3& p, const Polyline& line, bool closed) {
+  double best = 1e300;
+  const size_t n = line.size();
+  for (size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
+    const Vec3& a = line[i];
+    const Vec3& b = line[(i + 1) % n];
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
+}
+
+// The polyline resampled by arc length at `spacing` or finer (every original point kept).
+std::vector<Vec3> resample(const std::vector<Vec3>& points, double spacing) {
+  std::vector<Vec3> out;
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    const double len = (points[i + 1] - points[i]).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+    for (int s = 0; s < steps; ++s) out.push_back(points[i] + (points[i + 1] - points[i]) * (double(s) / steps));
+  }
+  if (!points.empty()) out.push_back(points.back());
+  return out;
+}
+
+struct Deviation {
+  double mean = 0.0, max = 0.0;  // in L
+};
+
+Deviation deviation(const std::vector<Vec3>& curve, const Polyline& truth, bool closed, double L) {
+  const std::vector<Vec3> samples = resample(curve, L / 10.0);
+  Deviation d;
+  for (const Vec3& p : samples) {
+    const double x = distanceToPolyline(p, truth, closed) / L;
+    d.mean += x;
+    d.max = std::max(d.max, x);
+  }
+  d.mean /= std::max<size_t>(1, samples.size());
+  return d;
+}
+
+VertexId nearestVertex(const Mesh& mesh, const Vec3& p) {
+  VertexId best = 0;
+  for (VertexId v = 1; v < mesh.vertexCount(); ++v)
+    if ((mesh.point(v) - p).squaredNorm() < (mesh.point(best) - p).squaredNorm()) best = v;
+  return best;
+}
+
+std::vector<Vec3> pathPoints(const Mesh& mesh, const std::vector<VertexId>& path) {
+  std::vector<Vec3> points;
+  for (VertexId v : path) points.push_back(mesh.point(v));
+  return points;
+}
+
+// Molar with height noise of `noise` L (uniform in [-noise, noise] L on every vertex).
+SampleMesh noisyMolar(double noise) {
+  SampleMesh sample = generateMolar({120, 1});
+  if (noise > 0) {
+    const double L = Mesh(sample.geometry).meanEdgeLength();
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> u(-noise * L, noise * L);
+    for (Vec3& p : sample.geometry.points) p.z() += u(random);
+  }
+  return sample;
+}
+
+struct MolarScore {
+  Deviation raw, refined;  // worst mean and worst max over the fissures
+  double ms = 0.0;
+  bool costNeverAbove = true;
+};
+
+MolarScore scoreMolar(double noise, DensityInterpolation interpolation) {
+  const SampleMesh sample = noisyMolar(noise);
+  const Mesh mesh(sample.geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  const double L = mesh.meanEdgeLength();
+  MolarScore score;
+  for (size_t f = 0; f < sample.features.size(); ++f) {
+    const Polyline& line = sample.features[f];
+    const bool closed = sample.featureClosed[f];
+    FeatureRequest request;
+    request.closed = closed;
+    request.refine.mode = RefineMode::Feature;
+    request.interpolation = interpolation;
+    FeatureTracer tracer(mesh, set, request);
+    const std::vector<VertexId> seeds =
+        closed ? std::vector<VertexId>{nearestVertex(mesh, line.front()),
+                                       nearestVertex(mesh, line[line.size() / 3]),
+                                       nearestVertex(mesh, line[2 * line.size() / 3])}
+               : std::vector<VertexId>{nearestVertex(mesh, line.front()),
+                                       nearestVertex(mesh, line.back())};
+    const TracedFeature traced = tracer.trace(seeds);
+    EXPECT_TRUE(traced.trace.found);
+    EXPECT_TRUE(traced.refined.has_value());
+    if (!traced.refined) continue;
+    const Deviation raw = deviation(pathPoints(mesh, traced.trace.vertexPath), line, closed, L);
+    const Deviation refined = deviation(traced.refined->positions(), line, closed, L);
+    std::printf("noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms)\n",
+                noise, sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean,
+                refined.max, traced.refineMs);
+    score.raw.mean = std::max(score.raw.mean, raw.mean);
+    score.raw.max = std::max(score.raw.max, raw.max);
+    score.refined.mean = std::max(score.refined.mean, refined.mean);
+    score.refined.max = std::max(score.refined.max, refined.max);
+    score.ms += traced.refineMs;
+    score.costNeverAbove =
+        score.costNeverAbove && traced.refined->cost <= traced.refined->edgePathCost * (1 + 1e-12);
+  }
+  return score;
+}
+
+// The targets (mean <= 0.1 L, max <= 0.5 L) are not met yet: the figures are printed
+// and docs/refinement.md records them. What holds is asserted: refinement never costs more
+// than the edge path under rho, and it does not move the curve off the fissure.
+TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
+  for (double noise : {0.0, 0.05, 0.10}) {
+    const MolarScore s = scoreMolar(noise, DensityInterpolation::EdgeExact);
+    std::printf("noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean %.3f max %.3f\n",
+                noise, s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
+    EXPECT_TRUE(s.costNeverAbove);
+    if (noise == 0.0) {
+      EXPECT_LE(s.refined.mean, s.raw.mean);
+      EXPECT_LE(s.refined.max, s.raw.max);
+    }
+  }
+}
+
+// A seed inside a triangle: the refined curve starts and ends exactly on the given points.
+TEST(RefinedTracing, SurfacePointSeedsArePassedExactly) {
+  const SampleMesh sample = generateMolar({60, 1});
+  const Mesh mesh(sample.geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  const double L = mesh.meanEdgeLength();
+  FeatureRequest request;
+  request.refine.mode = RefineMode::Feature;
+  FeatureTracer tracer(mesh, set, request);
+  const Polyline& line = sample.features[0];
+  const int ta = mesh.ringFaces(nearestVertex(mesh, line.front()))[0];
+  const int tb = mesh.ringFaces(nearestVertex(mesh, line.back()))[0];
+  const SurfacePoint a = SurfacePoint::inTriangle(mesh, ta, {0.2, 0.3, 0.5});
+  const SurfacePoint b = SurfacePoint::inTriangle(mesh, tb, {0.6, 0.1, 0.3});
+  const TracedFeature traced = tracer.trace(std::vector<SurfacePoint>{a, b});
+  ASSERT_TRUE(traced.refined.has_value());
+  EXPECT_LE((traced.refined->points.front().position - a.position).norm(), 1e-9 * L);
+  EXPECT_LE((traced.refined->points.back().position - b.position).norm(), 1e-9 * L);
+  EXPECT_EQ(traced.refined->points.front().triangle, ta);
+  EXPECT_EQ(traced.trace.vertexPath.front(), a.nearestCorner(mesh));
+}
+
+}  // namespace
+}  // namespace meshwire::core
