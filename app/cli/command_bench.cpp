@@ -17,6 +17,7 @@
 #include "cli_support.h"
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/parallel_for.h"
+#include "core/refine/path_refiner.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/shortest_path_tree.h"
 #include "core/wrap/snapping.h"
@@ -285,6 +286,28 @@ nlohmann::json runBench(const BenchArgs& args) {
   }
   timings["snap_median"] = samples.add("snap_median", snapMedians);
   checks["snap_mean_moves"] = median(snapMoves);
+
+  // Refinement (ALGORITHMS.md section 8) of the first 200 edges of the walk's path with the
+  // default density: local work, so its time must not grow with the mesh.
+  {
+    const size_t count = std::min<size_t>(walk.path.size(), 201);
+    const std::vector<core::VertexId> first(walk.path.begin(), walk.path.begin() + count);
+    const auto density = core::makeCostDensity(mesh, set, fieldOptions.cost);
+    core::PathRefiner refiner(mesh, *density);
+    std::vector<double> refineMs;
+    double gain = 0.0;
+    for (int i = 0; i < n; ++i) {
+      Stopwatch clock;
+      const core::RefinedCurve curve =
+          refiner.refine(first, core::SurfacePoint::atVertex(mesh, first.front()),
+                         core::SurfacePoint::atVertex(mesh, first.back()));
+      refineMs.push_back(clock.ms());
+      gain = curve.edgePathCost > 0 ? curve.cost / curve.edgePathCost : 1.0;
+    }
+    timings["refine_200_edges"] = samples.add("refine_200_edges", refineMs);
+    checks["refine_edges"] = count - 1;
+    checks["refine_cost_over_edge_path"] = gain;
+  }
 
   // Memory of the core part: the whole process so far (loading included), no VTK copy yet.
   const int64_t corePeak = peakRssBytes();

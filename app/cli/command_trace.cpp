@@ -7,6 +7,7 @@
 #include "core/fields/mesh_fields.h"
 #include "core/region/region_cut.h"
 #include "core/mesh/errors.h"
+#include "core/mesh/surface_point.h"
 #include "vtkfilters/feature_export.h"
 #include "vtkfilters/region_export.h"
 #include "vtkfilters/traced_feature_export.h"
@@ -20,6 +21,8 @@ namespace {
 struct TraceArgs {
   std::string path;
   std::vector<std::string> seedGroups;
+  std::vector<std::string> seedPointGroups;
+  std::string refine = "feature";
   std::string cursor;
   std::string method = "livewire";
   bool closed = false;
@@ -50,6 +53,48 @@ std::vector<long long> parseIds(const std::string& text, const std::string& opti
   return ids;
 }
 
+// "F:B1:B2,F:B1:B2,...": triangle F with weights (1 - B1 - B2, B1, B2) on its corners.
+std::vector<core::SurfacePoint> parseSeedPoints(const core::Mesh& mesh, const std::string& text) {
+  std::vector<core::SurfacePoint> points;
+  std::stringstream stream(text);
+  std::string token;
+  while (std::getline(stream, token, ',')) {
+    std::stringstream parts(token);
+    std::string f, b1, b2, extra;
+    if (!std::getline(parts, f, ':') || !std::getline(parts, b1, ':') ||
+        !std::getline(parts, b2, ':') || std::getline(parts, extra, ':'))
+      throw CliError(kUsage, "--seed-points: '" + token + "' is not F:B1:B2");
+    try {
+      size_t used = 0;
+      const long long t = std::stoll(f, &used);
+      if (used != f.size()) throw std::invalid_argument(f);
+      size_t u1 = 0, u2 = 0;
+      const double w1 = std::stod(b1, &u1), w2 = std::stod(b2, &u2);
+      if (u1 != b1.size() || u2 != b2.size()) throw std::invalid_argument(token);
+      if (t < 0 || t >= mesh.triangleCount())
+        throw CliError(kUsage, "--seed-points: triangle " + f + " is not in the mesh");
+      points.push_back(core::SurfacePoint::inTriangle(mesh, static_cast<int>(t),
+                                                      {1.0 - w1 - w2, w1, w2}));
+    } catch (const CliError&) {
+      throw;
+    } catch (const core::InvalidArgument& e) {
+      throw CliError(kUsage, std::string("--seed-points: ") + e.what());
+    } catch (const std::exception&) {
+      throw CliError(kUsage, "--seed-points: '" + token + "' is not F:B1:B2");
+    }
+  }
+  return points;
+}
+
+nlohmann::json refinedJson(const core::RefinedCurve& curve) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const core::SurfacePoint& p : curve.points)
+    points.push_back({{"triangle", p.triangle},
+                      {"barycentric", {p.barycentric[0], p.barycentric[1], p.barycentric[2]}},
+                      {"position", {p.position.x(), p.position.y(), p.position.z()}}});
+  return points;
+}
+
 nlohmann::json featureJson(const core::LoadedMesh& loaded, const core::TracedFeature& feature) {
   nlohmann::json out = {{"vertex_path", toFileIds(loaded, feature.trace.vertexPath)},
                         {"length", feature.trace.length},
@@ -58,11 +103,18 @@ nlohmann::json featureJson(const core::LoadedMesh& loaded, const core::TracedFea
                         {"closed", feature.trace.closed},
                         {"method", core::toString(feature.method)}};
   if (!feature.snappedFrom.empty()) out["snapped_from"] = toFileIds(loaded, feature.snappedFrom);
+  if (feature.refined) {
+    out["refined_length"] = feature.refined->length;
+    out["refined_cost"] = feature.refined->cost;
+    out["edge_path_cost"] = feature.refined->edgePathCost;
+    out["refined_points"] = refinedJson(*feature.refined);
+  }
   if (feature.smoothed) {
     out["smoothed_length"] = feature.smoothed->length;
     out["smoothed_points"] = feature.smoothed->points.size();
   }
   out["timings_ms"] = {{"trace", feature.traceMs}, {"smooth", feature.smoothMs}};
+  if (feature.refined) out["timings_ms"]["refine"] = feature.refineMs;
   return out;
 }
 
@@ -83,11 +135,18 @@ nlohmann::json runTrace(const TraceArgs& args) {
   request.closed = args.closed;
   request.snap = args.snap;
   request.snapOptions = args.snapArgs.toOptions(fieldOptions);
+  try {
+    request.refine.mode = core::parseRefineMode(args.refine);
+  } catch (const core::InvalidArgument& e) {
+    throw CliError(kUsage, e.what());
+  }
+  request.cost = fieldOptions.cost;
   if (!args.cursor.empty()) {
     if (request.method != core::WrapMethod::Livelane)
       throw CliError(kUsage, "--cursor is for --method livelane");
-    if (!args.seedGroups.empty()) throw CliError(kUsage, "give either --cursor or --seeds");
-  } else if (args.seedGroups.empty()) {
+    if (!args.seedGroups.empty() || !args.seedPointGroups.empty())
+      throw CliError(kUsage, "give either --cursor or --seeds");
+  } else if (args.seedGroups.empty() && args.seedPointGroups.empty()) {
     throw CliError(kUsage, "trace needs --seeds A,B[,C...] (or --cursor for livelane)");
   }
   if (!args.regionOut.empty() && !args.inside)
@@ -104,6 +163,16 @@ nlohmann::json runTrace(const TraceArgs& args) {
   }
   for (const std::string& group : args.seedGroups)
     groups.push_back(toVertices(loaded, parseIds(group, "--seeds"), "--seeds vertex"));
+  // Surface-point groups follow the vertex groups; with --refine none a point is its triangle's
+  // nearest corner, as before refinement existed.
+  std::vector<std::vector<core::SurfacePoint>> pointGroups;
+  for (const std::string& group : args.seedPointGroups) {
+    pointGroups.push_back(parseSeedPoints(loaded.mesh, group));
+    std::vector<core::VertexId> corners;
+    for (const auto& p : pointGroups.back()) corners.push_back(p.nearestCorner(loaded.mesh));
+    groups.push_back(std::move(corners));
+  }
+  const size_t firstPointGroup = groups.size() - pointGroups.size();
   for (const auto& group : groups) {
     if (group.size() < 2)
       throw CliError(kUsage, request.cursorMode ? "--cursor needs at least two vertices"
@@ -124,8 +193,11 @@ nlohmann::json runTrace(const TraceArgs& args) {
 
   core::FeatureTracer tracer(loaded.mesh, set, request);
   std::vector<core::TracedFeature> features;
-  for (const auto& group : groups) {
-    core::TracedFeature feature = tracer.trace(group);
+  for (size_t g = 0; g < groups.size(); ++g) {
+    core::TracedFeature feature =
+        g >= firstPointGroup && request.refine.mode == core::RefineMode::Feature
+            ? tracer.trace(pointGroups[g - firstPointGroup])
+            : tracer.trace(groups[g]);
     if (!feature.trace.found)
       throw CliError(kNoPath, "no path: " + feature.trace.noPathReason);
     features.push_back(std::move(feature));
@@ -171,6 +243,10 @@ void registerTrace(CLI::App& app, CommandRunner& runner) {
   auto args = std::make_shared<TraceArgs>();
   command->add_option("MESH", args->path, "mesh file")->required();
   command->add_option("--seeds", args->seedGroups, "A,B[,C...]: one feature per --seeds option");
+  command->add_option("--seed-points", args->seedPointGroups,
+                      "F:B1:B2,...: seeds on triangles (weights 1-B1-B2, B1, B2); one feature each");
+  command->add_option("--refine", args->refine, "feature|none: refine the edge path off the graph")
+      ->capture_default_str();
   command->add_option("--cursor", args->cursor, "livelane: V0,V1,...: first seed, then cursor vertices");
   command->add_option("--method", args->method, "scissors|livewire|livelane")->capture_default_str();
   command->add_flag("--closed", args->closed, "close the feature into a loop");

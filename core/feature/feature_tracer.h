@@ -28,7 +28,7 @@ struct FeatureRequest {
   // `cost` must be the mode the fields were computed with (it chooses rho).
   RefineOptions refine{.mode = RefineMode::None};
   CostOptions cost;
-  DensityInterpolation interpolation = DensityInterpolation::EdgeExact;
+  DensityInterpolation interpolation = DensityInterpolation::Smooth;
 };
 
 struct TracedFeature {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
+
 #include "core/fields/edge_costs.h"
 
 namespace meshwire::core {
@@ -52,13 +54,24 @@ class EdgeWeightDensity final : public CostDensity {
       patch.value[k] = vertexG(t[k]);
       const EdgeId e = mesh().findEdge(t[(k + 1) % 3], t[(k + 2) % 3]);
       patch.value[3 + k] = e >= 0 ? edgeG(e) : patch.value[k];
+      if (interpolation_ == DensityInterpolation::Smooth)
+        patch.cornerGradient[k] = vertexGradient(t[k], patch.value[k]);
     }
   }
 
   double rho(const DensityPatch& patch, const Eigen::Vector3d& b, const Vec3&) const override {
     const double* v = patch.value;
     double g;
-    if (interpolation_ == DensityInterpolation::EdgeExact) {
+    if (interpolation_ == DensityInterpolation::Smooth) {
+      const Vec3 x = positionOf(patch, b);
+      g = 0.0;
+      for (int k = 0; k < 3; ++k)
+        g += b[k] * (v[k] + 0.5 * patch.cornerGradient[k].dot(x - patch.corner[k]));
+      // Extrapolated gradients may overshoot; g stays within the triangle's vertex values and
+      // above the strength floor, so rho stays finite.
+      const double lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
+      g = std::clamp(g, std::max(lo - 0.5 * (hi - lo), 0.05), hi + 0.5 * (hi - lo));
+    } else if (interpolation_ == DensityInterpolation::EdgeExact) {
       const double w0 = b[1] * b[2], w1 = b[2] * b[0], w2 = b[0] * b[1];
       const double sum = w0 + w1 + w2;
       if (sum > 1e-300) {
@@ -94,6 +107,24 @@ class EdgeWeightDensity final : public CostDensity {
     int count = 0;
     for (EdgeId e = mesh().edgeBegin(v); e < mesh().edgeEnd(v); ++e, ++count) sum += edgeG(e);
     return count > 0 ? sum / count : 1.0;
+  }
+
+  // Least-squares gradient of g over v's one-ring in v's tangent plane.
+  Vec3 vertexGradient(VertexId v, double gv) const {
+    const Vec3 n = mesh().vertexNormal(v);
+    Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    if (n.squaredNorm() == 0.0) return Vec3::Zero();
+    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (VertexId w : mesh().neighbors(v)) {
+      const Vec3 d = mesh().point(w) - mesh().point(v);
+      const Eigen::Vector2d q(d.dot(t1), d.dot(t2));
+      a += q * q.transpose();
+      rhs += q * (vertexG(w) - gv);
+    }
+    if (std::abs(a.determinant()) < 1e-12 * a.squaredNorm()) return Vec3::Zero();
+    const Eigen::Vector2d grad = a.ldlt().solve(rhs);
+    return grad[0] * t1 + grad[1] * t2;
   }
 
   std::span<const float> weights_;

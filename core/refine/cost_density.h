@@ -24,6 +24,11 @@ enum class DensityInterpolation {
   // vertex's edges) and the three edge values at the midpoints, clamped to their range: its
   // maximum may lie between nodes, so a feature between vertices is found between them.
   Quadratic,
+  // g(x) = sum_k lambda_k (g_k + grad g_k . (x - p_k) / 2) over the corners, g_k the mean g of
+  // the vertex's edges and grad g_k its least-squares gradient over the one-ring: the mean of
+  // the linear and the gradient-extrapolated interpolants, exact for every quadratic field
+  // (their errors are equal and opposite), so a ridge between vertices is found between them.
+  Smooth,
 };
 
 // What a density needs of one triangle, filled once per triangle a refinement visits.
@@ -34,6 +39,7 @@ struct DensityPatch {
   // Paper mode: BAC at the corners in [0..2].
   double value[6] = {0, 0, 0, 0, 0, 0};
   Vec3 gradient = Vec3::Zero();  // paper mode: gradient of the linear BAC in the triangle
+  Vec3 cornerGradient[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // Smooth: grad g_k
 };
 
 // rho(x, d) > 0 at barycentric x of a triangle, for a curve moving in unit direction d.
@@ -64,7 +70,7 @@ class CostDensity {
 //            read as the gradient): the integral along an edge is W |e| / L up to that reading.
 std::unique_ptr<CostDensity> makeCostDensity(
     const Mesh& mesh, const FieldSet& fields, const CostOptions& options,
-    DensityInterpolation interpolation = DensityInterpolation::EdgeExact);
+    DensityInterpolation interpolation = DensityInterpolation::Smooth);
 
 // rho = 1 everywhere (also what --cost length gives).
 std::unique_ptr<CostDensity> makeUniformDensity(const Mesh& mesh);

@@ -360,30 +360,44 @@ double PathRefiner::newtonStep(std::vector<Node>& nodes, const std::vector<int>&
     if (active[i]) maxDiag = std::max(maxDiag, std::abs(diag[i]));
   }
   if (maxDiag == 0.0) return cost;
-  // Thomas algorithm on (H + mu I) d = -g over the active parameters.
+  // Thomas algorithm on (H + mu I) d = -g over the active parameters. A parameter at an edge
+  // end whose step points outward is fixed and the system solved again (two passes).
   std::vector<double> d(n, 0.0), c(n, 0.0), r(n, 0.0);
-  for (double mu = 0.0;; mu = mu == 0.0 ? 1e-10 * maxDiag : mu * 10.0) {
-    if (mu > 1e6 * maxDiag) return cost;
-    bool ok = true;
-    double prevC = 0.0, prevR = 0.0;
-    bool prevActive = false;
-    for (int i = 0; i < n && ok; ++i) {
-      if (!active[i]) {
-        prevActive = false;
-        continue;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::fill(d.begin(), d.end(), 0.0);
+    for (double mu = 0.0;; mu = mu == 0.0 ? 1e-10 * maxDiag : mu * 10.0) {
+      if (mu > 1e6 * maxDiag) return cost;
+      bool ok = true;
+      double prevC = 0.0, prevR = 0.0;
+      bool prevActive = false;
+      for (int i = 0; i < n && ok; ++i) {
+        if (!active[i]) {
+          prevActive = false;
+          continue;
+        }
+        const double lower = prevActive ? off[i - 1] : 0.0;
+        const double pivot = diag[i] + mu - lower * prevC;
+        if (!(pivot > 0.0)) ok = false;
+        const double upper = i + 1 < n && active[i + 1] ? off[i] : 0.0;
+        c[i] = upper / pivot;
+        r[i] = (-g[i] - lower * prevR) / pivot;
+        prevC = c[i], prevR = r[i], prevActive = true;
       }
-      const double lower = prevActive ? off[i - 1] : 0.0;
-      const double pivot = diag[i] + mu - lower * prevC;
-      if (!(pivot > 0.0)) ok = false;
-      const double upper = i + 1 < n && active[i + 1] ? off[i] : 0.0;
-      c[i] = upper / pivot;
-      r[i] = (-g[i] - lower * prevR) / pivot;
-      prevC = c[i], prevR = r[i], prevActive = true;
+      if (!ok) continue;
+      for (int i = n - 1; i >= 0; --i)
+        if (active[i]) d[i] = r[i] - (i + 1 < n && active[i + 1] ? c[i] * d[i + 1] : 0.0);
+      break;
     }
-    if (!ok) continue;
-    for (int i = n - 1; i >= 0; --i)
-      if (active[i]) d[i] = r[i] - (i + 1 < n && active[i + 1] ? c[i] * d[i + 1] : 0.0);
-    break;
+    bool fixedMore = false;
+    for (int i = 0; i < n; ++i) {
+      if (!active[i]) continue;
+      const double x = nodes[i].s;
+      if ((x <= 1e-12 && d[i] < 0.0) || (x >= 1.0 - 1e-12 && d[i] > 0.0)) {
+        active[i] = 0;
+        fixedMore = true;
+      }
+    }
+    if (!fixedMore) break;
   }
   std::vector<double> start(n);
   for (int i = 0; i < n; ++i) start[i] = nodes[i].s;
@@ -436,8 +450,9 @@ double PathRefiner::straighten(std::vector<Node>& nodes, const std::vector<int>&
   for (int sweep = 0; sweep < options_.maxSweeps; ++sweep) {
     ++sweeps;
     double next = newtonStep(nodes, tris, cost);
-    if (!(cost - next > options_.tolerance * cost))
+    if (!(cost - next > options_.tolerance * cost)) {
       next = coordinateSweep(nodes, tris, sweep % 2 == 0);
+    }
     const double gain = cost - next;
     cost = next;
     if (!(gain > options_.tolerance * std::max(cost, 1e-300))) break;
@@ -662,15 +677,17 @@ RefinedCurve PathRefiner::refine(std::span<const VertexId> path, const SurfacePo
   if (options_.mode == RefineMode::Feature) {
     out.cost = straighten(nodes, tris, out.sweeps);
     // Leave vertices the curve passes through while that lowers the cost.
-    for (int round = 0; round < 8; ++round) {
+    for (int round = 0; round < options_.maxRounds; ++round) {
       std::vector<Node> trialNodes = nodes;
       std::vector<int> trialTris = tris;
       if (!releaseVertices(trialNodes, trialTris)) break;
       const double cost = straighten(trialNodes, trialTris, out.sweeps);
-      if (!(cost < out.cost * (1.0 - options_.tolerance))) break;
+      if (!(cost < out.cost)) break;
+      const bool small = out.cost - cost < options_.roundTolerance * out.cost;
       nodes = std::move(trialNodes);
       tris = std::move(trialTris);
       out.cost = cost;
+      if (small) break;
     }
   }
   out.points.push_back(surfacePointOf(nodes.front()));

@@ -35,9 +35,13 @@ struct RefineOptions {
   int steinerPoints = 3;  // k per band edge; k -> 2k + 1 nests the point sets
   // Band: the triangles around the path's vertices (1), or also around their neighbours (2).
   int bandRings = 1;
-  int maxSweeps = 100;
+  int maxSweeps = 15;
   // A sweep that lowers the cost by less than this fraction ends the straightening.
-  double tolerance = 1e-10;
+  double tolerance = 1e-7;
+  // Rounds of leaving vertices (each followed by a straightening) stop when a round gains
+  // less than this fraction, or after maxRounds.
+  double roundTolerance = 1e-6;
+  int maxRounds = 2;
 };
 
 // A refined curve, first seed first; a closed curve ends with its first point again.

@@ -88,7 +88,7 @@ struct MolarScore {
   bool costNeverAbove = true;
 };
 
-MolarScore scoreMolar(double noise, DensityInterpolation interpolation) {
+MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOptions refine = {}) {
   const SampleMesh sample = noisyMolar(noise);
   const Mesh mesh(sample.geometry);
   MeshFields fields(mesh);
@@ -100,6 +100,7 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation) {
     const bool closed = sample.featureClosed[f];
     FeatureRequest request;
     request.closed = closed;
+    request.refine = refine;
     request.refine.mode = RefineMode::Feature;
     request.interpolation = interpolation;
     FeatureTracer tracer(mesh, set, request);
@@ -134,7 +135,7 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation) {
 // than the edge path under rho, and it does not move the curve off the fissure.
 TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
   for (double noise : {0.0, 0.05, 0.10}) {
-    const MolarScore s = scoreMolar(noise, DensityInterpolation::EdgeExact);
+    const MolarScore s = scoreMolar(noise, DensityInterpolation::Smooth);
     std::printf("noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean %.3f max %.3f\n",
                 noise, s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
     EXPECT_TRUE(s.costNeverAbove);

@@ -116,8 +116,12 @@ TEST(PathRefiner, TwoRegionPlaneRefractsBySnellsLaw) {
   const SurfacePoint a = pointAt(mesh, 0.12, 0.08), b = pointAt(mesh, 0.83, 0.94);
   const auto path = graphPath(mesh, weightsOf(mesh, rho), a.nearestCorner(mesh),
                               b.nearestCorner(mesh));
+  // Converged tightly (the interactive defaults stop earlier, at a relative gain of 1e-7).
   RefineOptions options;
   options.bandRings = 2;
+  options.maxSweeps = 100;
+  options.maxRounds = 8;
+  options.tolerance = 1e-10;
   PathRefiner refiner(mesh, *density, options);
   const RefinedCurve curve = refiner.refine(path, a, b);
 
