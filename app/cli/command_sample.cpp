@@ -16,6 +16,7 @@ struct SampleArgs {
   std::string out;
   std::optional<int> resolution;
   uint32_t seed = 1;
+  bool irregular = false;
 };
 
 nlohmann::json runSample(const SampleArgs& args) {
@@ -30,6 +31,7 @@ nlohmann::json runSample(const SampleArgs& args) {
       core::CreaseBlockOptions options;
       if (args.resolution) options.resolution = *args.resolution;
       options.seed = args.seed;
+      options.irregular = args.irregular;
       sample = core::generateCreaseBlock(options);
     }
   } catch (const core::InvalidArgument& e) {
@@ -62,6 +64,8 @@ void registerSample(CLI::App& app, CommandRunner& runner) {
   command->add_option("-o,--output", args->out, "output OFF file")->required();
   command->add_option("--resolution", args->resolution, "grid cells along the longest side");
   command->add_option("--seed", args->seed, "random seed of the small jitter")->capture_default_str();
+  command->add_flag("--irregular", args->irregular,
+                   "crease-block: shear the side strip's rows so triangles meet the creases at angles");
   command->callback([&runner, args] { runner = [args] { return runSample(*args); }; });
 }
 

@@ -132,9 +132,19 @@ SampleMesh generateCreaseBlock(const CreaseBlockOptions& options) {
   MeshGeometry& g = out.geometry;
   // Side strip: vertex (k, i) = profile[k] at x_i. Interior rings slide along x only, which
   // keeps them on their plane or cylinder and the creases (lines along x) on the creases.
+  std::vector<double> rowOffset(M, 0.0);
+  if (options.irregular) {
+    std::mt19937 rowRng(options.seed * 2654435761u + 17u);
+    std::uniform_real_distribution<double> shift(-0.45, 0.45);
+    for (double& o : rowOffset) o = shift(rowRng);
+  }
   for (int i = 0; i <= nx; ++i) {
     const double x = i == 0 ? 0.0 : i == nx ? S::length : h * (i + jitter(rng));
-    for (int k = 0; k < M; ++k) g.points.emplace_back(x, profile[k].x(), profile[k].y());
+    for (int k = 0; k < M; ++k) {
+      // |offset| + |jitter| < 0.55 cells: x stays increasing along every row.
+      const double xk = i == 0 || i == nx ? x : x + h * rowOffset[k];
+      g.points.emplace_back(xk, profile[k].x(), profile[k].y());
+    }
   }
   auto side = [&](int k, int i) { return i * M + (k % M); };
   for (int i = 0; i < nx; ++i)

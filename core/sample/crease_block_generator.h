@@ -11,6 +11,11 @@ namespace meshwire::core {
 struct CreaseBlockOptions {
   int resolution = 40;  // cells along the longest side (x); other sides get the same spacing
   uint32_t seed = 1;    // jitters vertices within their face (never off the surface)
+  // Shifts every row of the side strip along x by its own random offset (up to 0.45 cells), so
+  // the strip's triangles are sheared by varying amounts and meet the creases at angles other
+  // than the grid's. The creases stay on mesh edges: a piecewise-linear surface can only bend
+  // along edges, and a triangle across a true crease would cut its corner off.
+  bool irregular = false;
 };
 
 // The block [0, length] x [0, depth] x [0, height] whose top-front edge (y = 0, z = height,

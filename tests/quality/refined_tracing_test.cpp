@@ -169,5 +169,48 @@ TEST(RefinedTracing, SurfacePointSeedsArePassedExactly) {
   EXPECT_EQ(traced.trace.vertexPath.front(), a.nearestCorner(mesh));
 }
 
+// Sharp creases on the irregular (sheared) block: the refined curve stays on the crease
+// (mean <= 0.05 L, max <= 0.25 L, resampled at L / 10). Known gap: at the 90-degree corners of
+// the end loops a triangle with two crease sides is as cheap inside as on its sides, so the
+// curve cuts the corner by about 0.26 L; the loops' max is reported, not asserted.
+TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
+  CreaseBlockOptions options;
+  options.irregular = true;
+  const SampleMesh sample = generateCreaseBlock(options);
+  const Mesh mesh(sample.geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  const double L = mesh.meanEdgeLength();
+  int checked = 0;
+  for (size_t f = 0; f < sample.features.size(); ++f) {
+    if (sample.featureNames[f].rfind("sharp-", 0) != 0) continue;
+    const Polyline& line = sample.features[f];
+    const bool closed = sample.featureClosed[f];
+    FeatureRequest request;
+    request.closed = closed;
+    request.refine.mode = RefineMode::Feature;
+    FeatureTracer tracer(mesh, set, request);
+    const std::vector<VertexId> seeds =
+        closed ? std::vector<VertexId>{nearestVertex(mesh, line.front()),
+                                       nearestVertex(mesh, line[line.size() / 2])}
+               : std::vector<VertexId>{nearestVertex(mesh, line.front()),
+                                       nearestVertex(mesh, line.back())};
+    const TracedFeature traced = tracer.trace(seeds);
+    ASSERT_TRUE(traced.trace.found);
+    ASSERT_TRUE(traced.refined.has_value());
+    const Deviation raw = deviation(pathPoints(mesh, traced.trace.vertexPath), line, closed, L);
+    const Deviation refined = deviation(traced.refined->positions(), line, closed, L);
+    std::printf("irregular block %-20s edge path mean %.4f max %.4f | refined mean %.4f max %.4f (%.1f ms)\n",
+                sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
+                traced.refineMs);
+    EXPECT_LE(refined.mean, 0.05) << sample.featureNames[f];
+    if (!closed) EXPECT_LE(refined.max, 0.25) << sample.featureNames[f];
+    RecordProperty(sample.featureNames[f] + "_refined_max_L", std::to_string(refined.max));
+    EXPECT_LE(traced.refined->cost, traced.refined->edgePathCost * (1 + 1e-12));
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);
+}
+
 }  // namespace
 }  // namespace meshwire::core
