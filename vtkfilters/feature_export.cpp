@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -23,6 +24,7 @@
 #include <limits>
 
 #include "core/mesh/errors.h"
+#include "core/mesh/surface_point.h"
 #include "meshwire/version.h"
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/vtk_error_capture.h"
@@ -81,6 +83,7 @@ void addParameterFieldData(vtkFieldData* fieldData, const ExportParameters& para
   addString(fieldData, "param.window",
             parameters.window ? number(*parameters.window) : number(parameters.windowEdges) + "L");
   addString(fieldData, "param.smooth", parameters.smooth);
+  addString(fieldData, "param.refine", parameters.refine);
 }
 
 vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,
@@ -105,6 +108,23 @@ vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,
   auto isSeed = intArray("IsSeed");
   auto bacArray = vtkSmartPointer<vtkFloatArray>::New();
   bacArray->SetName("BAC");
+  auto faceId = vtkSmartPointer<vtkIdTypeArray>::New();
+  faceId->SetName("FaceId");
+  auto barycentric = vtkSmartPointer<vtkDoubleArray>::New();
+  barycentric->SetName("Barycentric");
+  barycentric->SetNumberOfComponents(3);
+  auto arcLength = vtkSmartPointer<vtkDoubleArray>::New();
+  arcLength->SetName("ArcLength");
+  // Arc length restarts with every polyline; `previous` is the last point added to it.
+  core::Vec3 previous = core::Vec3::Zero();
+  double arc = 0.0;
+  auto addSurface = [&](bool first, const core::Vec3& p, int t, const Eigen::Vector3d& b) {
+    arc = first ? 0.0 : arc + (p - previous).norm();
+    previous = p;
+    arcLength->InsertNextValue(arc);
+    faceId->InsertNextValue(t);
+    barycentric->InsertNextTuple3(b[0], b[1], b[2]);
+  };
   auto featureId = intArray("FeatureId"), kind = intArray("Kind"), closed = intArray("Closed"),
        method = intArray("Method");
   std::vector<vtkIdType> cell;
@@ -131,19 +151,17 @@ vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,
       closed->InsertNextValue(feature.closed ? 1 : 0);
       method->InsertNextValue(feature.method);
     };
-    // Smoothed first, as ALGORITHMS.md lists it; readers should select by Kind, not order.
-    if (feature.smoothed) {
-      const ExportCurve& curve = *feature.smoothed;
+    auto addCurve = [&](const ExportCurve& curve, int cellKind, const char* what) {
       const size_t m = curve.points.size();
       if (curve.meshVertex.size() != m || curve.isSeed.size() != m || curve.triangle.size() != m ||
           curve.barycentric.size() != m)
-        throw core::InvalidArgument(which + ": smoothed curve arrays differ in size");
+        throw core::InvalidArgument(which + ": " + what + " curve arrays differ in size");
       cell.clear();
       for (size_t i = 0; i < m; ++i) {
         const int v = curve.meshVertex[i];
         const int t = curve.triangle[i];
         if (v >= n || t >= mesh.triangleCount())
-          throw core::InvalidArgument(which + ": smoothed sample " + std::to_string(i) +
+          throw core::InvalidArgument(which + ": " + what + " sample " + std::to_string(i) +
                                       " is off the mesh");
         float value = std::numeric_limits<float>::quiet_NaN();
         if (v >= 0) {
@@ -158,9 +176,13 @@ vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,
         meshVertexId->InsertNextValue(v >= 0 ? fileId(v) : -1);
         isSeed->InsertNextValue(curve.isSeed[i]);
         bacArray->InsertNextValue(value);
+        addSurface(i == 0, curve.points[i], t, curve.barycentric[i]);
       }
-      addCell(1);
-    }
+      addCell(cellKind);
+    };
+    // Smoothed first, as ALGORITHMS.md lists it; readers should select by Kind, not order.
+    if (feature.smoothed) addCurve(*feature.smoothed, 1, "smoothed");
+    if (feature.refined) addCurve(*feature.refined, 2, "refined");
     cell.clear();
     for (size_t i = 0; i < feature.path.size(); ++i) {
       const core::VertexId v = feature.path[i];
@@ -171,6 +193,8 @@ vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,
       meshVertexId->InsertNextValue(fileId(v));
       isSeed->InsertNextValue(seedOf[i]);
       bacArray->InsertNextValue(bac[v]);
+      const core::SurfacePoint at = core::SurfacePoint::atVertex(mesh, v);
+      addSurface(i == 0, at.position, at.triangle, at.barycentric);
     }
     addCell(0);
   }
@@ -181,6 +205,9 @@ vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,
   data->GetPointData()->AddArray(meshVertexId);
   data->GetPointData()->AddArray(isSeed);
   data->GetPointData()->AddArray(bacArray);
+  data->GetPointData()->AddArray(faceId);
+  data->GetPointData()->AddArray(barycentric);
+  data->GetPointData()->AddArray(arcLength);
   data->GetCellData()->AddArray(featureId);
   data->GetCellData()->AddArray(kind);
   data->GetCellData()->AddArray(closed);

@@ -41,6 +41,7 @@ struct ExportFeature {
   bool closed = false;
   int method = 1;  // 0 scissors, 1 livewire, 2 livelane (core::WrapMethod)
   std::optional<ExportCurve> smoothed;
+  std::optional<ExportCurve> refined;  // the refined curve (Kind 2), points off vertices too
 };
 
 // Everything needed to reproduce an export, written as field data param.<option>.
@@ -50,9 +51,12 @@ struct ExportParameters {
   std::optional<double> window;
   double windowEdges = 8.0;
   std::string smooth = "none";  // --smooth: none, bspline, seed-spline
+  std::string refine = "none";  // --refine: feature, none
 };
 
-// Feature polylines: per feature the raw path (Kind 0) and, if smoothed, the curve (Kind 1).
+// Feature polylines: per feature the raw path (Kind 0), the refined curve (Kind 2) when
+// refined and the smoothed curve (Kind 1) when smoothed; point arrays also FaceId, Barycentric
+// (3 components, a vertex on its lowest-id triangle) and ArcLength along its polyline.
 // Cell arrays FeatureId, Kind, Closed, Method (vtkIntArray); point arrays MeshVertexId
 // (vtkIdTypeArray: file id, -1 for samples that are not vertices), IsSeed (vtkIntArray 0/1/2),
 // BAC (vtkFloatArray, barycentric on the surface for samples); field data SchemaVersion,

@@ -70,4 +70,21 @@ ExportCurve exportCurveOf(const core::SmoothedCurve& curve, const ExportFeature&
   return out;
 }
 
+ExportCurve exportCurveOf(const core::RefinedCurve& curve, const ExportFeature& feature) {
+  ExportCurve out;
+  for (const core::SurfacePoint& p : curve.points) {
+    out.points.push_back(p.position);
+    out.triangle.push_back(p.triangle);
+    out.barycentric.push_back(p.barycentric);
+  }
+  out.meshVertex = curve.meshVertex;
+  out.isSeed.assign(curve.points.size(), 0);
+  for (size_t s = 0; s < curve.seedPositions.size(); ++s) {
+    const int at = curve.seedPositions[s];
+    if (at < 0 || at >= static_cast<int>(out.isSeed.size())) continue;
+    out.isSeed[static_cast<size_t>(at)] = s < feature.seedKinds.size() ? feature.seedKinds[s] : 1;
+  }
+  return out;
+}
+
 }  // namespace meshwire::vtk

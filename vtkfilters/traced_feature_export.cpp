@@ -14,6 +14,7 @@ ExportFeature toExportFeature(const core::TracedFeature& feature) {
   out.closed = feature.trace.closed;
   out.method = static_cast<int>(feature.method);
   if (feature.smoothed) out.smoothed = exportCurveOf(*feature.smoothed, out);
+  if (feature.refined) out.refined = exportCurveOf(*feature.refined, out);
   return out;
 }
 
@@ -23,6 +24,7 @@ ExportParameters exportParameters(const core::FieldOptions& fields,
   parameters.fields = fields;
   if (request.windowRadius > 0) parameters.window = request.windowRadius;
   parameters.smooth = core::smoothModeName(request.smooth.mode);
+  parameters.refine = core::toString(request.refine.mode);
   return parameters;
 }
 

@@ -220,4 +220,12 @@ double pieceCost(const CostDensity& density, const DensityPatch& patch, const Ei
   return length * inverseL * (5.0 * r0 + 8.0 * r1 + 5.0 * r2) / 18.0;
 }
 
+double pieceCostMidpoint(const CostDensity& density, const DensityPatch& patch,
+                         const Eigen::Vector3d& a, const Eigen::Vector3d& b, double inverseL) {
+  const Vec3 d = positionOf(patch, b) - positionOf(patch, a);
+  const double length = d.norm();
+  if (length <= 0.0) return 0.0;
+  return length * inverseL * density.rho(patch, 0.5 * (a + b), d / length);
+}
+
 }  // namespace meshwire::core

@@ -84,5 +84,8 @@ std::unique_ptr<CostDensity> makeFunctionDensity(const Mesh& mesh,
 // three-point Gauss-Legendre (exact for rho polynomial of degree 5 along the piece).
 double pieceCost(const CostDensity& density, const DensityPatch& patch, const Eigen::Vector3d& a,
                  const Eigen::Vector3d& b, double inverseL);
+// The midpoint rule (exact for rho linear along the piece): the graph search's cheap estimate.
+double pieceCostMidpoint(const CostDensity& density, const DensityPatch& patch,
+                         const Eigen::Vector3d& a, const Eigen::Vector3d& b, double inverseL);
 
 }  // namespace meshwire::core

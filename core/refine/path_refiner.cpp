@@ -292,7 +292,10 @@ std::vector<int> PathRefiner::shortestNodePath(int source, int target,
       const DensityPatch& p = patch(lt);
       for (int w : others) {
         if (w == u || done_[w]) continue;
-        const double c = d + pieceCost(density_, p, bu, baryIn(decode(w), lt), inverseL_);
+        const Eigen::Vector3d bw = baryIn(decode(w), lt);
+        const double c = d + (options_.graphQuadrature == 1
+                                  ? pieceCostMidpoint(density_, p, bu, bw, inverseL_)
+                                  : pieceCost(density_, p, bu, bw, inverseL_));
         if (c < dist_[w]) {
           dist_[w] = c;
           parent_[w] = u;
@@ -673,7 +676,8 @@ RefinedCurve PathRefiner::refine(std::span<const VertexId> path, const SurfacePo
     else
       nodes.push_back({2, id - nv - ns, 0.0});
   }
-  out.graphCost = out.cost = dist_[target];
+  out.graphCost = dist_[target];
+  out.cost = pathCost(nodes, tris);
   if (options_.mode == RefineMode::Feature) {
     out.cost = straighten(nodes, tris, out.sweeps);
     // Leave vertices the curve passes through while that lowers the cost.
@@ -688,6 +692,34 @@ RefinedCurve PathRefiner::refine(std::span<const VertexId> path, const SurfacePo
       tris = std::move(trialTris);
       out.cost = cost;
       if (small) break;
+    }
+  }
+  // The search ran on the midpoint rule: should its path, straightened, still cost more than
+  // the edge path under the straightening's rule, straighten the edge path itself instead.
+  if (options_.mode == RefineMode::Feature && out.cost > out.edgePathCost) {
+    std::vector<Node> edgeNodes;
+    std::vector<int> edgeTris;
+    if (source >= static_cast<int>(vertices_.size())) {
+      edgeNodes.push_back({2, 0, 0.0});
+      edgeTris.push_back(localTriangle(start.triangle));
+    }
+    for (size_t i = 0; i < path.size(); ++i) {
+      edgeNodes.push_back({0, localVertex(path[i]), 0.0});
+      if (i + 1 < path.size())
+        edgeTris.push_back(edgeTris_[edgeTriOffsets_[edgeIndex_.at(edgeKey(path[i], path[i + 1]))]]);
+    }
+    if (target >= static_cast<int>(vertices_.size())) {
+      edgeTris.push_back(localTriangle(end.triangle));
+      edgeNodes.push_back({2, 1, 0.0});
+    }
+    double cost = pathCost(edgeNodes, edgeTris);
+    for (int round = 0; round < options_.maxRounds; ++round) {
+      if (!releaseVertices(edgeNodes, edgeTris)) break;
+      cost = straighten(edgeNodes, edgeTris, out.sweeps);
+    }
+    if (cost < out.cost) {
+      nodes = std::move(edgeNodes);
+      out.cost = cost;
     }
   }
   out.points.push_back(surfacePointOf(nodes.front()));

@@ -33,6 +33,9 @@ RefineMode parseRefineMode(const std::string&);  // throws InvalidArgument
 struct RefineOptions {
   RefineMode mode = RefineMode::Feature;
   int steinerPoints = 3;  // k per band edge; k -> 2k + 1 nests the point sets
+  // Gauss-Legendre points per piece in the graph search (1: midpoint rule, 3x cheaper; the
+  // straightening always uses 3). graphCost is measured with the search's own rule.
+  int graphQuadrature = 1;
   // Band: the triangles around the path's vertices (1), or also around their neighbours (2).
   int bandRings = 1;
   int maxSweeps = 15;

@@ -165,6 +165,44 @@ TEST(FeatureExport, ReadBackHasEveryArrayWithItsValues) {
   EXPECT_EQ(fieldString(data, "param.smooth"), "bspline");
 }
 
+// A refined curve is a Kind 2 cell; its point off the vertices has MeshVertexId -1 and keeps
+// its triangle and weights; ArcLength restarts at every polyline.
+TEST(FeatureExport, RefinedCurveIsKindTwoWithSurfacePoints) {
+  Fixture fx;
+  vtk::ExportFeature& a = fx.features[0];
+  a.refined = a.smoothed;
+  a.smoothed.reset();
+  fx.parameters.refine = "feature";
+  const std::string path = test::scratchDir() + "/refined.vtp";
+  vtk::writeFeatureExport(path, fx.mesh, fx.fields, fx.features, fx.parameters);
+  vtkSmartPointer<vtkPolyData> data = readBack(path);
+  ASSERT_EQ(data->GetNumberOfLines(), 3);
+  EXPECT_EQ(values(data->GetCellData()->GetArray("Kind")), (std::vector<double>{2, 0, 0}));
+  const std::vector<double> face = values(data->GetPointData()->GetArray("FaceId"));
+  EXPECT_EQ(face[1], 0);
+  vtkDataArray* bary = data->GetPointData()->GetArray("Barycentric");
+  ASSERT_NE(bary, nullptr);
+  EXPECT_EQ(bary->GetNumberOfComponents(), 3);
+  EXPECT_DOUBLE_EQ(bary->GetComponent(1, 0), 0.2);
+  EXPECT_DOUBLE_EQ(bary->GetComponent(1, 2), 0.5);
+  EXPECT_EQ(values(data->GetPointData()->GetArray("MeshVertexId"))[1], -1);
+  const std::vector<double> arc = values(data->GetPointData()->GetArray("ArcLength"));
+  const auto& curve = *a.refined;
+  EXPECT_EQ(arc[0], 0.0);
+  EXPECT_NEAR(arc[1], (curve.points[1] - curve.points[0]).norm(), 1e-12);
+  EXPECT_EQ(arc[3], 0.0);  // the raw path's polyline starts again
+  // A raw-path point names its vertex's lowest-id triangle with weight 1 on that corner.
+  const int t = static_cast<int>(face[3]);
+  const core::Triangle& tri = fx.mesh.mesh.triangle(t);
+  double onCorner = 0;
+  for (int k = 0; k < 3; ++k)
+    if (tri[k] == a.path[0]) onCorner = bary->GetComponent(3, k);
+  EXPECT_EQ(onCorner, 1.0);
+  vtkAbstractArray* refine = data->GetFieldData()->GetAbstractArray("param.refine");
+  ASSERT_NE(refine, nullptr);
+  EXPECT_EQ(refine->GetVariantValue(0).ToString(), "feature");
+}
+
 TEST(FeatureExport, MeshWithFieldsReadsBack) {
   Fixture fx;
   const std::string path = test::scratchDir() + "/mesh_fields.vtp";
@@ -226,9 +264,10 @@ TEST(FeatureExport, Python3VtkReadsTheExport) {
   ASSERT_EQ(pclose(pipe), 0) << out;
   EXPECT_EQ(
       out,
-      "3\n['Closed', 'FeatureId', 'Kind', 'Method']\n['BAC', 'IsSeed', 'MeshVertexId']\n"
+      "3\n['Closed', 'FeatureId', 'Kind', 'Method']\n"
+      "['ArcLength', 'BAC', 'Barycentric', 'FaceId', 'IsSeed', 'MeshVertexId']\n"
       "['MeshWireVersion', 'MethodNames', 'SchemaVersion', 'param.blur', 'param.blur-rings', "
-      "'param.cost', 'param.curvature', 'param.length-weight', 'param.sigma', "
+      "'param.cost', 'param.curvature', 'param.length-weight', 'param.refine', 'param.sigma', "
       "'param.sigma-table', 'param.smooth', 'param.threshold', 'param.weights', 'param.window']\n");
 }
 

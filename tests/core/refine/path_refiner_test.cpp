@@ -159,6 +159,7 @@ TEST(PathRefiner, RaisingKLowersTheGraphCostMonotonicallyTowardTheLimit) {
     RefineOptions options;
     options.steinerPoints = k;
     options.bandRings = 2;
+    options.graphQuadrature = 3;  // graphCost and cost on one rule, so they compare
     PathRefiner refiner(mesh, *density, options);
     const RefinedCurve curve = refiner.refine(path, a, b);
     // k -> 2k + 1 nests the Steiner points: the graph only gains paths.
