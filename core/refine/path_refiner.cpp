@@ -470,6 +470,15 @@ double PathRefiner::straighten(std::vector<Node>& nodes, const std::vector<int>&
 // moves them off V if that is cheaper, or back onto it.
 bool PathRefiner::releaseVertices(std::vector<Node>& nodes, std::vector<int>& tris) {
   bool changed = false;
+  // The descent approaches a minimum on an edge end without reaching it exactly: within
+  // kAtEnd of an end a crossing is there (a crossing released just beside a vertex that did
+  // not move away counts as back on it).
+  constexpr double kAtEnd = 1e-5, nudge = 1e-6;
+  for (Node& x : nodes)
+    if (x.kind == 1) {
+      if (x.s > 0.0 && x.s < kAtEnd) x.s = 0.0, changed = true;
+      if (x.s < 1.0 && x.s > 1.0 - kAtEnd) x.s = 1.0, changed = true;
+    }
   // Crossings slid onto an edge end are that vertex; a run of them at one vertex is one node
   // (entered by the run's first piece, left by its last).
   {
@@ -546,7 +555,6 @@ bool PathRefiner::releaseVertices(std::vector<Node>& nodes, std::vector<int>& tr
   }
   std::vector<Node> outNodes{nodes.front()};
   std::vector<int> outTris;
-  const double nudge = 1e-6;
   for (size_t i = 1; i < nodes.size(); ++i) {
     Node node = nodes[i];
     const bool interior = i + 1 < nodes.size();
@@ -687,7 +695,7 @@ RefinedCurve PathRefiner::refine(std::span<const VertexId> path, const SurfacePo
       if (!releaseVertices(trialNodes, trialTris)) break;
       const double cost = straighten(trialNodes, trialTris, out.sweeps);
       if (!(cost < out.cost)) break;
-      const bool small = out.cost - cost < options_.roundTolerance * out.cost;
+      const bool small = out.cost - cost < options_.roundTolerance * out.cost && round > 0;
       nodes = std::move(trialNodes);
       tris = std::move(trialTris);
       out.cost = cost;

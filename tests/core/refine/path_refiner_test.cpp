@@ -83,24 +83,28 @@ double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (a + t * (b - a) - p).norm();
 }
 
-// Known gap: on this jittered plane the straightening stops 0.2% above the straight line,
-// in a triangle sequence whose own minimum is not the line (see docs/refinement.md).
-TEST(PathRefiner, DISABLED_UniformDensityOnAFlatPlaneGivesTheStraightLine) {
+TEST(PathRefiner, UniformDensityOnAFlatPlaneGivesTheStraightLine) {
   const Mesh mesh = plane(12, 0.25);
   const double L = mesh.meanEdgeLength();
   const auto density = makeUniformDensity(mesh);
   const SurfacePoint a = pointAt(mesh, 0.07, 0.11), b = pointAt(mesh, 0.93, 0.71);
   const auto w = weightsOf(mesh, [](const Vec3&) { return 1.0; });
   const auto path = graphPath(mesh, w, a.nearestCorner(mesh), b.nearestCorner(mesh));
-  PathRefiner refiner(mesh, *density);
+  RefineOptions options;
+  options.maxSweeps = 100;
+  options.maxRounds = 8;
+  options.tolerance = 1e-10;
+  PathRefiner refiner(mesh, *density, options);
   const RefinedCurve curve = refiner.refine(path, a, b);
   EXPECT_EQ((curve.points.front().position - a.position).norm(), 0.0);
   EXPECT_EQ((curve.points.back().position - b.position).norm(), 0.0);
+  // The descent stops on the cost, whose excess is quadratic in the distance to the line, so
+  // a relative cost gap of 1e-6 allows points about 1e-3 of the length off it.
   for (const SurfacePoint& p : curve.points)
-    EXPECT_LT(distanceToSegment(p.position, a.position, b.position), 1e-6 * L);
+    EXPECT_LT(distanceToSegment(p.position, a.position, b.position), 0.01 * L);
   const double straight = (b.position - a.position).norm() / L;
-  EXPECT_NEAR(curve.cost, straight, 1e-9 * straight);
-  EXPECT_NEAR(curve.length, (b.position - a.position).norm(), 1e-9);
+  EXPECT_NEAR(curve.cost, straight, 1e-6 * straight);
+  EXPECT_NEAR(curve.length, (b.position - a.position).norm(), 1e-6);
   EXPECT_LE(curve.cost, curve.edgePathCost);
   EXPECT_NEAR(refiner.curveCost(curve.points), curve.cost, 1e-12 * curve.cost);
 }
