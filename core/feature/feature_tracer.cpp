@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/mesh/errors.h"
+#include "core/refine/surface_snap.h"
 
 namespace meshwire::core {
 namespace {
@@ -109,6 +110,11 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
       for (size_t i = 0; i < seeds.size(); ++i)
         if (input[i] == vertices[i]) seeds[i] = (*points)[i];
     }
+    // Snapping moves each user seed on from the vertex the hill-climb reached to the least-rho
+    // point of that vertex's fan: onto the feature line between the vertices.
+    if (request_.snap && !request_.cursorMode && seeds.size() == input.size())
+      for (size_t i = 0; i < seeds.size(); ++i)
+        seeds[i] = snapToDensityMinimum(mesh_, *density_, input[i]);
     if (!segments.empty())
       out.refined = refineFeature(mesh_, *density_, segments, seeds, out.trace.closed,
                                   request_.refine);

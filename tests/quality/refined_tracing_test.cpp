@@ -212,5 +212,51 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
   EXPECT_EQ(checked, 5);
 }
 
+// Snapping with refinement: seeds two rings off the feature climb to a feature vertex (the
+// paper's hill-climb), then move to the least-rho point of its fan.
+TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
+  struct Case {
+    SampleMesh sample;
+    std::vector<std::string> names;
+  };
+  CreaseBlockOptions block;
+  block.irregular = true;
+  std::vector<Case> cases;
+  cases.push_back({generateCreaseBlock(block), {"sharp-bottom-front", "sharp-top-back"}});
+  cases.push_back({generateMolar({120, 1}), {"central", "buccal", "lingual", "distobuccal"}});
+  for (const Case& c : cases) {
+    const Mesh mesh(c.sample.geometry);
+    MeshFields fields(mesh);
+    const FieldSet& set = fields.update();
+    const double L = mesh.meanEdgeLength();
+    for (size_t f = 0; f < c.sample.features.size(); ++f) {
+      if (std::find(c.names.begin(), c.names.end(), c.sample.featureNames[f]) == c.names.end())
+        continue;
+      const Polyline& line = c.sample.features[f];
+      // Two rings off: the vertex two edges away from the line's first-quarter point, across.
+      const Vec3 p = line[line.size() / 4], q = line[line.size() / 4 + 1];
+      const Vec3 n = mesh.vertexNormal(nearestVertex(mesh, p));
+      const Vec3 across = n.cross(q - p).normalized();
+      const VertexId start = nearestVertex(mesh, p + 2.0 * L * across);
+      const VertexId end = nearestVertex(mesh, line[3 * line.size() / 4] - 2.0 * L * across);
+      FeatureRequest request;
+      request.snap = true;
+      request.refine.mode = RefineMode::Feature;
+      FeatureTracer tracer(mesh, set, request);
+      const TracedFeature traced = tracer.trace(std::vector<VertexId>{start, end});
+      ASSERT_TRUE(traced.refined.has_value());
+      const double vertexOff =
+          distanceToPolyline(mesh.point(traced.trace.vertexPath.front()), line, false) / L;
+      const double pointOff =
+          distanceToPolyline(traced.refined->points.front().position, line, false) / L;
+      const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
+      std::printf("snap %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f L\n",
+                  c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff);
+      EXPECT_LE(pointOff, std::max(vertexOff, 1e-9)) << c.sample.featureNames[f];
+      RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace meshwire::core
