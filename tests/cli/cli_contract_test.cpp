@@ -201,3 +201,35 @@ TEST_F(CliContract, UnwritableOutputExitsFiveAndKeepsFiles) {
 
 }  // namespace
 }  // namespace meshwire::test
+
+namespace meshwire::test {
+namespace {
+
+// Refinement on the CLI: --refine none keeps the edge path and adds nothing; the default adds
+// the refined curve's surface points, from the exact seed point to the end, never costing more.
+TEST_F(CliContract, RefineAddsSurfacePointsAndNoneKeepsTheEdgePath) {
+  const json refined = parseSuccess(runCli({"trace", block_, "--seeds", "0,5"}));
+  const json none = parseSuccess(runCli({"trace", block_, "--seeds", "0,5", "--refine", "none"}));
+  EXPECT_EQ(refined.at("vertex_path"), none.at("vertex_path"));
+  EXPECT_FALSE(none.contains("refined_points"));
+  ASSERT_TRUE(refined.contains("refined_points"));
+  EXPECT_LE(refined.at("refined_cost").get<double>(), refined.at("edge_path_cost").get<double>());
+  EXPECT_GT(refined.at("refined_length").get<double>(), 0.0);
+  const json& first = refined.at("refined_points").front();
+  EXPECT_EQ(first.at("barycentric").size(), 3u);
+  EXPECT_EQ(first.at("position").size(), 3u);
+
+  const json point =
+      parseSuccess(runCli({"trace", block_, "--seed-points", "3:0.25:0.25,40:0.5:0.25"}));
+  const json& start = point.at("refined_points").front();
+  EXPECT_EQ(start.at("triangle"), 3);
+  EXPECT_DOUBLE_EQ(start.at("barycentric")[0].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(start.at("barycentric")[1].get<double>(), 0.25);
+  const json& end = point.at("refined_points").back();
+  EXPECT_EQ(end.at("triangle"), 40);
+  expectFailure(runCli({"trace", block_, "--seed-points", "3:0.9:0.9,40:0:0"}), 2, "barycentric");
+  expectFailure(runCli({"trace", block_, "--seeds", "0,5", "--refine", "x"}), 2, "refine");
+}
+
+}  // namespace
+}  // namespace meshwire::test
