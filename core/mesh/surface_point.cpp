@@ -54,8 +54,9 @@ SurfacePoint SurfacePoint::inTriangle(const Mesh& mesh, int t, const Eigen::Vect
 
 SurfacePoint SurfacePoint::onEdge(const Mesh& mesh, VertexId a, VertexId b, double s) {
   const int t = lowestTriangleOfEdge(mesh, a, b);
-  if (t < 0) throw InvalidArgument("vertices " + std::to_string(a) + " and " +
-                                   std::to_string(b) + " share no triangle");
+  if (t < 0)
+    throw InvalidArgument("vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                          " share no triangle");
   SurfacePoint p;
   p.triangle = t;
   const Triangle& tri = mesh.triangle(t);

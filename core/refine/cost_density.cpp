@@ -2,10 +2,9 @@
 // straight piece inside one triangle that both the Steiner graph and the straightening use.
 #include "core/refine/cost_density.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Cholesky>
 
 #include "core/fields/edge_costs.h"
 
@@ -136,7 +135,9 @@ class EdgeWeightDensity final : public CostDensity {
 class PaperDensity final : public CostDensity {
  public:
   PaperDensity(const Mesh& mesh, const FieldSet& fields, const CostOptions& options)
-      : CostDensity(mesh), fields_(fields), options_(options),
+      : CostDensity(mesh),
+        fields_(fields),
+        options_(options),
         lambda_(effectiveLengthWeight(options)) {}
 
   void fill(int triangle, DensityPatch& patch) const override {

@@ -287,15 +287,16 @@ std::vector<int> PathRefiner::shortestNodePath(int source, int target,
         for (int j = 0; j < k; ++j) others.push_back(nv + e * k + j);
       }
       for (int slot = 0; slot < 2; ++slot)
-        if (freeUsed_[slot] && freeTriangle_[slot] == triangles_[lt]) others.push_back(nv + ns + slot);
+        if (freeUsed_[slot] && freeTriangle_[slot] == triangles_[lt])
+          others.push_back(nv + ns + slot);
       const Eigen::Vector3d bu = baryIn(nu, lt);
       const DensityPatch& p = patch(lt);
       for (int w : others) {
         if (w == u || done_[w]) continue;
         const Eigen::Vector3d bw = baryIn(decode(w), lt);
-        const double c = d + (options_.graphQuadrature == 1
-                                  ? pieceCostMidpoint(density_, p, bu, bw, inverseL_)
-                                  : pieceCost(density_, p, bu, bw, inverseL_));
+        const double c =
+            d + (options_.graphQuadrature == 1 ? pieceCostMidpoint(density_, p, bu, bw, inverseL_)
+                                               : pieceCost(density_, p, bu, bw, inverseL_));
         if (c < dist_[w]) {
           dist_[w] = c;
           parent_[w] = u;
@@ -714,7 +715,8 @@ RefinedCurve PathRefiner::refine(std::span<const VertexId> path, const SurfacePo
     for (size_t i = 0; i < path.size(); ++i) {
       edgeNodes.push_back({0, localVertex(path[i]), 0.0});
       if (i + 1 < path.size())
-        edgeTris.push_back(edgeTris_[edgeTriOffsets_[edgeIndex_.at(edgeKey(path[i], path[i + 1]))]]);
+        edgeTris.push_back(
+            edgeTris_[edgeTriOffsets_[edgeIndex_.at(edgeKey(path[i], path[i + 1]))]]);
     }
     if (target >= static_cast<int>(vertices_.size())) {
       edgeTris.push_back(localTriangle(end.triangle));

@@ -16,7 +16,7 @@
 namespace meshwire::core {
 
 enum class RefineMode { None, Feature };
-std::string toString(RefineMode mode);         // "none", "feature"
+std::string toString(RefineMode mode);           // "none", "feature"
 RefineMode parseRefineMode(const std::string&);  // throws InvalidArgument
 
 // The method (Lanthier, Maheshwari & Sack, Algorithmica 30, 2001; Aleksandrov, Lanthier,
@@ -81,7 +81,7 @@ class PathRefiner {
 
  private:
   struct Node {
-    int kind;  // 0 vertex, 1 Steiner point on an edge, 2 free (a seed inside a triangle)
+    int kind;   // 0 vertex, 1 Steiner point on an edge, 2 free (a seed inside a triangle)
     int index;  // local vertex, local edge or free slot
     double s;   // Steiner: parameter from the edge's lower-id vertex
   };

@@ -26,7 +26,8 @@ SurfacePoint snapToDensityMinimum(const Mesh& mesh, const CostDensity& density, 
     density.fill(t, patch);
     for (int i = 0; i <= kGrid; ++i)
       for (int j = 0; i + j <= kGrid; ++j) {
-        const Eigen::Vector3d b(double(kGrid - i - j) / kGrid, double(i) / kGrid, double(j) / kGrid);
+        const Eigen::Vector3d b(double(kGrid - i - j) / kGrid, double(i) / kGrid,
+                                double(j) / kGrid);
         const double s = score(patch, b);
         if (s < best || (s == best && t < bestTriangle)) {
           best = s, bestTriangle = t, bestBary = b, bestPatch = patch;
@@ -37,8 +38,9 @@ SurfacePoint snapToDensityMinimum(const Mesh& mesh, const CostDensity& density, 
   for (double step = 1.0 / kGrid; step > 1e-9; step *= 0.5) {
     for (bool moved = true; moved;) {
       moved = false;
-      for (const auto& d : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1),
-                            Eigen::Vector2d(0, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(-1, 1)}) {
+      for (const auto& d :
+           {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1),
+            Eigen::Vector2d(0, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(-1, 1)}) {
         const double b1 = bestBary[1] + step * d[0], b2 = bestBary[2] + step * d[1];
         if (b1 < 0.0 || b2 < 0.0 || b1 + b2 > 1.0) continue;
         const Eigen::Vector3d b(1.0 - b1 - b2, b1, b2);

@@ -1,10 +1,6 @@
 // Refined curves (ALGORITHMS.md section 8) against the generators' analytic ground truth:
 // molar fissures with two seeds each, the whole curve resampled at L / 10, with and without
 // height noise; seeds at surface points are passed exactly.
-#include "core/feature/feature_tracer.h"
-#include "core/sample/crease_block_generator.h"
-#include "core/sample/molar_generator.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+
+#include "core/feature/feature_tracer.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/molar_generator.h"
 
 namespace meshwire::core {
 namespace {
@@ -35,7 +35,8 @@ std::vector<Vec3> resample(const std::vector<Vec3>& points, double spacing) {
   for (size_t i = 0; i + 1 < points.size(); ++i) {
     const double len = (points[i + 1] - points[i]).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing)));
-    for (int s = 0; s < steps; ++s) out.push_back(points[i] + (points[i + 1] - points[i]) * (double(s) / steps));
+    for (int s = 0; s < steps; ++s)
+      out.push_back(points[i] + (points[i + 1] - points[i]) * (double(s) / steps));
   }
   if (!points.empty()) out.push_back(points.back());
   return out;
@@ -116,9 +117,10 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     if (!traced.refined) continue;
     const Deviation raw = deviation(pathPoints(mesh, traced.trace.vertexPath), line, closed, L);
     const Deviation refined = deviation(traced.refined->positions(), line, closed, L);
-    std::printf("noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms)\n",
-                noise, sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean,
-                refined.max, traced.refineMs);
+    std::printf(
+        "noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms)\n",
+        noise, sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
+        traced.refineMs);
     score.raw.mean = std::max(score.raw.mean, raw.mean);
     score.raw.max = std::max(score.raw.max, raw.max);
     score.refined.mean = std::max(score.refined.mean, refined.mean);
@@ -136,8 +138,9 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
 TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
   for (double noise : {0.0, 0.05, 0.10}) {
     const MolarScore s = scoreMolar(noise, DensityInterpolation::Smooth);
-    std::printf("noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean %.3f max %.3f\n",
-                noise, s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
+    std::printf(
+        "noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean %.3f max %.3f\n", noise,
+        s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
     EXPECT_TRUE(s.costNeverAbove);
     if (noise == 0.0) {
       EXPECT_LE(s.refined.mean, s.raw.mean);
@@ -200,11 +203,15 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
     ASSERT_TRUE(traced.refined.has_value());
     const Deviation raw = deviation(pathPoints(mesh, traced.trace.vertexPath), line, closed, L);
     const Deviation refined = deviation(traced.refined->positions(), line, closed, L);
-    std::printf("irregular block %-20s edge path mean %.4f max %.4f | refined mean %.4f max %.4f (%.1f ms)\n",
-                sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
-                traced.refineMs);
+    std::printf(
+        "irregular block %-20s edge path mean %.4f max %.4f | refined mean %.4f max %.4f (%.1f "
+        "ms)\n",
+        sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
+        traced.refineMs);
     EXPECT_LE(refined.mean, 0.05) << sample.featureNames[f];
-    if (!closed) EXPECT_LE(refined.max, 0.25) << sample.featureNames[f];
+    if (!closed) {
+      EXPECT_LE(refined.max, 0.25) << sample.featureNames[f];
+    }
     RecordProperty(sample.featureNames[f] + "_refined_max_L", std::to_string(refined.max));
     EXPECT_LE(traced.refined->cost, traced.refined->edgePathCost * (1 + 1e-12));
     ++checked;

@@ -118,8 +118,8 @@ TEST(PathRefiner, TwoRegionPlaneRefractsBySnellsLaw) {
   auto rho = [&](const Vec3& p) { return p.y() > y0 + 1e-12 ? n2 : n1; };
   const auto density = makeFunctionDensity(mesh, rho);
   const SurfacePoint a = pointAt(mesh, 0.12, 0.08), b = pointAt(mesh, 0.83, 0.94);
-  const auto path = graphPath(mesh, weightsOf(mesh, rho), a.nearestCorner(mesh),
-                              b.nearestCorner(mesh));
+  const auto path =
+      graphPath(mesh, weightsOf(mesh, rho), a.nearestCorner(mesh), b.nearestCorner(mesh));
   // Converged tightly (the interactive defaults stop earlier, at a relative gain of 1e-7).
   RefineOptions options;
   options.bandRings = 2;
@@ -152,7 +152,9 @@ TEST(PathRefiner, TwoRegionPlaneRefractsBySnellsLaw) {
 
 TEST(PathRefiner, RaisingKLowersTheGraphCostMonotonicallyTowardTheLimit) {
   const Mesh mesh = plane(10, 0.2);
-  auto rho = [](const Vec3& p) { return 1.0 + 3.0 * std::exp(-40.0 * std::pow(p.y() - p.x() * p.x(), 2)); };
+  auto rho = [](const Vec3& p) {
+    return 1.0 + 3.0 * std::exp(-40.0 * std::pow(p.y() - p.x() * p.x(), 2));
+  };
   const auto density = makeFunctionDensity(mesh, rho);
   const SurfacePoint a = pointAt(mesh, 0.05, 0.5), b = pointAt(mesh, 0.95, 0.2);
   const auto path =
@@ -184,8 +186,7 @@ TEST(CostDensity, EdgeExactIntegratesEveryEdgeToItsWeight) {
   const Mesh mesh = plane(6, 0.2);
   MeshFields fields(mesh);
   const FieldSet& set = fields.update();
-  const auto density =
-      makeCostDensity(mesh, set, CostOptions{}, DensityInterpolation::EdgeExact);
+  const auto density = makeCostDensity(mesh, set, CostOptions{}, DensityInterpolation::EdgeExact);
   PathRefiner refiner(mesh, *density);
   for (VertexId u = 0; u < mesh.vertexCount(); ++u)
     for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
