@@ -11,8 +11,6 @@
 
 class vtkIdList;
 
-namespace meshwire::vtk {
-
 // Input: a triangle mesh, ideally the output of vtkMeshWireCostFilter (its weights are reused;
 // otherwise the fields are computed with default options). Seeds are MESH vertex ids, i.e. the
 // input's point ids (the CLI converts file ids with LoadedMesh::toVertex). Livelane treats the
@@ -38,6 +36,10 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   vtkSetMacro(Closed, bool);
   vtkGetMacro(Closed, bool);
   vtkBooleanMacro(Closed, bool);
+  // Snap every seed (livelane: every cursor vertex) first, as `trace --snap` does.
+  vtkSetMacro(Snap, bool);
+  vtkGetMacro(Snap, bool);
+  vtkBooleanMacro(Snap, bool);
   // A core::SmoothMode: 0 none (default), 1 bspline, 2 seed-spline.
   vtkSetClampMacro(SmoothMode, int, 0, 2);
   vtkGetMacro(SmoothMode, int);
@@ -65,13 +67,12 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   vtkSmartPointer<vtkIdList> Seeds;
   int Method = 1;
   bool Closed = false;
+  bool Snap = false;
   int SmoothMode = 0;
   double SampleSpacing = 0.0;
   double WindowEdges = 8.0;
   double Window = 0.0;
   bool UseAbsoluteWindow = false;
-  std::shared_ptr<MeshState> Cache;
+  std::shared_ptr<meshwire::vtk::MeshState> Cache;
   int MeshBuilds = 0;
 };
-
-}  // namespace meshwire::vtk

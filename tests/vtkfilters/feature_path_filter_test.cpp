@@ -53,10 +53,10 @@ core::LoadedMesh cubeWithDuplicate() {
 
 struct Chain {
   core::LoadedMesh loaded = cubeWithDuplicate();
-  vtkNew<vtk::vtkMeshWireCurvatureFilter> curvature;
-  vtkNew<vtk::vtkMeshWireBlurFilter> blur;
-  vtkNew<vtk::vtkMeshWireCostFilter> cost;
-  vtkNew<vtk::vtkMeshWireFeaturePathFilter> path;
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
+  vtkNew<vtkMeshWireBlurFilter> blur;
+  vtkNew<vtkMeshWireCostFilter> cost;
+  vtkNew<vtkMeshWireFeaturePathFilter> path;
   vtkNew<test::ErrorObserver> errors;
   Chain() {
     curvature->SetInputData(vtk::toPolyData(loaded));
@@ -177,7 +177,7 @@ TEST(TraceExport, LivelaneAutomaticSeedsAreKind2) {
   const core::TraceResult result = core::traceFeature(mesh, fields, trace);
   ASSERT_TRUE(result.found) << result.noPathReason;
   ASSERT_FALSE(result.autoSeeds.empty());
-  const vtk::ExportFeature feature = vtk::exportFeatureOf(result, trace.method);
+  const vtk::ExportFeature feature = vtk::exportFeatureOf(result.feature);
   EXPECT_EQ(feature.method, 2);
   ASSERT_EQ(feature.seedPositions.size(), result.autoSeeds.size() + 2);
   EXPECT_EQ(feature.seedKinds.front(), 1);
