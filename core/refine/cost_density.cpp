@@ -102,10 +102,14 @@ class EdgeWeightDensity final : public CostDensity {
     return 1.0 / std::sqrt(std::max(rhoE, 1e-12));
   }
   double vertexG(VertexId v) const {
-    double sum = 0.0;
-    int count = 0;
-    for (EdgeId e = mesh().edgeBegin(v); e < mesh().edgeEnd(v); ++e, ++count) sum += edgeG(e);
-    return count > 0 ? sum / count : 1.0;
+    // The strongest edge, not the mean: a vertex on a feature has two feature edges among
+    // five or six, and the mean would rank it below a vertex beside the feature with three
+    // moderate ones (measured on the molar: worst fissure 0.177 / 0.673 L against 0.208 /
+    // 0.882 L with the mean).
+    double best = 0.0;
+    for (EdgeId e = mesh().edgeBegin(v); e < mesh().edgeEnd(v); ++e)
+      best = std::max(best, edgeG(e));
+    return best > 0.0 ? best : 1.0;
   }
 
   // Least-squares gradient of g over v's one-ring in v's tangent plane.

@@ -20,11 +20,11 @@ enum class DensityInterpolation {
   // g(x) = sum_e w_e g_e / sum_e w_e with w_e = lambda_i lambda_j for the edge (i, j):
   // exactly g_e on every edge, so an edge's integral of rho is its graph weight W exactly.
   EdgeExact,
-  // Quadratic (P2) Lagrange interpolation through the three vertex values (mean g of the
+  // Quadratic (P2) Lagrange interpolation through the three vertex values (largest g of the
   // vertex's edges) and the three edge values at the midpoints, clamped to their range: its
   // maximum may lie between nodes, so a feature between vertices is found between them.
   Quadratic,
-  // g(x) = sum_k lambda_k (g_k + grad g_k . (x - p_k) / 2) over the corners, g_k the mean g of
+  // g(x) = sum_k lambda_k (g_k + grad g_k . (x - p_k) / 2) over the corners, g_k the largest g of
   // the vertex's edges and grad g_k its least-squares gradient over the one-ring: the mean of
   // the linear and the gradient-extrapolated interpolants, exact for every quadratic field
   // (their errors are equal and opposite), so a ridge between vertices is found between them.

@@ -219,7 +219,7 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
   EXPECT_EQ(checked, 5);
 }
 
-// Snapping with refinement: seeds two rings off the feature climb to a feature vertex (the
+// Snapping with refinement: seeds one to two L off the feature climb to a feature vertex (the
 // paper's hill-climb), then move to the least-rho point of its fan.
 TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
   struct Case {
@@ -259,7 +259,8 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
       std::printf("snap %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f L\n",
                   c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff);
-      EXPECT_LE(pointOff, std::max(vertexOff, 1e-9)) << c.sample.featureNames[f];
+      // The target: a snapped seed lies at most 0.1 L from the analytic feature line.
+      EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
       RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
     }
   }
