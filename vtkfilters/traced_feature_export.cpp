@@ -9,6 +9,7 @@ namespace meshwire::vtk {
 ExportFeature toExportFeature(const core::TracedFeature& feature) {
   ExportFeature out = exportFeatureOf(feature.trace.feature);
   if (feature.smoothed) out.smoothed = exportCurveOf(*feature.smoothed, out);
+  if (feature.refined) out.refined = exportCurveOf(*feature.refined, out);
   return out;
 }
 
@@ -18,6 +19,7 @@ ExportParameters exportParameters(const core::FieldOptions& fields,
   parameters.fields = fields;
   if (request.windowRadius > 0) parameters.window = request.windowRadius;
   parameters.smooth = core::smoothModeName(request.smooth.mode);
+  parameters.refine = core::toString(request.refine.mode);
   return parameters;
 }
 

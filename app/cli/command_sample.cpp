@@ -18,11 +18,14 @@ struct SampleArgs {
   std::optional<int> resolution;
   uint32_t seed = 1;
   std::optional<double> noise;
+  bool irregular = false;
 };
 
 nlohmann::json runSample(const SampleArgs& args) {
   if (args.noise && args.kind != "scan-part")
     throw CliError(kUsage, "--noise applies to scan-part only");
+  if (args.irregular && args.kind != "crease-block")
+    throw CliError(kUsage, "--irregular applies to crease-block only");
   core::SampleMesh sample;
   try {
     if (args.kind == "molar") {
@@ -40,6 +43,7 @@ nlohmann::json runSample(const SampleArgs& args) {
       core::CreaseBlockOptions options;
       if (args.resolution) options.resolution = *args.resolution;
       options.seed = args.seed;
+      options.irregular = args.irregular;
       sample = core::generateCreaseBlock(options);
     }
   } catch (const core::InvalidArgument& e) {
@@ -75,6 +79,8 @@ void registerSample(CLI::App& app, CommandRunner& runner) {
   command->add_option("--seed", args->seed, "random seed of the small jitter")->capture_default_str();
   command->add_option("--noise", args->noise,
                       "scan-part: height noise, standard deviation in mean edge lengths (0-1)");
+  command->add_flag("--irregular", args->irregular,
+                   "crease-block: shear the side strip's rows so triangles meet the creases at angles");
   command->callback([&runner, args] { runner = [args] { return runSample(*args); }; });
 }
 

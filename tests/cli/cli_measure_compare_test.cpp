@@ -89,7 +89,8 @@ class CliMeasureCompare : public testing::Test {
     roof_ = writeBytes(dir_ + "/roof.off", kRoof);
     roofLine_ = writeBytes(dir_ + "/roof_line.vtp", kRoofLine);
     stripTrace_ = dir_ + "/strip.vtp";
-    ok(runCli({"trace", strip_, "--seeds", "0,3", "-o", stripTrace_}));
+    // The edge path only (--refine none): the hand-worked figures below are of the raw path.
+    ok(runCli({"trace", strip_, "--seeds", "0,3", "--refine", "none", "-o", stripTrace_}));
   }
   static std::string dir_, strip_, roof_, roofLine_, stripTrace_;
 };
