@@ -14,7 +14,8 @@
 #include <cmath>
 
 #include "core/mesh/errors.h"
-#include "vtkfilters/mesh_file_checks.h"
+#include "core/io/file_checks.h"
+#include "core/io/vtk_format_checks.h"
 #include "vtkfilters/vtk_error_capture.h"
 
 namespace meshwire::vtk {
@@ -47,8 +48,8 @@ std::vector<FeatureLine> readFeatureLines(const std::string& path) {
 }
 
 FeatureFile readFeatureFile(const std::string& path) {
-  const uint64_t size = checkReadableFile(path);
-  validateVtp(path, size);
+  const uint64_t size = core::io::checkReadableFile(path);
+  core::io::validateVtp(path, size);
   vtkSmartPointer<vtkPolyData> data;
   {
     ScopedVtkErrorCapture capture;
