@@ -47,6 +47,7 @@ void vtkMeshWireFeaturePathFilter::PrintSelf(ostream& os, vtkIndent indent) {
      << core::toString(static_cast<core::WrapMethod>(Method)) << ")\n";
   os << indent << "Closed: " << (Closed ? "On" : "Off") << "\n";
   os << indent << "Snap: " << (Snap ? "On" : "Off") << "\n";
+  os << indent << "Refine: " << core::toString(static_cast<core::RefineMode>(Refine)) << "\n";
   os << indent << "SmoothMode: " << SmoothMode << " ("
      << core::smoothModeName(static_cast<core::SmoothMode>(SmoothMode)) << ")\n";
   os << indent << "SampleSpacing: " << SampleSpacing << "\n";
@@ -94,7 +95,8 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     request.closed = Closed;
     request.cursorMode = request.method == core::WrapMethod::Livelane;
     request.snap = Snap;
-    request.snapOptions.wd = options.cost.wd;
+    request.refine.mode = static_cast<core::RefineMode>(Refine);
+    request.cost = options.cost;
     request.windowRadius = UseAbsoluteWindow ? Window : WindowEdges * mesh.meanEdgeLength();
     request.smooth.mode = static_cast<core::SmoothMode>(SmoothMode);
     if (SampleSpacing > 0) request.smooth.sampleSpacing = SampleSpacing;
@@ -127,6 +129,7 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     if (UseAbsoluteWindow) parameters.window = Window;
     parameters.windowEdges = WindowEdges;
     parameters.smooth = core::smoothModeName(request.smooth.mode);
+    parameters.refine = core::toString(request.refine.mode);
     vtkSmartPointer<vtkPolyData> lines =
         buildFeaturePolyData(mesh, fileIds, fields.bac, {feature}, parameters);
     output->ShallowCopy(lines);

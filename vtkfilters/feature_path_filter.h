@@ -36,6 +36,10 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   vtkSetMacro(Closed, bool);
   vtkGetMacro(Closed, bool);
   vtkBooleanMacro(Closed, bool);
+  // A core::RefineMode: 0 none, 1 feature (default, as `trace --refine feature`): the
+  // feature-cost refinement off the edge graph (ALGORITHMS.md section 8), a Kind 2 cell.
+  vtkSetClampMacro(Refine, int, 0, 1);
+  vtkGetMacro(Refine, int);
   // Snap every seed (livelane: every cursor vertex) first, as `trace --snap` does.
   vtkSetMacro(Snap, bool);
   vtkGetMacro(Snap, bool);
@@ -68,6 +72,7 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   int Method = 1;
   bool Closed = false;
   bool Snap = false;
+  int Refine = 1;
   int SmoothMode = 0;
   double SampleSpacing = 0.0;
   double WindowEdges = 8.0;

@@ -55,7 +55,6 @@ vtkIdType vtkMeshWireSnapper::Snap(vtkPolyData* mesh, vtkIdType vertex, vtkIdLis
     if (Radius > 0) snap.radius = Radius;
     snap.hops = Hops;
     snap.coarseToFine = CoarseToFine;
-    snap.wd = options.cost.wd;
     const core::SnapResult result =
         core::snapVertex(state->mesh(), fields, static_cast<core::VertexId>(vertex), snap);
     if (trajectory)

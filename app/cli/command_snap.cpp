@@ -17,7 +17,7 @@ struct SnapCommandArgs {
 
 nlohmann::json runSnap(const SnapCommandArgs& args) {
   const core::FieldOptions options = args.fields.toOptions();
-  const core::SnapOptions snapOptions = args.snap.toOptions(options);
+  const core::SnapOptions snapOptions = args.snap.toOptions();
   Stopwatch clock;
   const core::LoadedMesh loaded = loadMesh(args.path);
   const double loadMs = clock.ms();

@@ -137,7 +137,7 @@ nlohmann::json runTrace(const TraceArgs& args) {
   request.smooth.sampleSpacing = args.sampleSpacing;
   request.closed = args.closed;
   request.snap = args.snap;
-  request.snapOptions = args.snapArgs.toOptions(fieldOptions);
+  request.snapOptions = args.snapArgs.toOptions();
   try {
     request.refine.mode = core::parseRefineMode(args.refine);
   } catch (const core::InvalidArgument& e) {

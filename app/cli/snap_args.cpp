@@ -17,7 +17,7 @@ void SnapArgs::addTo(CLI::App& command) {
       ->capture_default_str();
 }
 
-core::SnapOptions SnapArgs::toOptions(const core::FieldOptions& fields) const {
+core::SnapOptions SnapArgs::toOptions() const {
   core::SnapOptions options;
   try {
     options.strategy = core::parseSnapStrategy(strategy);
@@ -31,7 +31,6 @@ core::SnapOptions SnapArgs::toOptions(const core::FieldOptions& fields) const {
   options.radiusEdges = radiusEdges;
   options.hops = hops;
   options.coarseToFine = rule != "paper";
-  options.wd = fields.cost.wd;
   return options;
 }
 

@@ -20,7 +20,7 @@ struct SnapArgs {
   std::string rule = "coarse-to-fine";  // or "paper": the hill-climb on F alone
 
   void addTo(CLI::App& command);
-  core::SnapOptions toOptions(const core::FieldOptions& fields) const;
+  core::SnapOptions toOptions() const;
 };
 
 }  // namespace meshwire::cli

@@ -190,7 +190,7 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
         const Vec3 b = mesh.point(c.v) - mesh.point(u);
         const double fd =
             fields.bac[c.v] > fields.bac[u] ? 1.0 + cosine(a, b) : 1.0 + cosine(a, -b);
-        cost = fv + options.wd * fd;
+        cost = fv + fields.wd * fd;
       }
       if (cost > bestCost || (cost == bestCost && c.v < best)) {
         bestCost = cost;

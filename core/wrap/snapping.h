@@ -28,9 +28,9 @@ struct SnapOptions {
   // 1-ring BAC is exactly 0 a few rings off a crease on flat faces, and weak curvature
   // elsewhere then pulls the climb away; the guide field reaches those starts.
   bool coarseToFine = true;
-  // eq. 5's direction weight for candidates that are not neighbours of u; neighbours use
-  // eq. 5 of their edge as the fields define it (FieldSet::cost if stored, else edgeCost()).
-  double wd = Eq5Weights{}.wd;
+  // Candidates that are not neighbours of u are scored with eq. 5's weights as the fields
+  // hold them (FieldSet derives from Eq5Weights: one place for wz, wd, wg); neighbours use
+  // eq. 5 of their edge (FieldSet::cost if stored, else edgeCost()).
 };
 
 struct SnapResult {

@@ -52,7 +52,6 @@ core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, 
   request.method = method;
   request.closed = closed;
   request.snap = snap;
-  request.snapOptions.wd = options.cost.wd;
   request.windowRadius = 8.0 * mesh.meanEdgeLength();
   request.cursorMode = method == core::WrapMethod::Livelane;
   core::FeatureTracer tracer(mesh, set, request);

@@ -132,8 +132,9 @@ def test_a_plain_vtk_pipeline_matches_the_cli(cli, samples, tmp_path):
     pts = np.array([back.GetOutput().GetPoint(i) for i in _cell_points(back.GetOutput(), 0, 0)])
     assert np.linalg.norm(np.diff(pts, axis=0), axis=1).sum() == pytest.approx(expected["length"], rel=1e-6)
     # The measure command reads what the Python pipeline wrote.
+    # Both refine by default (Kind 2), and measure reads the refined curve where there is one.
     measured = cli("measure", ply, out)["features"][0]
-    assert measured["length"] == pytest.approx(expected["length"], rel=1e-6)
+    assert measured["length"] == pytest.approx(expected["refined_length"], rel=1e-6)
     assert measured["seeds"] == 3
 
 

@@ -150,8 +150,7 @@ class AppControllerTest : public QObject {
     // Vertices a few edges beside the fissures: snapping must climb onto them.
     const core::Mesh& mesh = doc().mesh();
     const core::FieldSet& fields = doc().fields();
-    core::SnapOptions options = doc().toolSettings().snapOptions;
-    options.wd = doc().fieldOptions().cost.wd;
+    const core::SnapOptions options = doc().toolSettings().snapOptions;
     int moved = 0, checked = 0;
     for (VertexId v = 0; v < mesh.vertexCount() && moved < 12; v += 37) {
       if (!pickable(v)) continue;

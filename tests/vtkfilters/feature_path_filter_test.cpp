@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include "core/feature/feature_tracer.h"
 #include "core/smooth/feature_spline.h"
 #include "core/wrap/live_path.h"
 #include "tests/support/test_meshes.h"
@@ -78,6 +79,7 @@ TEST(FeaturePathFilter, EqualsCoreTraceAndReusesTheFields) {
   Chain chain;
   const int a = 0, b = chain.loaded.mesh.vertexCount() / 2, c = chain.loaded.mesh.vertexCount() - 2;
   chain.seeds({a, b, c});
+  chain.path->SetRefine(0);  // the raw path alone; the refined curve has its own test
   chain.path->Update();
   ASSERT_TRUE(chain.errors->errors.empty()) << chain.errors->all();
 
@@ -120,11 +122,47 @@ TEST(FeaturePathFilter, EqualsCoreTraceAndReusesTheFields) {
             static_cast<double>(chain.loaded.toFileId(c)));
 }
 
+TEST(FeaturePathFilter, RefinementIsTheTraceCommandsKind2Curve) {
+  Chain chain;
+  const int a = 3, b = chain.loaded.mesh.vertexCount() - 5;
+  chain.seeds({a, b});
+  chain.path->Update();  // Refine defaults to feature, as `trace` does
+  ASSERT_TRUE(chain.errors->errors.empty()) << chain.errors->all();
+  core::FieldOptions options;
+  options.cost.mode = core::CostMode::Paper;
+  core::MeshFields direct(chain.loaded.mesh, options);
+  core::FeatureRequest request;
+  request.refine.mode = core::RefineMode::Feature;
+  request.cost = options.cost;
+  core::FeatureTracer tracer(chain.loaded.mesh, direct.update(), request);
+  const core::TracedFeature expected = tracer.trace(std::vector<core::VertexId>{a, b});
+  ASSERT_TRUE(expected.refined.has_value());
+
+  vtkPolyData* out = chain.path->GetOutput();
+  ASSERT_EQ(out->GetNumberOfLines(), 2);
+  const std::vector<double> kinds = values(out->GetCellData()->GetArray("Kind"));
+  const auto refined = std::find(kinds.begin(), kinds.end(), 2.0);
+  ASSERT_NE(refined, kinds.end());
+  vtkNew<vtkIdList> ids;
+  out->GetCellPoints(static_cast<vtkIdType>(refined - kinds.begin()), ids);
+  ASSERT_EQ(static_cast<size_t>(ids->GetNumberOfIds()), expected.refined->points.size());
+  for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) {
+    double p[3];
+    out->GetPoint(ids->GetId(i), p);
+    const core::Vec3& q = expected.refined->points[static_cast<size_t>(i)].position;
+    EXPECT_NEAR((core::Vec3(p[0], p[1], p[2]) - q).norm(), 0.0, 1e-9) << i;
+  }
+  auto* refine = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("param.refine"));
+  ASSERT_NE(refine, nullptr);
+  EXPECT_EQ(refine->GetValue(0), "feature");
+}
+
 TEST(FeaturePathFilter, SmoothingAddsAPinnedCurve) {
   Chain chain;
   const int a = 0, b = chain.loaded.mesh.vertexCount() - 2;
   chain.seeds({a, b});
   chain.path->SetSmoothMode(static_cast<int>(core::SmoothMode::BSpline));
+  chain.path->SetRefine(0);  // the spline of the edge path itself
   chain.path->Update();
   ASSERT_TRUE(chain.errors->errors.empty()) << chain.errors->all();
   vtkPolyData* out = chain.path->GetOutput();

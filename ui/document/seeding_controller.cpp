@@ -53,9 +53,7 @@ core::SnapResult SeedingController::snap(VertexId picked) const {
     none.trajectory = {picked};
     return none;
   }
-  core::SnapOptions options = tools_.snapOptions;
-  options.wd = session_.fieldOptions().cost.wd;
-  return core::snapVertex(session_.mesh(), session_.fields(), picked, options);
+  return core::snapVertex(session_.mesh(), session_.fields(), picked, tools_.snapOptions);
 }
 
 core::LivePath* SeedingController::editorFor(int index) {

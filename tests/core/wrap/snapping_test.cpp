@@ -74,7 +74,8 @@ TEST(Snapping, HopsUsesTheEq5CostOnNonAdjacentPairs) {
   EXPECT_EQ(r.trajectory, (Path{12, 14}));
   // With wd = 0 the pair cost is F alone (0.098) and the adjacent (2, 3) wins; (2, 3) has
   // no larger potential within two hops.
-  SnapResult r0 = snapVertex(mesh, f, 12, {.strategy = SnapStrategy::Hops, .hops = 2, .wd = 0.0});
+  f.wd = 0.0;  // the weights live in the fields
+  SnapResult r0 = snapVertex(mesh, f, 12, {.strategy = SnapStrategy::Hops, .hops = 2});
   EXPECT_EQ(r0.trajectory, (Path{12, 17}));
 }
 
