@@ -238,12 +238,14 @@ int run(int argc, char** argv) {
   }
 
   int status = 0;
-  if (args.benchDrag > 0) {
+  // A benchmark mode prints its JSON (and writes it to --bench-out); exit 3 without fields.
+  auto runBench = [&](int moves, auto bench) {
+    if (moves <= 0) return true;
     if (!controller.document().fieldsReady()) {
       std::cerr << "meshwire: no fields to benchmark\n";
-      return 3;
+      return false;
     }
-    const nlohmann::json result = meshwire::app::runDragBench(controller, args.benchDrag);
+    const nlohmann::json result = bench(controller, moves);
     std::cout << result.dump(2) << "\n";
     if (!args.benchOut.empty()) {
       std::ofstream out(args.benchOut);
@@ -253,23 +255,11 @@ int run(int argc, char** argv) {
         status = 5;
       }
     }
-  }
-  if (args.benchHover > 0) {
-    if (!controller.document().fieldsReady()) {
-      std::cerr << "meshwire: no fields to benchmark\n";
-      return 3;
-    }
-    const nlohmann::json result = meshwire::app::runHoverBench(controller, args.benchHover);
-    std::cout << result.dump(2) << "\n";
-    if (!args.benchOut.empty()) {
-      std::ofstream out(args.benchOut);
-      out << result.dump(2) << "\n";
-      if (!out) {
-        std::cerr << "meshwire: cannot write " << args.benchOut << "\n";
-        status = 5;
-      }
-    }
-  }
+    return true;
+  };
+  if (!runBench(args.benchDrag, meshwire::app::runDragBench) ||
+      !runBench(args.benchHover, meshwire::app::runHoverBench))
+    return 3;
   if (!args.dumpSession.empty() &&
       !controller.saveSession(QString::fromStdString(args.dumpSession))) {
     std::cerr << "meshwire: cannot write " << args.dumpSession << "\n";
