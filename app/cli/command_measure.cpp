@@ -12,6 +12,7 @@
 #include "cli_support.h"
 #include "core/fields/mesh_fields.h"
 #include "core/measure/curve_measure.h"
+#include "core/measure/measured_curve.h"
 #include "core/mesh/errors.h"
 #include "core/sample/atomic_file.h"
 #include "core/smooth/closest_point.h"
@@ -179,26 +180,21 @@ nlohmann::json featureJson(const Measured& m) {
 }
 
 void writeCsv(const std::string& path, const std::vector<Measured>& features) {
-  std::string text =
-      "feature_id,kind,point,mesh_vertex_id,arc_length [model units],x [model units],"
-      "y [model units],z [model units],ac [normalised 0-1],bac [normalised 0-1],"
-      "turning_angle [deg]\n";
-  char buffer[512];
+  std::vector<core::MeasuredCurve> curves;
   for (const Measured& m : features) {
-    const vtk::FeatureLine& line = *m.line;
-    for (size_t i = 0; i < line.points.size(); ++i) {
-      const core::Vec3& p = line.points[i];
-      std::snprintf(buffer, sizeof buffer,
-                    "%d,%s,%zu,%lld,%.17g,%.17g,%.17g,%.17g,%.9g,%.9g,%.17g\n", line.featureId,
-                    curveName(line.kind), i, static_cast<long long>(m.meshVertex[i]), m.arc[i],
-                    p.x(), p.y(), p.z(), m.ac[i], m.bac[i], m.turning[i] * kDegrees);
-      text += buffer;
-    }
+    core::MeasuredCurve c;
+    c.featureId = m.line->featureId;
+    c.curve = curveName(m.line->kind);
+    c.closed = m.closed;
+    c.points = m.line->points;
+    c.meshVertex = m.meshVertex;
+    c.arc = m.arc;
+    c.ac = m.ac;
+    c.bac = m.bac;
+    c.turning = m.turning;
+    curves.push_back(std::move(c));
   }
-  core::writeFileAtomically(path, [&](std::FILE* file) {
-    if (std::fwrite(text.data(), 1, text.size(), file) != text.size())
-      throw core::IoError(path + ": write failed");
-  });
+  core::writeMeasurementCsv(path, curves);
 }
 
 nlohmann::json runMeasure(const MeasureArgs& args) {

@@ -51,6 +51,7 @@ struct Args {
   bool finishTrace = false;
   bool closeTrace = false;
   std::optional<bool> snap;  // --snap / --no-snap: the tools panel's snapping
+  bool colorLinesByBac = false;
   int benchDrag = 0;
   int benchHover = 0;
   double zoom = 1.0;
@@ -99,6 +100,8 @@ int run(int argc, char** argv) {
   cli.add_flag_function(
       "--snap,!--no-snap", [&](int64_t count) { args.snap = count > 0; },
       "Snap the cursor to features (the default) or not, as `meshwire-cli trace --snap`");
+  cli.add_flag("--color-lines-by-bac", args.colorLinesByBac,
+               "Colour the feature lines by BAC along them (Features panel)");
   cli.add_option("--color-by", args.colorBy,
                  "Point array to colour by (AC, BAC, FeatureMask, "
                  "RGB, or empty for plain)");
@@ -185,11 +188,12 @@ int run(int argc, char** argv) {
     }
   }
   controller.waitForFields();
-  if (!args.method.empty() || args.snap) {
+  if (!args.method.empty() || args.snap || args.colorLinesByBac) {
     try {
       auto tools = controller.document().toolSettings();
       if (!args.method.empty()) tools.method = meshwire::core::parseWrapMethod(args.method);
       if (args.snap) tools.snap = *args.snap;
+      tools.colorLinesByBac = tools.colorLinesByBac || args.colorLinesByBac;
       controller.document().setToolSettings(tools);
       controller.toolsPanel()->setSettings(tools);
     } catch (const std::exception& e) {

@@ -3,6 +3,8 @@
 // and redo the state after it. Headless: no Qt event loop, no display.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/fields/mesh_fields.h"
 #include "tests/document/document_test_util.h"
 
@@ -179,6 +181,35 @@ TEST_F(DocumentEdits, UndoLastSeedAndCancel) {
   EXPECT_TRUE(document_.features().empty());
   ASSERT_TRUE(document_.undo());
   EXPECT_EQ(document_.features()[0].core(), three);
+}
+
+}  // namespace
+}  // namespace meshwire
+
+namespace meshwire {
+namespace {
+
+TEST_F(DocumentEdits, MeasurementsAlongAFeatureAndTheirCsv) {
+  const core::FeaturePath feature = traced();
+  const auto m = document_.measureFeature(0);
+  ASSERT_TRUE(m);
+  const std::vector<VertexId> path = feature.path();
+  ASSERT_EQ(m->points.size(), path.size());
+  EXPECT_NEAR(m->arc.back(), document_.featureLength(0), 1e-9);
+  for (size_t i = 0; i < path.size(); ++i) {
+    EXPECT_EQ(m->bac[i], document_.fields().bac[static_cast<size_t>(path[i])]);
+    EXPECT_EQ(m->meshVertex[i], molar_.toFileId(path[i]));
+  }
+  EXPECT_EQ(m->turning.front(), 0.0);  // an open curve's ends do not turn
+  const std::string csv = ::testing::TempDir() + "/measurements.csv";
+  document_.exportMeasurementCsv(csv);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("feature_id,kind,point,mesh_vertex_id,arc_length [model units]", 0), 0u);
+  size_t rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, path.size());
 }
 
 }  // namespace

@@ -119,6 +119,11 @@ AppController::AppController(MainWindow* window)
                                                       tr("VTK PolyData (*.vtp)"));
     if (!path.isEmpty()) exportRegion(path);
   });
+  connect(features_, &FeaturesPanel::exportMeasurementsRequested, this, [this](int feature) {
+    const QString path = QFileDialog::getSaveFileName(window_, tr("Export measurements"),
+                                                      QString(), tr("CSV (*.csv)"));
+    if (!path.isEmpty()) exportMeasurements(path, feature);
+  });
   connect(window_, &MainWindow::meshLoaded, this, [this](vtkPolyData*) { computeFields(); });
   connect(window_, &MainWindow::exportVtpRequested, this,
           [this](const QString& path) { exportVtp(path); });
@@ -363,6 +368,15 @@ bool AppController::exportRegion(const QString& path) {
     window_->reportStatus(tr("Region of %1 triangles written to %2")
                               .arg(document_.selectedRegion().size())
                               .arg(path));
+  return ok;
+}
+
+bool AppController::exportMeasurements(const QString& path, int feature) {
+  const bool ok = guarded(tr("Export measurements %1").arg(path), [&] {
+    document_.exportMeasurementCsv(path.toStdString(),
+                                   feature >= 0 ? std::vector<int>{feature} : std::vector<int>{});
+  });
+  if (ok) window_->reportStatus(tr("Measurements written to %1").arg(path));
   return ok;
 }
 

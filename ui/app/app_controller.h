@@ -49,6 +49,8 @@ class AppController : public QObject {
 
   bool exportVtp(const QString& path);
   bool exportRegion(const QString& path);
+  // The measurement CSV of one feature (-1: all), as `meshwire-cli measure --csv` writes it.
+  bool exportMeasurements(const QString& path, int feature = -1);
   bool saveSession(const QString& path);
   // Opens the session's mesh (unless it is the current one), its parameters and features.
   bool loadSession(const QString& path, bool synchronous = false);

@@ -205,6 +205,24 @@ std::optional<core::SmoothedCurve> Document::smoothedCurve(int index) const {
   return cache.curve;
 }
 
+std::optional<core::MeasuredCurve> Document::measureFeature(int index) const {
+  if (!hasMesh() || !fieldsReady() || !features_.valid(index)) return std::nullopt;
+  const Feature& feature = features_.at(index);
+  if (feature.seeds.size() < 2) return std::nullopt;
+  return core::measureVertexPath(mesh(), fields(), feature.path(), feature.closed, index,
+                                 loadedMesh().fileIdOfVertex);
+}
+
+void Document::exportMeasurementCsv(const std::string& path, std::vector<int> which) const {
+  if (which.empty())
+    for (int i = 0; i < features_.size(); ++i) which.push_back(i);
+  std::vector<core::MeasuredCurve> curves;
+  for (int i : which)
+    if (auto m = measureFeature(i)) curves.push_back(std::move(*m));
+  if (curves.empty()) throw core::InvalidArgument("no feature to measure");
+  core::writeMeasurementCsv(path, curves);
+}
+
 void Document::setFeatures(std::vector<Feature> features) {
   seeding_.clearHover();
   features_.replaceAll(std::move(features));

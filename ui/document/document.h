@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/measure/measured_curve.h"
 #include "core/smooth/feature_spline.h"
 #include "ui/document/feature.h"
 #include "ui/document/feature_list.h"
@@ -99,6 +100,11 @@ class Document {
   std::optional<int> featureOnPath(VertexId vertex) const {
     return features_.featureOnPath(vertex);
   }
+  // A feature measured along its path (arc length, AC, BAC, turning), as `meshwire-cli
+  // measure` reports it; nullopt without fields or for a feature of one seed.
+  std::optional<core::MeasuredCurve> measureFeature(int index) const;
+  // The measurement CSV of the given features (every one when empty). Throws IoError.
+  void exportMeasurementCsv(const std::string& path, std::vector<int> features = {}) const;
   // Replaces the feature list (session load, recovery), as one undoable edit.
   void setFeatures(std::vector<Feature> features);
 

@@ -29,6 +29,7 @@ struct ToolSettings {
   std::optional<double> sampleSpacing;
   bool showTree = false;        // scissors shortest-path tree (paper Fig. 4a)
   bool showTrajectory = false;  // snapping trajectory polyline
+  bool colorLinesByBac = false;  // committed lines coloured by BAC along them
 };
 
 struct Hover {

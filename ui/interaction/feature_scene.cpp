@@ -2,7 +2,9 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
+#include <vtkLookupTable.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -159,6 +161,29 @@ vtkSmartPointer<vtkActor> FeatureScene::tubeActor(vtkPolyData* data, const doubl
   return actor;
 }
 
+void FeatureScene::colorByBac(vtkActor* actor, vtkPolyData* data,
+                              const std::vector<VertexId>& path, const std::vector<float>& bac) {
+  vtkNew<vtkFloatArray> values;
+  values->SetName("BAC");
+  values->SetNumberOfValues(static_cast<vtkIdType>(path.size()));
+  for (size_t i = 0; i < path.size(); ++i)
+    values->SetValue(static_cast<vtkIdType>(i), bac[static_cast<size_t>(path[i])]);
+  data->GetPointData()->SetScalars(values);
+  // Magenta (flat) to yellow (sharp): apart from the mesh's blue-to-red map, so a line coloured
+  // by its own curvature still stands out on a BAC-coloured surface.
+  vtkNew<vtkLookupTable> table;
+  table->SetHueRange(0.83, 0.17);
+  table->SetSaturationRange(1.0, 1.0);
+  table->SetValueRange(1.0, 1.0);
+  table->SetTableRange(0.0, 1.0);
+  table->Build();
+  vtkMapper* mapper = actor->GetMapper();
+  mapper->SetLookupTable(table);
+  mapper->SetScalarRange(0.0, 1.0);
+  mapper->SetScalarModeToUsePointData();
+  mapper->ScalarVisibilityOn();
+}
+
 double FeatureScene::lift(const Document& document) const {
   return 0.15 * document.mesh().meanEdgeLength();
 }
@@ -195,6 +220,8 @@ void FeatureScene::updateFeatures(const Document& document) {
     setPolyline(data, mesh, feature.path(), up);
     // Tubes: wide GL lines are not available everywhere (Mesa's core profile draws 1 px).
     auto path = tubeActor(data, rgb, 0.28 * L);
+    if (document.toolSettings().colorLinesByBac && document.fieldsReady())
+      colorByBac(path, data, feature.path(), document.fields().bac);
     path->SetVisibility(feature.visible);
     renderer_->AddActor(path);
     paths_.push_back(path);

@@ -1,18 +1,26 @@
 #include "ui/panels/features_panel.h"
 
+#include <QCheckBox>
 #include <QColorDialog>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <numbers>
+
+#include "core/measure/curve_measure.h"
 
 namespace meshwire::ui {
 
 FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   table_ = new QTableWidget(0, ColumnCount);
-  table_->setHorizontalHeaderLabels({tr("Name"), tr(""), tr("Kind"), tr("Seeds"), tr("Length")});
+  table_->setHorizontalHeaderLabels({tr("Name"), tr(""), tr("Kind"), tr("Seeds"), tr("Length"),
+                                     tr("BAC"), tr("Turning")});
+  table_->horizontalHeaderItem(BacColumn)->setToolTip(tr("Mean BAC along the path"));
+  table_->horizontalHeaderItem(TurningColumn)
+      ->setToolTip(tr("Total turning angle along the path, degrees"));
   table_->horizontalHeader()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(ColorColumn, QHeaderView::ResizeToContents);
   table_->verticalHeader()->setVisible(false);
@@ -24,17 +32,26 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
       tr("Route the selected feature again through its seeds with the current weights"));
   rerouteAll_ = new QPushButton(tr("Re-route all"));
   rerouteAll_->setToolTip(tr("Route every finished feature again with the current weights"));
+  measurements_ = new QPushButton(tr("Export CSV..."));
+  measurements_->setToolTip(
+      tr("Arc length, position, AC, BAC and turning at every point of the selected feature "
+         "(of every feature when none is selected), as meshwire-cli measure --csv"));
+  colorByBac_ = new QCheckBox(tr("Colour lines by BAC"));
+  colorByBac_->setToolTip(tr("Colour each committed line by the blurred curvature along it"));
   region_ = new QPushButton(tr("Export region..."));
   region_->setToolTip(tr("Alt+click inside a closed feature selects its region"));
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(delete_);
-  buttons->addWidget(reroute_);
-  buttons->addWidget(rerouteAll_);
-  buttons->addWidget(region_);
+  // Two rows keep the dock narrow, so the view keeps its width.
+  auto* buttons = new QGridLayout;
+  buttons->addWidget(delete_, 0, 0);
+  buttons->addWidget(reroute_, 0, 1);
+  buttons->addWidget(rerouteAll_, 0, 2);
+  buttons->addWidget(measurements_, 1, 0);
+  buttons->addWidget(region_, 1, 1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(table_);
   layout->addLayout(buttons);
+  layout->addWidget(colorByBac_);
 
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (refreshing_) return;
@@ -64,6 +81,14 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   });
   connect(rerouteAll_, &QPushButton::clicked, this, [this] { document_->rerouteAll(); });
   connect(region_, &QPushButton::clicked, this, &FeaturesPanel::exportRegionRequested);
+  connect(measurements_, &QPushButton::clicked, this,
+          [this] { emit exportMeasurementsRequested(selectedFeature()); });
+  connect(colorByBac_, &QCheckBox::toggled, this, [this](bool on) {
+    if (refreshing_) return;
+    ToolSettings tools = document_->toolSettings();
+    tools.colorLinesByBac = on;
+    document_->setToolSettings(tools);
+  });
   refresh();
 }
 
@@ -106,7 +131,23 @@ void FeaturesPanel::refresh() {
     auto* length = new QTableWidgetItem(QString::number(document_->featureLength(i), 'f', 3));
     length->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
     table_->setItem(i, LengthColumn, length);
+    QString bac, turning;
+    if (const auto m = document_->measureFeature(i)) {
+      double sum = 0.0, turned = 0.0;
+      for (double b : m->bac) sum += b;
+      turned = core::totalTurning(m->turning, m->closed) * 180.0 / std::numbers::pi;
+      bac = QString::number(sum / static_cast<double>(m->bac.size()), 'f', 3);
+      turning = QString::number(turned, 'f', 0);
+    }
+    auto* bacItem = new QTableWidgetItem(bac);
+    bacItem->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    table_->setItem(i, BacColumn, bacItem);
+    auto* turningItem = new QTableWidgetItem(turning);
+    turningItem->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    table_->setItem(i, TurningColumn, turningItem);
   }
+  colorByBac_->setChecked(document_->toolSettings().colorLinesByBac);
+  measurements_->setEnabled(!features.empty() && document_->fieldsReady());
   if (selected >= 0 && selected < table_->rowCount()) table_->selectRow(selected);
   region_->setEnabled(!document_->selectedRegion().empty());
   refreshing_ = false;

@@ -1,11 +1,13 @@
 // The features panel: the extracted feature lines (paper Sec. 4) with name, colour, open or
-// closed, length and visibility; rename, recolour, hide, delete, export the selected region.
+// closed, length, mean BAC and turning along it, and visibility; rename, recolour, hide,
+// delete, re-route, export the measurement CSV or the selected region, colour lines by BAC.
 #pragma once
 
 #include <QWidget>
 
 #include "ui/document/document.h"
 
+class QCheckBox;
 class QPushButton;
 class QTableWidget;
 
@@ -15,7 +17,16 @@ class FeaturesPanel : public QWidget {
   Q_OBJECT
 
  public:
-  enum Column { NameColumn, ColorColumn, KindColumn, SeedsColumn, LengthColumn, ColumnCount };
+  enum Column {
+    NameColumn,
+    ColorColumn,
+    KindColumn,
+    SeedsColumn,
+    LengthColumn,
+    BacColumn,
+    TurningColumn,
+    ColumnCount
+  };
 
   explicit FeaturesPanel(Document* document, QWidget* parent = nullptr);
 
@@ -26,6 +37,8 @@ class FeaturesPanel : public QWidget {
 
  signals:
   void exportRegionRequested();
+  // The user asked for the measurement CSV of the selected feature (-1: every feature).
+  void exportMeasurementsRequested(int feature);
 
  private:
   Document* document_;
@@ -34,6 +47,8 @@ class FeaturesPanel : public QWidget {
   QPushButton* reroute_;
   QPushButton* rerouteAll_;
   QPushButton* region_;
+  QPushButton* measurements_;
+  QCheckBox* colorByBac_;
   bool refreshing_ = false;
 };
 
