@@ -3,35 +3,17 @@
 #define MESHWIRE_FUZZ_REPLAY
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "tests/fuzz/fuzz_mesh_decoder.cpp"
 #include "tests/fuzz/mesh_algorithms_fuzzer.cpp"
 #include "tests/fuzz/off_reader_fuzzer.cpp"
+#include "tests/support/fuzz_inputs.h"
 #include "tests/support/test_meshes.h"
 
 namespace meshwire::fuzz {
 namespace {
 
-std::vector<std::string> inputsOf(const std::string& target) {
-  const char* data = std::getenv("MESHWIRE_TEST_DATA");
-  std::vector<std::string> inputs;
-  if (!data) return inputs;
-  for (const char* dir : {"fuzz-seeds", "fuzz-regressions"}) {
-    const std::filesystem::path folder = std::filesystem::path(data) / dir / target;
-    if (!std::filesystem::is_directory(folder)) continue;
-    for (const auto& e : std::filesystem::directory_iterator(folder)) {
-      std::ifstream in(e.path(), std::ios::binary);
-      std::ostringstream s;
-      s << in.rdbuf();
-      inputs.push_back(s.str());
-    }
-  }
-  return inputs;
-}
+std::vector<std::string> inputsOf(const std::string& target) { return test::fuzzInputs(target); }
 
 TEST(FuzzReplay, MeshAlgorithms) {
   const auto inputs = inputsOf("mesh_algorithms");
