@@ -90,7 +90,7 @@ nlohmann::json runDragBench(ui::AppController& controller, int moves) {
     editor.load(doc.features()[static_cast<size_t>(feature)].core());
     for (core::VertexId v : walk) {
       const auto start = Clock::now();
-      editor.moveSeed(1, v);
+      editor.dragSeed(1, v);
       editorTimes.push_back(
           std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     }

@@ -115,6 +115,12 @@ std::optional<LivePath::Path> LivePath::route(VertexId a, VertexId b,
   if (routeBlocked_) {
     routeTree_.reset(weights_, a);
     if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
+  } else if (a == routeFromEnd_) {
+    if (ShortestPathTree& tree = treeFrom(b); tree.growUntilSettled(a)) {
+      Path path = tree.pathTo(a);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
   } else if (ShortestPathTree& tree = treeFrom(a); tree.growUntilSettled(b)) {
     return tree.pathTo(b);
   }
@@ -202,7 +208,8 @@ void LivePath::removeSpikesBefore(int index) {
     if (from == to && next != 0) {
       // Out and straight back to the same vertex: both segments go, and the two seeds there
       // become one (the user's, if either is).
-      if (seeds[next].kind == SeedKind::User) seeds[static_cast<size_t>(index - 1)].kind = SeedKind::User;
+      if (seeds[next].kind == SeedKind::User)
+        seeds[static_cast<size_t>(index - 1)].kind = SeedKind::User;
       segments.erase(segments.begin() + index - 1, segments.begin() + index + 1);
       seeds.erase(seeds.begin() + index, seeds.begin() + index + 2);
       // The seed where the spike started may now make one with the segment before it.
@@ -247,8 +254,7 @@ void LivePath::commitSegment(VertexId to, SeedKind kind) {
   // otherwise the new segment keeps the tree path unless it runs over the feature itself.
   removeSpikesBefore(index);
   if (feature_.seeds.size() == before && index > 0) {
-    const std::vector<VertexId> marked =
-        markSegments([&](int j) { return j != index; });
+    const std::vector<VertexId> marked = markSegments([&](int j) { return j != index; });
     Path& added = feature_.segments.back();
     added = avoidMarked(std::move(added), from, to, laneWindow(from));
     unmark(marked);
@@ -313,7 +319,8 @@ std::optional<std::vector<VertexId>> LivePath::hoverLane(VertexId cursor) {
 }
 
 bool LivePath::commit() {
-  if (!active()) return fail(feature_.seeds.empty() ? NoPathReason::NoSeed : NoPathReason::Finished);
+  if (!active())
+    return fail(feature_.seeds.empty() ? NoPathReason::NoSeed : NoPathReason::Finished);
   if (hovered_ < 0 || live_.size() < 2) return fail(NoPathReason::NothingToCommit);
   commitSegment(hovered_, SeedKind::User);
   reason_ = NoPathReason::None;
@@ -368,6 +375,12 @@ void LivePath::finish() {
 }
 
 bool LivePath::moveSeed(int index, VertexId vertex) {
+  return moveSeedRouting(index, vertex, false);
+}
+
+bool LivePath::dragSeed(int index, VertexId vertex) { return moveSeedRouting(index, vertex, true); }
+
+bool LivePath::moveSeedRouting(int index, VertexId vertex, bool fromFixedEnds) {
   const int n = static_cast<int>(feature_.seeds.size());
   if (index < 0 || index >= n) return fail(NoPathReason::BadIndex);
   if (!validVertex(vertex)) return fail(NoPathReason::InvalidVertex);
@@ -384,9 +397,18 @@ bool LivePath::moveSeed(int index, VertexId vertex) {
     const auto notPending = [&](int j) {
       return std::find(pending.begin() + static_cast<long>(k), pending.end(), j) == pending.end();
     };
-    auto path = routeSimple(feature_.seeds[static_cast<size_t>(i)].vertex,
-                            feature_.seeds[static_cast<size_t>((i + 1) % n)].vertex,
-                            laneWindow(feature_.seeds[static_cast<size_t>(i)].vertex), notPending);
+    const VertexId from = feature_.seeds[static_cast<size_t>(i)].vertex;
+    const VertexId to = feature_.seeds[static_cast<size_t>((i + 1) % n)].vertex;
+    std::optional<Path> path;
+    if (fromFixedEnds) {
+      // A drag's move shows the plain routes: the simple-path rule's blocked route is a
+      // fresh search per move (routed from the moved seed), so it waits for the release.
+      if (i == index) routeFromEnd_ = vertex;
+      path = route(from, to, laneWindow(from));
+      routeFromEnd_ = -1;
+    } else {
+      path = routeSimple(from, to, laneWindow(from), notPending);
+    }
     if (!path) {
       const NoPathReason why = reason_;
       feature_ = before;

@@ -92,6 +92,13 @@ class LivePath {
   // Edits: only the one or two segments touching the seed are re-routed (and the closing one).
   // Nothing changes if a re-route fails (e.g. different component).
   bool moveSeed(int index, VertexId vertex);
+  // moveSeed for every mouse move of a drag: the segment leaving the moved seed is routed
+  // from its fixed far end and reversed (the weights are symmetric), so both segments grow
+  // the two fixed neighbours' kept trees instead of a fresh tree per move, and the routes are
+  // the plain shortest ones (no simple-path re-route: that is a fresh search). Where shortest
+  // paths tie, or the two segments meet before the seed, the result differs from moveSeed's:
+  // the drag's release calls moveSeed.
+  bool dragSeed(int index, VertexId vertex);
   bool deleteSeed(int index);
   // Makes an interior vertex of a segment a user seed, splitting that segment in two without
   // re-routing (a suffix of a shortest path is a shortest path). Returns the new seed index.
@@ -137,6 +144,7 @@ class LivePath {
   // further (its settled prefix is final), so that segment costs a path walk. The second tree
   // is allocated at first need (one-shot traces rarely route twice).
   ShortestPathTree& treeFrom(VertexId a);
+  bool moveSeedRouting(int index, VertexId vertex, bool fromFixedEnds);
   void forgetKeptTrees();
   // Path a -> b with the tree of a: inside `window` if b is reached there, else unrestricted.
   std::optional<Path> route(VertexId a, VertexId b, const std::optional<SphereWindow>& window);
@@ -148,8 +156,7 @@ class LivePath {
   Path avoidMarked(Path plain, VertexId a, VertexId b, const std::optional<SphereWindow>& window);
   // route(), then, if the path revisits a vertex of a segment j with keep(j), again with
   // those vertices blocked (a and b stay open); the plain route where no other exists.
-  std::optional<Path> routeSimple(VertexId a, VertexId b,
-                                  const std::optional<SphereWindow>& window,
+  std::optional<Path> routeSimple(VertexId a, VertexId b, const std::optional<SphereWindow>& window,
                                   const std::function<bool(int)>& keep);
   // After segment `index` (from seed `index`) was routed: removes the spikes at automatic
   // seeds it made, merging segments (a failed merge leaves the spike).
@@ -176,7 +183,8 @@ class LivePath {
   std::unique_ptr<ShortestPathTree> keptTrees_[2];
   VertexId keptRoots_[2] = {-1, -1};
   int lastKept_ = 0;
-  bool routeBlocked_ = false;  // avoidMarked's route: routeTree_ carries the blocked marks
+  VertexId routeFromEnd_ = -1;  // route(a, b) with a == this: grow the tree from b (dragSeed)
+  bool routeBlocked_ = false;   // avoidMarked's route: routeTree_ carries the blocked marks
   FeaturePath feature_;
   std::vector<uint8_t> blocked_;  // routeSimple's marks, 1 byte a vertex, allocated at first use
   std::vector<VertexId> live_;

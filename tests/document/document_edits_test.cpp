@@ -87,11 +87,12 @@ TEST_F(DocumentEdits, DragIsMovesWithOneUndoStep) {
   const VertexId a = seeds_[1] + 2, b = seeds_[1] + 5;
   ASSERT_TRUE(document_.beginSeedDrag(0, 1));
   ASSERT_TRUE(document_.dragSeedTo(a));
-  // Each move re-routes at once: the feature already follows the mouse.
+  // Each move re-routes at once (core's drag routes): the feature already follows the mouse.
   EXPECT_EQ(document_.features()[0].core(),
-            coreAnswer(before, [&](core::LivePath& e) { return e.moveSeed(1, a); }));
+            coreAnswer(before, [&](core::LivePath& e) { return e.dragSeed(1, a); }));
   ASSERT_TRUE(document_.dragSeedTo(b));
   document_.endSeedDrag();
+  // The release routes exactly as a move there would.
   const FeaturePath expected =
       coreAnswer(before, [&](core::LivePath& e) { return e.moveSeed(1, b); });
   EXPECT_EQ(document_.features()[0].core(), expected);

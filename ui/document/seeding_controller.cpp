@@ -307,21 +307,32 @@ bool SeedingController::dragTo(VertexId vertex) {
     return fail("vertex out of range");
   if (features_.at(feature).seeds[static_cast<size_t>(seed)].vertex == vertex) return true;
   core::LivePath* editor = editorFor(feature);
-  if (!editor->moveSeed(seed, vertex)) return fail("no path to the moved seed");
+  if (!editor->dragSeed(seed, vertex)) return fail("no path to the moved seed");
   store(feature, true);
   return true;
 }
 
 void SeedingController::endDrag(bool cancel) {
   if (!drag_) return;
-  if (cancel) features_.undo();
+  const auto [feature, seed] = *drag_;
   drag_.reset();
+  if (cancel) {
+    features_.undo();
+    return;
+  }
+  // The release routes exactly as a move would (dragSeed's routes from the fixed ends may
+  // differ where shortest paths tie), so a dragged feature equals one placed there.
+  if (!features_.valid(feature)) return;
+  core::LivePath* editor = editorFor(feature);
+  if (editor == nullptr || seed >= static_cast<int>(editor->seeds().size())) return;
+  const core::FeaturePath dragged = editor->feature();
+  const core::VertexId at = dragged.seeds[static_cast<size_t>(seed)].vertex;
+  if (editor->moveSeed(seed, at) && !(editor->feature() == dragged)) store(feature, true);
 }
 
 const core::ShortestPathTree* SeedingController::fullTree(VertexId root) {
   core::LivePath* editor = editorFor(-1);
-  if (editor == nullptr || !session_.hasMesh() || root < 0 ||
-      root >= session_.mesh().vertexCount())
+  if (editor == nullptr || !session_.hasMesh() || root < 0 || root >= session_.mesh().vertexCount())
     return nullptr;
   return &editor->fullTree(root);
 }

@@ -4,11 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
-#include <set>
-
 #include <algorithm>
+#include <map>
 #include <random>
+#include <set>
 
 #include "core/mesh/errors.h"
 #include "tests/core/wrap/wrap_test_util.h"
@@ -293,8 +292,8 @@ TEST(LivePath, EditsRerouteOnlyTheAffectedSegments) {
   const VertexId first = 1 * n + 1;
   ASSERT_TRUE(live.moveSeed(0, first));
   // Segment 0 is routed first (avoiding the untouched 1 and 2), then the closing one.
-  const Path seg0 = simpleRoute(mesh, w, first, live.seeds()[1].vertex,
-                                {closedBefore[1], closedBefore[2]});
+  const Path seg0 =
+      simpleRoute(mesh, w, first, live.seeds()[1].vertex, {closedBefore[1], closedBefore[2]});
   EXPECT_EQ(live.segments()[0], seg0);
   EXPECT_EQ(live.segments()[1], closedBefore[1]);
   EXPECT_EQ(live.segments()[2], closedBefore[2]);
@@ -323,8 +322,8 @@ TEST(LivePath, LivelaneRemovesTheAutomaticSeedsOfASpike) {
   std::vector<VertexId> cursor;
   for (int x = 5; x <= 25; ++x) cursor.push_back(middle(x));
   for (int x = 24; x >= 12; --x) cursor.push_back(middle(x));
-  TraceResult r = traceFeature(mesh, w,
-                               {.method = WrapMethod::Livelane, .cursor = cursor, .windowEdges = 3.0});
+  TraceResult r =
+      traceFeature(mesh, w, {.method = WrapMethod::Livelane, .cursor = cursor, .windowEdges = 3.0});
   ASSERT_TRUE(r.found) << r.noPathReason;
   EXPECT_TRUE(r.repeatedVertices.empty());
   EXPECT_EQ(r.vertexPath.front(), middle(5));
@@ -409,7 +408,8 @@ TEST(LivePath, DeterministicWithTies) {
     const Path reference = test::referencePath(ref, seg.back());
     bool touches = false;
     for (size_t k = 1; k + 1 < reference.size(); ++k)
-      for (const Path& p : earlier) touches = touches || std::count(p.begin(), p.end(), reference[k]);
+      for (const Path& p : earlier)
+        touches = touches || std::count(p.begin(), p.end(), reference[k]);
     if (!touches) EXPECT_EQ(seg, reference) << i;
     EXPECT_EQ(seg, simpleRoute(mesh, w, seg.front(), seg.back(), earlier)) << i;
     earlier.push_back(seg);
@@ -421,6 +421,44 @@ TEST(LivePath, DeterministicWithTies) {
     used.insert(first.segments[i].begin(), first.segments[i].end());
   const Path& closing = first.segments.back();
   for (size_t i = 1; i + 1 < closing.size(); ++i) EXPECT_EQ(used.count(closing[i]), 0u) << i;
+}
+
+// A drag's moves route the segment leaving the moved seed from its fixed far end (reversed):
+// with ties everywhere that is the far end's tree path, not the moved seed's, at the same
+// cost, and plain (no simple-path re-route); the release (moveSeed) gives the exact routes.
+TEST(LivePath, DragSeedRoutesFromTheFixedEnds) {
+  Mesh mesh(grid(15, 15, true));
+  // Symmetric weights of 1 or 2: ties everywhere, and irregular.
+  std::vector<float> w = randomSymmetricWeights(mesh, 3);
+  for (float& x : w) x = x < 1.6f ? 1.0f : 2.0f;
+  const int n = 16;
+  const VertexId a = 1 * n + 1, b = 7 * n + 8, c = 13 * n + 14;
+  auto reversed = [](Path p) { return Path(p.rbegin(), p.rend()); };
+  // Moves where the tie rule tells the two directions apart (moved -> c is not c -> moved
+  // reversed), so the test sees which tree routed.
+  Path moves;
+  for (VertexId v = 3 * n; v < 12 * n && moves.size() < 4; ++v)
+    if (v != a && freshRoute(mesh, w, v, c) != reversed(freshRoute(mesh, w, c, v)))
+      moves.push_back(v);
+  ASSERT_EQ(moves.size(), 4u);
+  LivePath live(mesh, w);
+  live.start(a);
+  for (VertexId v : {b, c}) {
+    ASSERT_TRUE(live.hover(v));
+    ASSERT_TRUE(live.commit());
+  }
+  live.finish();
+  for (VertexId moved : moves) {
+    ASSERT_TRUE(live.dragSeed(1, moved));
+    const Path& in = live.segments()[0];
+    EXPECT_EQ(in, freshRoute(mesh, w, a, moved));
+    // The far end's plain route, even where it runs over segment 0 (the release fixes that).
+    EXPECT_EQ(live.segments()[1], reversed(freshRoute(mesh, w, c, moved)));
+  }
+  // The release: moveSeed's exact routes.
+  const VertexId last = live.seeds()[1].vertex;
+  ASSERT_TRUE(live.moveSeed(1, last));
+  EXPECT_EQ(live.segments()[1], simpleRoute(mesh, w, last, c, {live.segments()[0]}));
 }
 
 // Two seeds and --closed: the closing segment is not the first one reversed but a second
