@@ -15,6 +15,10 @@ using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireBlurFilter);
 
+vtkMeshWireBlurFilter::vtkMeshWireBlurFilter() {
+  SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "AC");
+}
+
 void vtkMeshWireBlurFilter::PrintSelf(ostream& os, vtkIndent indent) {
   Superclass::PrintSelf(os, indent);
   os << indent << "BlurMode: " << BlurMode << " ("
@@ -36,4 +40,3 @@ void vtkMeshWireBlurFilter::Execute(MeshState& state, const core::FieldOptions& 
   output->GetPointData()->AddArray(makeFloatArray("BAC", fields.bac));
   output->GetPointData()->SetActiveScalars("BAC");
 }
-

@@ -28,10 +28,11 @@ class vtkMeshWireBlurFilter : public vtkMeshWireFieldFilter {
   vtkBooleanMacro(UseTableSigma, bool);
 
  protected:
-  vtkMeshWireBlurFilter() = default;
+  vtkMeshWireBlurFilter();
   ~vtkMeshWireBlurFilter() override = default;
   void ApplyOptions(meshwire::core::FieldOptions& options) const override;
   meshwire::core::FieldStage Stage() const override { return meshwire::core::FieldStage::Blur; }
+  std::string InputField() const override { return "AC"; }
   void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
                vtkPolyData* input, vtkPolyData* output,
                vtkInformationVector* outputVector) override;

@@ -23,7 +23,10 @@ using namespace meshwire::vtk;
 
 vtkStandardNewMacro(vtkMeshWireCostFilter);
 
-vtkMeshWireCostFilter::vtkMeshWireCostFilter() { SetNumberOfOutputPorts(2); }
+vtkMeshWireCostFilter::vtkMeshWireCostFilter() {
+  SetNumberOfOutputPorts(2);
+  SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "BAC");
+}
 
 vtkPolyData* vtkMeshWireCostFilter::GetEdgeOutput() { return GetOutput(1); }
 
@@ -92,4 +95,3 @@ void vtkMeshWireCostFilter::Execute(MeshState& state, const core::FieldOptions& 
   output->GetPointData()->AddArray(makeByteArray("FeatureMask", fields.featureMask));
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(edges);
 }
-

@@ -43,6 +43,7 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   ~vtkMeshWireCostFilter() override = default;
   void ApplyOptions(meshwire::core::FieldOptions& options) const override;
   meshwire::core::FieldStage Stage() const override { return meshwire::core::FieldStage::Costs; }
+  std::string InputField() const override { return "BAC"; }
   void Execute(meshwire::vtk::MeshState& state, const meshwire::core::FieldOptions& options,
                vtkPolyData* input, vtkPolyData* output,
                vtkInformationVector* outputVector) override;

@@ -9,9 +9,10 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
-#include "core/mesh/errors.h"
 #include "core/feature/feature_tracer.h"
+#include "core/mesh/errors.h"
 #include "vtkfilters/polydata_convert.h"
+#include "vtkfilters/selected_field.h"
 #include "vtkfilters/traced_feature_export.h"
 
 // The filters are global classes (VTK's Python wrapper skips namespaced ones); their
@@ -22,7 +23,9 @@ using namespace meshwire::vtk;
 vtkStandardNewMacro(vtkMeshWireFeaturePathFilter);
 
 vtkMeshWireFeaturePathFilter::vtkMeshWireFeaturePathFilter()
-    : Seeds(vtkSmartPointer<vtkIdList>::New()) {}
+    : Seeds(vtkSmartPointer<vtkIdList>::New()) {
+  SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "BAC");
+}
 vtkMeshWireFeaturePathFilter::~vtkMeshWireFeaturePathFilter() = default;
 
 void vtkMeshWireFeaturePathFilter::SetSeeds(vtkIdList* seeds) {
@@ -68,19 +71,15 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
   output->Initialize();
   if (input->GetNumberOfPoints() == 0) return 1;
   try {
-    core::FieldOptions options;
-    std::shared_ptr<MeshState> state;
-    if (vtkMeshWireFieldState* upstream = vtkMeshWireFieldState::Find(input)) {
-      options = upstream->Options;
-      state = upstream->State;
-    } else if (Cache && Cache->key() == geometryKey(input)) {
-      state = Cache;
-    } else {
-      Cache.reset();
-      state = std::make_shared<MeshState>(toCoreMesh(input), geometryKey(input));
-      ++MeshBuilds;
-    }
-    Cache = state;
+    // Input array 0 (default "BAC") is the feature strength the costs are computed from.
+    StateCache cache{Cache, CacheIsOwn, MeshBuilds};
+    ChosenState chosen = chooseState(this, GetInputArrayToProcess(0, inputVector), input, "BAC",
+                                     core::FieldStage::Blur, cache);
+    Cache = cache.state;
+    CacheIsOwn = cache.own;
+    MeshBuilds = cache.builds;
+    const core::FieldOptions options = chosen.options;
+    std::shared_ptr<MeshState> state = chosen.state;
     state->setProgress([this](double fraction) {
       UpdateProgress(0.5 * fraction);
       return !GetAbortExecute();
@@ -146,4 +145,3 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     return 0;
   }
 }
-

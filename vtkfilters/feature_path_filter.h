@@ -12,7 +12,9 @@
 class vtkIdList;
 
 // Input: a triangle mesh, ideally the output of vtkMeshWireCostFilter (its weights are reused;
-// otherwise the fields are computed with default options). Seeds are MESH vertex ids, i.e. the
+// otherwise the fields are computed with default options). Input array 0 (SetInputArrayToProcess,
+// default "BAC") selects the feature strength: another point array is read as |x| / max |x|
+// in place of BAC, and the costs are computed from it. Seeds are MESH vertex ids, i.e. the
 // input's point ids (the CLI converts file ids with LoadedMesh::toVertex). Livelane treats the
 // seed list as the cursor walk (first = first seed, last = end). Output: the polylines and
 // arrays of buildFeaturePolyData (one feature, FeatureId 0); MeshVertexId holds file ids when
@@ -79,5 +81,6 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   double Window = 0.0;
   bool UseAbsoluteWindow = false;
   std::shared_ptr<meshwire::vtk::MeshState> Cache;
+  bool CacheIsOwn = false;
   int MeshBuilds = 0;
 };

@@ -2,6 +2,7 @@
 #include "vtkfilters/field_filter.h"
 
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -9,6 +10,7 @@
 #include <vtkPolyData.h>
 
 #include "vtkfilters/polydata_convert.h"
+#include "vtkfilters/selected_field.h"
 
 // The filters are global classes (VTK's Python wrapper skips namespaced ones); their
 // helpers stay in meshwire::vtk.
@@ -22,22 +24,6 @@ void vtkMeshWireFieldFilter::PrintSelf(ostream& os, vtkIndent indent) {
      << (Cache ? "a mesh of " + std::to_string(Cache->mesh().vertexCount()) + " vertices"
                : "(none)")
      << "\n";
-}
-
-std::shared_ptr<MeshState> vtkMeshWireFieldFilter::StateFor(vtkPolyData* input,
-                                                            core::FieldOptions& options) {
-  if (vtkMeshWireFieldState* upstream = vtkMeshWireFieldState::Find(input)) {
-    options = upstream->Options;
-    Cache = upstream->State;
-    return Cache;
-  }
-  options = core::FieldOptions{};
-  const GeometryKey key = geometryKey(input);
-  if (Cache && Cache->key() == key) return Cache;
-  Cache.reset();  // release the old mesh before building the new one
-  Cache = std::make_shared<MeshState>(toCoreMesh(input), key);
-  ++MeshBuilds;
-  return Cache;
 }
 
 int vtkMeshWireFieldFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
@@ -60,8 +46,17 @@ int vtkMeshWireFieldFilter::RequestData(vtkInformation*, vtkInformationVector** 
     return 1;
   }
   try {
-    core::FieldOptions options;
-    std::shared_ptr<MeshState> state = StateFor(input, options);
+    // The array this stage reads stands for the stage before it (AC before the blur).
+    const auto readStage = static_cast<core::FieldStage>(static_cast<int>(Stage()) - 1);
+    StateCache cache{Cache, CacheIsOwn, MeshBuilds};
+    const std::string field = InputField();
+    vtkDataArray* selected = field.empty() ? nullptr : GetInputArrayToProcess(0, inputVector);
+    ChosenState chosen = chooseState(this, selected, input, field, readStage, cache);
+    Cache = cache.state;
+    CacheIsOwn = cache.own;
+    MeshBuilds = cache.builds;
+    std::shared_ptr<MeshState> state = chosen.state;
+    core::FieldOptions options = chosen.options;
     ApplyOptions(options);
     state->setProgress([this](double fraction) {
       UpdateProgress(fraction);
@@ -92,4 +87,3 @@ int vtkMeshWireFieldFilter::RequestData(vtkInformation*, vtkInformationVector** 
     return 0;
   }
 }
-

@@ -5,6 +5,7 @@
 #include <vtkPolyDataAlgorithm.h>
 
 #include <memory>
+#include <string>
 
 #include "vtkfilters/mesh_state.h"
 
@@ -12,6 +13,10 @@
 // vtkErrorMacro names the problem and it returns 0. AbortExecute cancels between stages
 // (outputs empty, returns 1, no error). An empty input gives empty outputs.
 // Input: triangles only (run vtkTriangleFilter first); point ids are the core vertex ids.
+// Input array 0 (SetInputArrayToProcess) selects the field a stage reads: the blur filter's
+// curvature (default "AC"), the cost filter's blurred curvature (default "BAC"). Any other
+// point array (vtkCurvatures' Mean_Curvature, a user's own scalar) is read as |x| / max |x|
+// in place of MeshWire's own stage, on a state of this filter's own (selected_field.h).
 class vtkMeshWireFieldFilter : public vtkPolyDataAlgorithm {
  public:
   vtkTypeMacro(vtkMeshWireFieldFilter,
@@ -40,11 +45,10 @@ class vtkMeshWireFieldFilter : public vtkPolyDataAlgorithm {
                        vtkPolyData* input, vtkPolyData* output,
                        vtkInformationVector* outputVector) = 0;
 
-  // The state for `input`: upstream's if attached and current, else this filter's own cache,
-  // else a new one built from the input.
-  std::shared_ptr<meshwire::vtk::MeshState> StateFor(vtkPolyData* input,
-                                                     meshwire::core::FieldOptions& options);
+  // MeshWire's own name of the array this stage reads ("" for none: the curvature filter).
+  virtual std::string InputField() const { return ""; }
 
   std::shared_ptr<meshwire::vtk::MeshState> Cache;
+  bool CacheIsOwn = false;
   int MeshBuilds = 0;
 };

@@ -8,7 +8,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-
 namespace meshwire::vtk {
 
 GeometryKey geometryKey(vtkPolyData* data) {
@@ -27,8 +26,7 @@ GeometryKey geometryKey(vtkPolyData* data) {
 MeshState::MeshState(core::Mesh mesh, GeometryKey key)
     : mesh_(std::move(mesh)), key_(key), fields_(mesh_) {}
 
-const core::FieldSet& MeshState::update(const core::FieldOptions& options,
-                                        core::FieldStage stage) {
+const core::FieldSet& MeshState::update(const core::FieldOptions& options, core::FieldStage stage) {
   fields_.setOptions(options);
   return fields_.update(stage, progress_);
 }
@@ -47,7 +45,8 @@ vtkInformationObjectBaseKey* vtkMeshWireFieldState::KEY() {
 vtkMeshWireFieldState* vtkMeshWireFieldState::Find(vtkPolyData* data) {
   if (!data || !data->GetInformation()) return nullptr;
   auto* state = vtkMeshWireFieldState::SafeDownCast(data->GetInformation()->Get(KEY()));
-  if (!state || !state->State || !(state->State->key() == meshwire::vtk::geometryKey(data))) return nullptr;
+  if (!state || !state->State || !(state->State->key() == meshwire::vtk::geometryKey(data)))
+    return nullptr;
   return state;
 }
 

@@ -49,6 +49,10 @@ class MeshState {
   // Up to date for `options` through `stage` (core::MeshFields decides what reruns). Eq. 5
   // itself is evaluated on demand (edgeCost()).
   const core::FieldSet& update(const core::FieldOptions& options, core::FieldStage stage);
+  // A user's array in place of a stage (core::MeshFields::imposeField); empty: computed again.
+  void imposeField(core::FieldStage stage, std::vector<float> values) {
+    fields_.imposeField(stage, std::move(values));
+  }
 
   int curvatureRuns() const { return fields_.curvatureRuns(); }
   int blurRuns() const { return fields_.blurRuns(); }

@@ -2,11 +2,15 @@
 // it reads changed (a weight change re-costs without touching curvature).
 #include "core/fields/mesh_fields.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/fields/approximate_curvature.h"
 #include "core/fields/color_field.h"
 #include "core/fields/curvature_blur.h"
 #include "core/fields/edge_costs.h"
 #include "core/fields/snap_guide.h"
+#include "core/mesh/errors.h"
 
 namespace meshwire::core {
 
@@ -18,8 +22,8 @@ MeshFields::MeshFields(const Mesh& mesh, FieldOptions options)
     : mesh_(mesh), options_(std::move(options)) {}
 
 void MeshFields::setOptions(const FieldOptions& next) {
-  if (next.curvature.kind != options_.curvature.kind) curvatureValid_ = false;
-  if (!(next.blur == options_.blur)) blurValid_ = false;
+  if (next.curvature.kind != options_.curvature.kind && !acImposed_) curvatureValid_ = false;
+  if (!(next.blur == options_.blur) && !bacImposed_) blurValid_ = false;
   if (!(next.cost == options_.cost)) costValid_ = false;
   options_ = next;
 }
@@ -28,6 +32,49 @@ void MeshFields::setVertexColors(std::vector<std::array<uint8_t, 3>> colors) {
   colors_ = std::move(colors);
   colorValid_ = false;
   costValid_ = false;
+}
+
+void MeshFields::imposeField(FieldStage stage, std::vector<float> values) {
+  if (stage == FieldStage::Costs) throw InvalidArgument("only curvature and blur can be imposed");
+  const bool clear = values.empty();
+  if (!clear && static_cast<int>(values.size()) != mesh_.vertexCount())
+    throw InvalidArgument("imposed field: " + std::to_string(values.size()) + " values for " +
+                          std::to_string(mesh_.vertexCount()) + " vertices");
+  if (stage == FieldStage::Curvature) {
+    if (clear && !acImposed_) return;
+    acImposed_ = !clear;
+    curvatureValid_ = !clear;
+    if (!clear) {
+      fields_.ac = std::move(values);
+      fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
+    }
+    if (!bacImposed_) blurValid_ = false;
+  } else {
+    if (clear && !bacImposed_) return;
+    bacImposed_ = !clear;
+    blurValid_ = !clear;
+    if (!clear) fields_.bac = std::move(values);
+  }
+  costValid_ = false;
+}
+
+bool MeshFields::imposed(FieldStage stage) const {
+  return stage == FieldStage::Curvature ? acImposed_ : stage == FieldStage::Blur && bacImposed_;
+}
+
+std::vector<float> normalizeImposedField(std::vector<float> values, int vertexCount,
+                                         const std::string& what) {
+  if (static_cast<int>(values.size()) != vertexCount)
+    throw InvalidArgument(what + ": " + std::to_string(values.size()) + " values for " +
+                          std::to_string(vertexCount) + " vertices");
+  float largest = 0.0f;
+  for (size_t v = 0; v < values.size(); ++v) {
+    if (!std::isfinite(values[v]))
+      throw InvalidArgument(what + ": vertex " + std::to_string(v) + " has a non-finite value");
+    largest = std::max(largest, std::abs(values[v]));
+  }
+  for (float& x : values) x = largest > 0.0f ? std::abs(x) / largest : 0.0f;
+  return values;
 }
 
 const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& progress) {
@@ -46,13 +93,13 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
       costWillRun && costMode != CostMode::Paper && costMode != CostMode::Length;
   HugePageVector<Vec3> normals;
   if (curvatureNeedsNormals) normals = faceNormalArray(mesh_);
-  if (!curvatureValid_) {
+  if (!curvatureValid_) {  // never with an imposed ac: that one stays valid
     fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
     if (!costNeedsNormals) HugePageVector<Vec3>().swap(normals);
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     ++curvatureRuns_;
     curvatureValid_ = true;
-    blurValid_ = false;
+    if (!bacImposed_) blurValid_ = false;
   }
   report(0.4);
   if (!wantBlur) return fields_;
@@ -78,7 +125,8 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
   }
   if (!costValid_) {
     if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
-    storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
+    storeCosts(fields_,
+               computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
                options_.cost);
     HugePageVector<Vec3>().swap(normals);
     ++costRuns_;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "core/fields/field_options.h"
@@ -13,7 +14,7 @@
 namespace meshwire::core {
 
 // Everything wrapping and snapping read. Arrays are indexed by VertexId or EdgeId (CSR).
-struct FieldSet : Eq5Weights {  // the eq. 5 weights the fields were computed with
+struct FieldSet : Eq5Weights {       // the eq. 5 weights the fields were computed with
   std::vector<float> ac;             // normalised approximate curvature, [0, 1]
   std::vector<float> bac;            // blurred AC ([0, 1] except in paper blur mode)
   std::vector<float> snapGuide;      // wide smoothing of AC that guides snapping coarse-to-fine
@@ -53,6 +54,13 @@ class MeshFields {
   // Per-vertex colours for the colour term (CostOptions::colorWeight); empty = none.
   void setVertexColors(std::vector<std::array<uint8_t, 3>> colors);
   const FieldOptions& options() const { return options_; }
+  // A caller's own per-vertex values in place of a computed stage (a VTK filter's selected
+  // input array, e.g. vtkCurvatures' mean curvature): FieldStage::Curvature replaces ac (the
+  // blur and snap guide are then computed from it), FieldStage::Blur replaces bac (the costs
+  // read it). Values must be finite and in [0, 1] (normalizeImposedField); the stage then
+  // ignores its options until imposeField(stage, {}) returns it to computing.
+  void imposeField(FieldStage stage, std::vector<float> values);
+  bool imposed(FieldStage stage) const;
   // Brings the fields up to date through `stage` (the later ones may be stale) and returns
   // them; update() brings every stage up to date.
   const FieldSet& update(FieldStage stage, const ProgressCallback& progress = {});
@@ -73,7 +81,14 @@ class MeshFields {
   FieldSet fields_;
   std::vector<std::array<uint8_t, 3>> colors_;
   bool curvatureValid_ = false, blurValid_ = false, costValid_ = false, colorValid_ = false;
+  bool acImposed_ = false, bacImposed_ = false;
   int curvatureRuns_ = 0, blurRuns_ = 0, costRuns_ = 0, colorRuns_ = 0;
 };
+
+// |x| / max |x| of a caller's per-vertex field (curvature signs mean concave or convex, both
+// features); all zeros stay zeros. Throws InvalidArgument naming the first non-finite value's
+// vertex, or a size that is not the vertex count. `what` names the field in the message.
+std::vector<float> normalizeImposedField(std::vector<float> values, int vertexCount,
+                                         const std::string& what);
 
 }  // namespace meshwire::core

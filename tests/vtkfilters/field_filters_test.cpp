@@ -2,6 +2,7 @@
 // changed stage, errors and aborts leave empty outputs, and mean/gauss agree with vtkCurvatures.
 #include <gtest/gtest.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCell.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -9,6 +10,7 @@
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
 #include <vtkFloatArray.h>
+#include <vtkInformation.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -229,6 +231,99 @@ TEST(FieldFilters, AbortExecuteCancelsWithEmptyOutput) {
   cost->Update();
   EXPECT_EQ(cost->GetOutput()->GetNumberOfPoints(), 642);
   EXPECT_NE(cost->GetOutput()->GetPointData()->GetArray("FeatureMask"), nullptr);
+}
+
+// SetInputArrayToProcess: vtkCurvatures' mean curvature blurred in place of AC, a user's own
+// scalar as BAC for the costs, both against core with that field imposed; a missing array is
+// an error naming it; the shared upstream state is not changed by it.
+TEST(FieldFilters, SelectedInputArraysReplaceTheStageTheyStandFor) {
+  core::Mesh mesh(bumpySphere());
+  vtkSmartPointer<vtkPolyData> data = vtk::toPolyData(mesh);
+  vtkNew<vtkCurvatures> mean;
+  mean->SetInputData(data);
+  mean->SetCurvatureTypeToMean();
+  mean->Update();
+  vtkDataArray* meanValues = mean->GetOutput()->GetPointData()->GetArray("Mean_Curvature");
+  ASSERT_NE(meanValues, nullptr);
+  std::vector<float> meanField(static_cast<size_t>(mesh.vertexCount()));
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    meanField[v] = static_cast<float>(meanValues->GetTuple1(v));
+  const std::vector<float> imposedAc =
+      core::normalizeImposedField(meanField, mesh.vertexCount(), "mean");
+
+  core::MeshFields expectedFields(mesh);
+  expectedFields.imposeField(core::FieldStage::Curvature, imposedAc);
+  const core::FieldSet& expected = expectedFields.update();
+  core::MeshFields plainFields(mesh);
+  const core::FieldSet& plain = plainFields.update();
+
+  vtkNew<vtkMeshWireBlurFilter> blur;
+  blur->SetInputConnection(mean->GetOutputPort());
+  blur->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Mean_Curvature");
+  vtkNew<vtkMeshWireCostFilter> cost;
+  cost->SetInputConnection(blur->GetOutputPort());
+  cost->Update();
+  auto* bac = vtkFloatArray::SafeDownCast(cost->GetOutput()->GetPointData()->GetArray("BAC"));
+  ASSERT_NE(bac, nullptr);
+  int differ = 0;
+  for (int v = 0; v < mesh.vertexCount(); ++v) {
+    EXPECT_EQ(bac->GetValue(v), expected.bac[v]) << v;
+    differ += expected.bac[v] != plain.bac[v];
+  }
+  EXPECT_GT(differ, mesh.vertexCount() / 2);  // really another field than MeshWire's AC
+  auto* wf = cost->GetEdgeOutput()->GetCellData()->GetArray("WeightForward");
+  ASSERT_NE(wf, nullptr);
+  for (vtkIdType cell = 0; cell < cost->GetEdgeOutput()->GetNumberOfCells(); cell += 97) {
+    vtkCell* line = cost->GetEdgeOutput()->GetCell(cell);
+    const core::EdgeId e =
+        mesh.findEdge(static_cast<int>(line->GetPointId(0)), static_cast<int>(line->GetPointId(1)));
+    EXPECT_EQ(wf->GetTuple1(cell), expected.weight[e]) << cell;
+  }
+
+  // A user's scalar straight into the cost filter as BAC (after MeshWire's own curvature:
+  // the shared state keeps its AC and BAC).
+  vtkNew<vtkMeshWireCurvatureFilter> curvature;
+  curvature->SetInputData(data);
+  curvature->Update();
+  vtkNew<vtkPolyData> withUser;
+  withUser->ShallowCopy(curvature->GetOutput());
+  withUser->GetInformation()->Copy(curvature->GetOutput()->GetInformation());
+  vtkNew<vtkFloatArray> user;
+  user->SetName("Strength");
+  std::vector<float> strength(static_cast<size_t>(mesh.vertexCount()));
+  for (int v = 0; v < mesh.vertexCount(); ++v) {
+    strength[v] = static_cast<float>(v % 7) - 3.0f;  // signed: read as |x| / max |x|
+    user->InsertNextValue(strength[v]);
+  }
+  withUser->GetPointData()->AddArray(user);
+  core::MeshFields userFields(mesh);
+  userFields.imposeField(core::FieldStage::Blur,
+                         core::normalizeImposedField(strength, mesh.vertexCount(), "s"));
+  const core::FieldSet& expectedUser = userFields.update();
+  vtkNew<vtkMeshWireCostFilter> userCost;
+  userCost->SetInputData(withUser);
+  userCost->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Strength");
+  userCost->Update();
+  auto* mask = vtkUnsignedCharArray::SafeDownCast(
+      userCost->GetOutput()->GetPointData()->GetArray("FeatureMask"));
+  ASSERT_NE(mask, nullptr);
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    EXPECT_EQ(mask->GetValue(v), expectedUser.featureMask[v]) << v;
+  EXPECT_EQ(userCost->GetMeshBuilds(), 1);  // its own state, not the curvature filter's
+  const vtk::MeshState* shared = vtk::meshStateOf(curvature->GetOutput());
+  ASSERT_NE(shared, nullptr);
+  EXPECT_EQ(shared->blurRuns(), 0);
+
+  // An array the input does not have: an error naming it, empty output.
+  vtkNew<test::ErrorObserver> observer;
+  vtkNew<vtkMeshWireBlurFilter> missing;
+  missing->AddObserver(vtkCommand::ErrorEvent, observer);
+  missing->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  missing->SetInputData(data);
+  missing->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Nope");
+  missing->Update();
+  EXPECT_NE(observer->all().find("'Nope'"), std::string::npos) << observer->all();
+  EXPECT_EQ(missing->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(FieldFilters, MeanAndGaussAgreeWithVtkCurvatures) {

@@ -195,6 +195,60 @@ TEST(MeshFields, WeightChangeRecomputesCostsOnly) {
   EXPECT_EQ(fields.curvatureRuns(), 2);
 }
 
+// An imposed field stands for its stage: the blur reads an imposed AC, the costs an imposed
+// BAC; option changes of that stage do nothing; clearing returns to computing.
+TEST(MeshFields, ImposedFieldsReplaceTheirStage) {
+  Mesh mesh(test::icosphere(1.0, 2));
+  std::vector<float> mine(static_cast<size_t>(mesh.vertexCount()));
+  for (int v = 0; v < mesh.vertexCount(); ++v) mine[v] = std::abs(mesh.point(v).z());
+  MeshFields fields(mesh);
+  fields.imposeField(FieldStage::Curvature, mine);
+  const FieldSet& imposed = fields.update();
+  EXPECT_EQ(imposed.ac, mine);
+  EXPECT_EQ(imposed.bac, blurCurvature(mesh, mine, fields.options().blur));
+  EXPECT_EQ(fields.curvatureRuns(), 0);
+  FieldOptions options = fields.options();
+  options.curvature.kind = CurvatureKind::Circle;
+  fields.setOptions(options);
+  fields.update();
+  EXPECT_EQ(fields.curvatureRuns(), 0);
+  EXPECT_EQ(fields.blurRuns(), 1);
+
+  // BAC imposed: the feature mask is its threshold, the blur options are ignored.
+  std::vector<float> strength(mine.size());
+  for (size_t v = 0; v < strength.size(); ++v) strength[v] = v % 3 == 0 ? 1.0f : 0.0f;
+  fields.imposeField(FieldStage::Blur, strength);
+  options.blur.rings = 3;
+  fields.setOptions(options);
+  const FieldSet& withBac = fields.update();
+  EXPECT_EQ(withBac.bac, strength);
+  EXPECT_EQ(fields.blurRuns(), 1);
+  for (size_t v = 0; v < strength.size(); ++v)
+    EXPECT_EQ(withBac.featureMask[v], strength[v] > 0.5f ? 1 : 0) << v;
+
+  fields.imposeField(FieldStage::Curvature, {});
+  fields.imposeField(FieldStage::Blur, {});
+  const FieldSet& computed = fields.update();
+  EXPECT_EQ(fields.curvatureRuns(), 1);
+  MeshFields fresh(mesh, options);
+  EXPECT_EQ(computed.bac, fresh.update().bac);
+  EXPECT_THROW(fields.imposeField(FieldStage::Blur, {1.0f, 2.0f}), InvalidArgument);
+}
+
+TEST(MeshFields, NormalizeImposedFieldNamesTheBadVertex) {
+  EXPECT_EQ(normalizeImposedField({-2.0f, 1.0f, 0.0f}, 3, "x"),
+            (std::vector<float>{1.0f, 0.5f, 0.0f}));
+  EXPECT_EQ(normalizeImposedField({0.0f, 0.0f}, 2, "x"), (std::vector<float>{0.0f, 0.0f}));
+  try {
+    normalizeImposedField({0.0f, NAN, 1.0f}, 3, "point array 'k'");
+    FAIL() << "no throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("point array 'k': vertex 1"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(normalizeImposedField({1.0f}, 2, "x"), InvalidArgument);
+}
+
 TEST(MeshFields, CancelThrows) {
   Mesh mesh(test::icosphere(1.0, 1));
   MeshFields fields(mesh);
