@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "core/fields/edge_costs.h"
 
@@ -15,12 +16,78 @@ Vec3 positionOf(const DensityPatch& patch, const Eigen::Vector3d& b) {
   return b[0] * patch.corner[0] + b[1] * patch.corner[1] + b[2] * patch.corner[2];
 }
 
+constexpr double kGaussT[3] = {0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417};
+constexpr double kShortPiece = 1e-3;  // in L, see quadraticPieceDerivatives
+constexpr double kGaussW[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+
+// F = (l / L) R with l the piece's length and R = sum_q w_q rho(b_q), b_q = (1 - t_q) a + t_q b,
+// and rho(b) = r(g(b)) for g(b) = b^T Q b (Q symmetric; quad == nullptr: rho constant
+// `constantRho`). Derivatives by the product rule; g clamped: its derivatives are zero there.
+bool quadraticPieceDerivatives(const DensityPatch& patch, const double* quad, double lo, double hi,
+                               double lambda, double constantRho, const Eigen::Vector3d& a,
+                               const Eigen::Vector3d& da, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& db, double inverseL, PieceDerivatives& out) {
+  auto position = [&](const Eigen::Vector3d& w) { return positionOf(patch, w); };
+  const Vec3 d = position(b) - position(a);
+  const Vec3 ea = -position(da), eb = position(db);  // d's derivatives in sa and sb
+  const double l = d.norm();
+  out = {};
+  // A piece shorter than kShortPiece L (a crossing released just beside a vertex) sits on the
+  // length's kink, where the exact derivatives (gradient +-1, curvature 1 / l) pin the crossing
+  // and stall the Newton step: the caller's finite differences smooth the kink instead.
+  if (l < kShortPiece / inverseL) return false;
+  const double la = d.dot(ea) / l, lb = d.dot(eb) / l;
+  const double laa = (ea.dot(ea) - la * la) / l, lbb = (eb.dot(eb) - lb * lb) / l,
+               lab = (ea.dot(eb) - la * lb) / l;
+  double R = 0.0, Ra = 0.0, Rb = 0.0, Raa = 0.0, Rbb = 0.0, Rab = 0.0;
+  if (!quad) {
+    R = constantRho;
+  } else {
+    Eigen::Matrix3d Q;
+    Q << quad[0], quad[5], quad[4], quad[5], quad[1], quad[3], quad[4], quad[3], quad[2];
+    const double qaa = da.dot(Q * da), qbb = db.dot(Q * db), qab = da.dot(Q * db);
+    for (int q = 0; q < 3; ++q) {
+      const double t = kGaussT[q], w = kGaussW[q];
+      const Eigen::Vector3d x = (1.0 - t) * a + t * b;
+      const Eigen::Vector3d Qx = Q * x;
+      const double graw = x.dot(Qx);
+      const double g = std::clamp(graw, lo, hi);
+      const double rho = 1.0 / (g * g) + lambda;
+      R += w * rho;
+      if (graw < lo || graw > hi) continue;
+      const double r1 = -2.0 / (g * g * g), r2 = 6.0 / (g * g * g * g);
+      const double ga = 2.0 * (1.0 - t) * Qx.dot(da), gb = 2.0 * t * Qx.dot(db);
+      const double gaa = 2.0 * (1.0 - t) * (1.0 - t) * qaa, gbb = 2.0 * t * t * qbb,
+                   gab = 2.0 * (1.0 - t) * t * qab;
+      Ra += w * r1 * ga;
+      Rb += w * r1 * gb;
+      Raa += w * (r2 * ga * ga + r1 * gaa);
+      Rbb += w * (r2 * gb * gb + r1 * gbb);
+      Rab += w * (r2 * ga * gb + r1 * gab);
+    }
+  }
+  out.f = inverseL * l * R;
+  out.fa = inverseL * (la * R + l * Ra);
+  out.fb = inverseL * (lb * R + l * Rb);
+  out.faa = inverseL * (laa * R + 2.0 * la * Ra + l * Raa);
+  out.fbb = inverseL * (lbb * R + 2.0 * lb * Rb + l * Rbb);
+  out.fab = inverseL * (lab * R + la * Rb + lb * Ra + l * Rab);
+  return true;
+}
+
 class UniformDensity final : public CostDensity {
  public:
   explicit UniformDensity(const Mesh& mesh) : CostDensity(mesh) {}
+  using CostDensity::fill;
   void fill(int triangle, DensityPatch& patch) const override { fillCorners(triangle, patch); }
   double rho(const DensityPatch&, const Eigen::Vector3d&, const Vec3&) const override {
     return 1.0;
+  }
+  bool pieceDerivatives(const DensityPatch& patch, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& da, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& db, double inverseL,
+                        PieceDerivatives& out) const override {
+    return quadraticPieceDerivatives(patch, nullptr, 0, 0, 0, 1.0, a, da, b, db, inverseL, out);
   }
 };
 
@@ -28,6 +95,7 @@ class FunctionDensity final : public CostDensity {
  public:
   FunctionDensity(const Mesh& mesh, std::function<double(const Vec3&)> f)
       : CostDensity(mesh), f_(std::move(f)) {}
+  using CostDensity::fill;
   void fill(int triangle, DensityPatch& patch) const override { fillCorners(triangle, patch); }
   double rho(const DensityPatch& patch, const Eigen::Vector3d& b, const Vec3&) const override {
     return f_(positionOf(patch, b));
@@ -46,30 +114,25 @@ class EdgeWeightDensity final : public CostDensity {
     L_ = mesh.meanEdgeLength() > 0.0 ? mesh.meanEdgeLength() : 1.0;
   }
 
+  using CostDensity::fill;
   void fill(int triangle, DensityPatch& patch) const override {
-    fillCorners(triangle, patch);
-    const Triangle& t = mesh().triangle(triangle);
-    for (int k = 0; k < 3; ++k) {
-      patch.value[k] = vertexG(t[k]);
-      const EdgeId e = mesh().findEdge(t[(k + 1) % 3], t[(k + 2) % 3]);
-      patch.value[3 + k] = e >= 0 ? edgeG(e) : patch.value[k];
-      if (interpolation_ == DensityInterpolation::Smooth)
-        patch.cornerGradient[k] = vertexGradient(t[k], patch.value[k]);
-    }
+    VertexCache none;
+    fillWith(triangle, patch, none, false);
+  }
+  void fill(std::span<const int> triangles, std::span<DensityPatch> patches) const override {
+    VertexCache cache;
+    cache.reserve(triangles.size());
+    for (size_t i = 0; i < triangles.size(); ++i) fillWith(triangles[i], patches[i], cache, true);
   }
 
   double rho(const DensityPatch& patch, const Eigen::Vector3d& b, const Vec3&) const override {
     const double* v = patch.value;
     double g;
     if (interpolation_ == DensityInterpolation::Smooth) {
-      const Vec3 x = positionOf(patch, b);
-      g = 0.0;
-      for (int k = 0; k < 3; ++k)
-        g += b[k] * (v[k] + 0.5 * patch.cornerGradient[k].dot(x - patch.corner[k]));
-      // Extrapolated gradients may overshoot; g stays within the triangle's vertex values and
-      // above the strength floor, so rho stays finite.
-      const double lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
-      g = std::clamp(g, std::max(lo - 0.5 * (hi - lo), 0.05), hi + 0.5 * (hi - lo));
+      const double* q = patch.quad;
+      g = b[0] * (q[0] * b[0] + 2.0 * (q[5] * b[1] + q[4] * b[2])) +
+          b[1] * (q[1] * b[1] + 2.0 * q[3] * b[2]) + q[2] * b[2] * b[2];
+      g = std::clamp(g, patch.gLo, patch.gHi);
     } else if (interpolation_ == DensityInterpolation::EdgeExact) {
       const double w0 = b[1] * b[2], w1 = b[2] * b[0], w2 = b[0] * b[1];
       const double sum = w0 + w1 + w2;
@@ -92,10 +155,67 @@ class EdgeWeightDensity final : public CostDensity {
     return 1.0 / (g * g) + lambda_;
   }
 
+  bool pieceDerivatives(const DensityPatch& patch, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& da, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& db, double inverseL,
+                        PieceDerivatives& out) const override {
+    if (interpolation_ != DensityInterpolation::Smooth) return false;
+    return quadraticPieceDerivatives(patch, patch.quad, patch.gLo, patch.gHi, lambda_, 0.0, a, da,
+                                     b, db, inverseL, out);
+  }
+
  private:
+  // A vertex's g and least-squares gradient, shared by the triangles of one batch fill.
+  struct VertexData {
+    double g = 0.0;
+    Vec3 gradient = Vec3::Zero();
+    bool hasGradient = false;
+  };
+  using VertexCache = std::unordered_map<VertexId, VertexData>;
+
+  void fillWith(int triangle, DensityPatch& patch, VertexCache& cache, bool useCache) const {
+    fillCorners(triangle, patch);
+    const Triangle& t = mesh().triangle(triangle);
+    const bool smooth = interpolation_ == DensityInterpolation::Smooth;
+    for (int k = 0; k < 3; ++k) {
+      const EdgeId e = mesh().findEdge(t[(k + 1) % 3], t[(k + 2) % 3]);
+      if (!useCache) {
+        patch.value[k] = vertexG(t[k]);
+        if (smooth) patch.cornerGradient[k] = vertexGradient(t[k], patch.value[k]);
+      } else {
+        patch.value[k] = cachedG(t[k], cache);
+        VertexData& d = cache[t[k]];
+        if (smooth && !d.hasGradient) {
+          d.gradient = vertexGradient(t[k], d.g, &cache);
+          d.hasGradient = true;
+        }
+        patch.cornerGradient[k] = d.gradient;
+      }
+      patch.value[3 + k] = e >= 0 ? edgeG(t[(k + 1) % 3], e) : patch.value[k];
+    }
+    if (!smooth) return;
+    // g(b) = sum_k b_k (v_k + grad_k . (x - p_k) / 2) with x - p_k = sum_j b_j (p_j - p_k)
+    // (sum b = 1): sum_kj b_k b_j ((v_k + v_j) / 2 + (G_kj + G_jk) / 4), G_kj = grad_k . (p_j -
+    // p_k).
+    const double* v = patch.value;
+    double G[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        G[k][j] = patch.cornerGradient[k].dot(patch.corner[j] - patch.corner[k]);
+    auto q = [&](int k, int j) { return 0.5 * (v[k] + v[j]) + 0.25 * (G[k][j] + G[j][k]); };
+    patch.quad[0] = v[0], patch.quad[1] = v[1], patch.quad[2] = v[2];
+    patch.quad[3] = q(1, 2), patch.quad[4] = q(2, 0), patch.quad[5] = q(0, 1);
+    // Extrapolated gradients may overshoot; g stays within the triangle's vertex values widened
+    // by half and above the strength floor, so rho stays finite.
+    const double lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
+    patch.gLo = std::max(lo - 0.5 * (hi - lo), 0.05);
+    patch.gHi = hi + 0.5 * (hi - lo);
+  }
+
   // g_e = (rho_e - lambda)^(-1/2) with rho_e = W_e L / |e|, the graph weight per unit length.
-  double edgeG(EdgeId e) const {
-    const VertexId u = mesh().edgeSource(e), v = mesh().edgeTarget(e);
+  // u is e's source (callers know it; Mesh::edgeSource would search for it).
+  double edgeG(VertexId u, EdgeId e) const {
+    const VertexId v = mesh().edgeTarget(e);
     const double length = (mesh().point(v) - mesh().point(u)).norm() / L_;
     if (length <= 0.0) return 1.0;
     const double rhoE = weights_[e] / length - lambda_;
@@ -108,12 +228,18 @@ class EdgeWeightDensity final : public CostDensity {
     // 0.882 L with the mean).
     double best = 0.0;
     for (EdgeId e = mesh().edgeBegin(v); e < mesh().edgeEnd(v); ++e)
-      best = std::max(best, edgeG(e));
+      best = std::max(best, edgeG(v, e));
     return best > 0.0 ? best : 1.0;
   }
 
   // Least-squares gradient of g over v's one-ring in v's tangent plane.
-  Vec3 vertexGradient(VertexId v, double gv) const {
+  double cachedG(VertexId v, VertexCache& cache) const {
+    const auto [it, inserted] = cache.try_emplace(v);
+    if (inserted) it->second.g = vertexG(v);
+    return it->second.g;
+  }
+
+  Vec3 vertexGradient(VertexId v, double gv, VertexCache* cache = nullptr) const {
     const Vec3 n = mesh().vertexNormal(v);
     Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
     if (n.squaredNorm() == 0.0) return Vec3::Zero();
@@ -123,7 +249,7 @@ class EdgeWeightDensity final : public CostDensity {
       const Vec3 d = mesh().point(w) - mesh().point(v);
       const Eigen::Vector2d q(d.dot(t1), d.dot(t2));
       a += q * q.transpose();
-      rhs += q * (vertexG(w) - gv);
+      rhs += q * ((cache ? cachedG(w, *cache) : vertexG(w)) - gv);
     }
     if (std::abs(a.determinant()) < 1e-12 * a.squaredNorm()) return Vec3::Zero();
     const Eigen::Vector2d grad = a.ldlt().solve(rhs);
@@ -144,6 +270,7 @@ class PaperDensity final : public CostDensity {
         options_(options),
         lambda_(effectiveLengthWeight(options)) {}
 
+  using CostDensity::fill;
   void fill(int triangle, DensityPatch& patch) const override {
     fillCorners(triangle, patch);
     const Triangle& t = mesh().triangle(triangle);
@@ -179,6 +306,10 @@ class PaperDensity final : public CostDensity {
 };
 
 }  // namespace
+
+void CostDensity::fill(std::span<const int> triangles, std::span<DensityPatch> patches) const {
+  for (size_t i = 0; i < triangles.size(); ++i) fill(triangles[i], patches[i]);
+}
 
 void CostDensity::fillCorners(int triangle, DensityPatch& patch) const {
   patch.triangle = triangle;

@@ -40,6 +40,16 @@ struct DensityPatch {
   double value[6] = {0, 0, 0, 0, 0, 0};
   Vec3 gradient = Vec3::Zero();  // paper mode: gradient of the linear BAC in the triangle
   Vec3 cornerGradient[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // Smooth: grad g_k
+  // Smooth: g(b) = b^T Q b (b barycentric, sum 1), Q symmetric: Q00 Q11 Q22 Q12 Q20 Q01, and the
+  // clamp range [gLo, gHi]. The same interpolant as the corner formula, evaluated in 12 flops.
+  double quad[6] = {0, 0, 0, 0, 0, 0};
+  double gLo = 0.0, gHi = 0.0;
+};
+
+// A piece's cost F(sa, sb) between ends a0 + sa da and b0 + sb db (barycentric) and its first
+// and second derivatives in sa and sb: what the straightening's Newton step needs.
+struct PieceDerivatives {
+  double f = 0.0, fa = 0.0, fb = 0.0, faa = 0.0, fbb = 0.0, fab = 0.0;
 };
 
 // rho(x, d) > 0 at barycentric x of a triangle, for a curve moving in unit direction d.
@@ -48,9 +58,21 @@ class CostDensity {
  public:
   virtual ~CostDensity() = default;
   virtual void fill(int triangle, DensityPatch& patch) const = 0;
+  // Many triangles at once (a refinement band): a density may share per-vertex work between
+  // them (each vertex's g and gradient once instead of once per triangle touching it).
+  virtual void fill(std::span<const int> triangles, std::span<DensityPatch> patches) const;
   virtual double rho(const DensityPatch& patch, const Eigen::Vector3d& barycentric,
                      const Vec3& direction) const = 0;
   virtual bool directed() const { return false; }
+  // F and its derivatives in closed form, with pieceCost's three-point Gauss-Legendre rule;
+  // false where the density has no closed form or the piece is too short for it (the caller
+  // then uses finite differences).
+  virtual bool pieceDerivatives(const DensityPatch& /*patch*/, const Eigen::Vector3d& /*a*/,
+                                const Eigen::Vector3d& /*da*/, const Eigen::Vector3d& /*b*/,
+                                const Eigen::Vector3d& /*db*/, double /*inverseL*/,
+                                PieceDerivatives& /*out*/) const {
+    return false;
+  }
   const Mesh& mesh() const { return *mesh_; }
 
  protected:

@@ -3,6 +3,7 @@
 // edge path, Dijkstra in it, then a weighted straightening of every crossing point.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -38,13 +39,13 @@ struct RefineOptions {
   int graphQuadrature = 1;
   // Band: the triangles around the path's vertices (1), or also around their neighbours (2).
   int bandRings = 1;
-  int maxSweeps = 15;
+  int maxSweeps = 8;
   // A sweep that lowers the cost by less than this fraction ends the straightening.
-  double tolerance = 1e-7;
+  double tolerance = 1e-5;
   // Rounds of leaving vertices (each followed by a straightening) stop when a round gains
   // less than this fraction, or after maxRounds.
   double roundTolerance = 1e-6;
-  int maxRounds = 2;
+  int maxRounds = 1;
 };
 
 // A refined curve, first seed first; a closed curve ends with its first point again.
@@ -85,23 +86,35 @@ class PathRefiner {
     int index;  // local vertex, local edge or free slot
     double s;   // Steiner: parameter from the edge's lower-id vertex
   };
+  // Band (refine_band.cpp).
   void buildBand(std::span<const VertexId> path, const SurfacePoint& start,
                  const SurfacePoint& end);
   int localVertex(VertexId v) const;
   int localTriangle(int t) const;
+  int localEdge(VertexId a, VertexId b) const;  // -1 if not a band edge
   int addTriangle(int t);
   int ensureTriangle(int t);
+  // Steiner graph and its search (steiner_search.cpp).
+  Node steinerNode(int edge, int j) const;
+  int steinerId(int edge, int j) const;
+  int freeId(int slot) const;
+  Node nodeOfId(int id) const;
   Eigen::Vector3d baryIn(const Node& node, int localTri) const;
   const DensityPatch& patch(int localTri);
   double piece(int localTri, const Node& a, const Node& b);
   int nodeOfPoint(const SurfacePoint& p, int slot);
   std::vector<int> shortestNodePath(int source, int target, std::vector<int>& pieceTriangles);
+  // Straightening (straightening.cpp) and leaving vertices (vertex_release.cpp).
+  void affineBary(const Node& x, int localTri, Eigen::Vector3d& b0, Eigen::Vector3d& db) const;
+  double straightenWithRounds(std::vector<Node>& nodes, std::vector<int>& tris, int& sweeps);
   double straighten(std::vector<Node>& nodes, const std::vector<int>& tris, int& sweeps);
   double newtonStep(std::vector<Node>& nodes, const std::vector<int>& tris, double cost);
   double coordinateSweep(std::vector<Node>& nodes, const std::vector<int>& tris, bool forward);
   bool releaseVertices(std::vector<Node>& nodes, std::vector<int>& tris);
   double pathCost(const std::vector<Node>& nodes, const std::vector<int>& tris);
   SurfacePoint surfacePointOf(const Node& node) const;
+  void edgePathNodes(std::span<const VertexId> path, int source, int target,
+                     std::vector<Node>& nodes, std::vector<int>& tris) const;
 
   const Mesh& mesh_;
   const CostDensity& density_;
@@ -115,7 +128,12 @@ class PathRefiner {
   std::vector<std::array<VertexId, 2>> edges_;
   std::unordered_map<uint64_t, int> edgeIndex_;
   std::vector<std::array<int, 3>> triangleEdges_;  // local edge opposite corner k
-  std::vector<int> vertexTriOffsets_, vertexTris_, edgeTriOffsets_, edgeTris_;
+  std::vector<int> vertexTriOffsets_, vertexTris_, edgeTriOffsets_, edgeTris_, vFill_, eFill_;
+  // Steiner tables of the searched band: per triangle 3 + 3k node ids, weights, positions.
+  int searchVertices_ = 0, searchSteiner_ = 0;
+  std::vector<int> triNodes_;
+  std::vector<Eigen::Vector3d> triNodeBary_;
+  std::vector<Vec3> triNodePos_;
   std::vector<DensityPatch> patches_;
   std::vector<uint8_t> patchReady_;
   SurfacePoint free_[2];

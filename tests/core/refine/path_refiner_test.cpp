@@ -197,6 +197,50 @@ TEST(CostDensity, EdgeExactIntegratesEveryEdgeToItsWeight) {
     }
 }
 
+// The straightening's Newton step uses the closed-form derivatives of a piece's cost: they
+// must be those of pieceCost itself (central differences of it, on a curved surface with a
+// crease so that g varies and its clamp is hit).
+TEST(CostDensity, PieceDerivativesMatchFiniteDifferences) {
+  Mesh flat = plane(8, 0.2);
+  MeshGeometry g;
+  for (VertexId v = 0; v < flat.vertexCount(); ++v) {
+    const Vec3 p = flat.point(v);
+    g.points.emplace_back(p.x(), p.y(), 0.3 * std::abs(p.x() - 0.5) + 0.1 * p.y() * p.y());
+  }
+  for (int t = 0; t < flat.triangleCount(); ++t) g.triangles.push_back(flat.triangle(t));
+  const Mesh mesh(std::move(g));
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  const double inverseL = 1.0 / mesh.meanEdgeLength();
+  int checked = 0;
+  for (const auto& density : {makeCostDensity(mesh, set, CostOptions{}), makeUniformDensity(mesh)})
+    for (int t = 0; t < mesh.triangleCount(); t += 7) {
+      DensityPatch patch;
+      density->fill(t, patch);
+      // a slides on the side opposite corner 0, b on the side opposite corner 1.
+      const Eigen::Vector3d a0(0, 1, 0), da(0, -1, 1), b0(1, 0, 0), db(-1, 0, 1);
+      const double sa = 0.3, sb = 0.6, h = 1e-4;
+      auto f = [&](double x, double y) {
+        return pieceCost(*density, patch, a0 + x * da, b0 + y * db, inverseL);
+      };
+      PieceDerivatives d;
+      ASSERT_TRUE(
+          density->pieceDerivatives(patch, a0 + sa * da, da, b0 + sb * db, db, inverseL, d));
+      const double scale = std::abs(f(sa, sb));
+      EXPECT_NEAR(d.f, f(sa, sb), 1e-12 * scale);
+      EXPECT_NEAR(d.fa, (f(sa + h, sb) - f(sa - h, sb)) / (2 * h), 1e-6 * scale);
+      EXPECT_NEAR(d.fb, (f(sa, sb + h) - f(sa, sb - h)) / (2 * h), 1e-6 * scale);
+      EXPECT_NEAR(d.faa, (f(sa + h, sb) - 2 * f(sa, sb) + f(sa - h, sb)) / (h * h), 1e-4 * scale);
+      EXPECT_NEAR(d.fbb, (f(sa, sb + h) - 2 * f(sa, sb) + f(sa, sb - h)) / (h * h), 1e-4 * scale);
+      EXPECT_NEAR(d.fab,
+                  (f(sa + h, sb + h) - f(sa + h, sb - h) - f(sa - h, sb + h) + f(sa - h, sb - h)) /
+                      (4 * h * h),
+                  1e-4 * scale);
+      ++checked;
+    }
+  EXPECT_GT(checked, 10);
+}
+
 TEST(CostDensity, LengthModeIsUniform) {
   const Mesh mesh = plane(4);
   MeshFields fields(mesh);
