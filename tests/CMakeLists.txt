@@ -2,7 +2,7 @@
 file(GLOB support_sources CONFIGURE_DEPENDS support/*.cpp)
 add_library(meshwire_test_support STATIC ${support_sources})
 target_include_directories(meshwire_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshwire_test_support PUBLIC meshwire_core_mesh GTest::gtest)
+target_link_libraries(meshwire_test_support PUBLIC meshwire_core_mesh meshwire_core_sample GTest::gtest)
 target_compile_definitions(meshwire_test_support PRIVATE
   MESHWIRE_CGAL_DATA_DIR="${CMAKE_BINARY_DIR}/cgal-data")
 

@@ -1,26 +1,23 @@
 // Fissure and crease tracing against the generators' analytic ground truth (issue protocol):
 // two seeds per fissure (its ends), livewire and livelane with a wandering cursor + snapping,
 // and the smoothed curve; a length-only path as the anchor that strays.
-#include "core/feature/feature_tracer.h"
-#include "core/measure/curve_distance.h"
-#include "core/sample/crease_block_generator.h"
-#include "core/sample/molar_generator.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "core/feature/feature_tracer.h"
+#include "core/measure/curve_distance.h"
+#include "core/sample/crease_block_generator.h"
+#include "core/sample/molar_generator.h"
+#include "tests/support/molar_fixture.h"
+
 namespace meshwire::core {
 namespace {
 
-VertexId nearestVertex(const Mesh& mesh, const Vec3& p) {
-  VertexId best = 0;
-  for (VertexId v = 1; v < mesh.vertexCount(); ++v)
-    if ((mesh.point(v) - p).squaredNorm() < (mesh.point(best) - p).squaredNorm()) best = v;
-  return best;
-}
+using test::nearestVertex;
+using test::pathPoints;
 
 struct Deviation {
   double mean = 0.0, max = 0.0;  // in units of L
@@ -34,16 +31,10 @@ Deviation deviation(const std::vector<Vec3>& points, const Polyline& truth, bool
   return {d.curveToReference.mean / L, d.curveToReference.max / L};
 }
 
-std::vector<Vec3> pathPoints(const Mesh& mesh, const std::vector<VertexId>& path) {
-  std::vector<Vec3> points;
-  for (VertexId v : path) points.push_back(mesh.point(v));
-  return points;
-}
-
 class MolarFissures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    sample_ = new SampleMesh(generateMolar({120, 1}));
+    sample_ = new SampleMesh(test::molarSample());
     mesh_ = new Mesh(sample_->geometry);
     fields_ = new MeshFields(*mesh_);
     lengthFields_ = new MeshFields(*mesh_, [] {
@@ -58,14 +49,8 @@ class MolarFissures : public ::testing::Test {
     delete mesh_;
     delete sample_;
   }
-  // The fissure's two ends as seeds. A closed fissure has no ends: it gets three seeds a
-  // third of the way apart and --closed (two would close by the same path reversed).
   static std::vector<VertexId> endSeeds(size_t f) {
-    const Polyline& line = sample_->features[f];
-    if (sample_->featureClosed[f])
-      return {nearestVertex(*mesh_, line.front()), nearestVertex(*mesh_, line[line.size() / 3]),
-              nearestVertex(*mesh_, line[2 * line.size() / 3])};
-    return {nearestVertex(*mesh_, line.front()), nearestVertex(*mesh_, line.back())};
+    return test::fissureSeeds(*mesh_, *sample_, f);
   }
   static SampleMesh* sample_;
   static Mesh* mesh_;
@@ -89,8 +74,8 @@ TEST_F(MolarFissures, LivewireWithTwoSeedsFollowsEveryFissure) {
     FeatureTracer tracer(*mesh_, set, request);
     const TracedFeature traced = tracer.trace(endSeeds(f));
     ASSERT_TRUE(traced.trace.found) << sample_->featureNames[f];
-    const Deviation raw = deviation(pathPoints(*mesh_, traced.trace.vertexPath),
-                                    sample_->features[f], closed, L);
+    const Deviation raw =
+        deviation(pathPoints(*mesh_, traced.trace.vertexPath), sample_->features[f], closed, L);
     EXPECT_LE(raw.mean, 0.5) << sample_->featureNames[f];
     EXPECT_LE(raw.max, 2.0) << sample_->featureNames[f];
     const Deviation smooth = deviation(traced.smoothed->points, sample_->features[f], closed, L);
@@ -100,8 +85,8 @@ TEST_F(MolarFissures, LivewireWithTwoSeedsFollowsEveryFissure) {
 
     FeatureTracer lengthTracer(*mesh_, lengthFields_->update(), request);
     const TracedFeature straight = lengthTracer.trace(endSeeds(f));
-    const Deviation anchor = deviation(pathPoints(*mesh_, straight.trace.vertexPath),
-                                       sample_->features[f], closed, L);
+    const Deviation anchor =
+        deviation(pathPoints(*mesh_, straight.trace.vertexPath), sample_->features[f], closed, L);
     lengthOnlyWorst = std::max(lengthOnlyWorst, anchor.max);
     RecordProperty(sample_->featureNames[f] + "_mean_L", std::to_string(raw.mean));
     RecordProperty(sample_->featureNames[f] + "_length_only_mean_L", std::to_string(anchor.mean));

@@ -12,9 +12,13 @@
 #include "core/feature/feature_tracer.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
+#include "tests/support/molar_fixture.h"
 
 namespace meshwire::core {
 namespace {
+
+using test::nearestVertex;
+using test::pathPoints;
 
 double distanceToPolyline(const Vec3& p, const Polyline& line, bool closed) {
   double best = 1e300;
@@ -58,31 +62,6 @@ Deviation deviation(const std::vector<Vec3>& curve, const Polyline& truth, bool 
   return d;
 }
 
-VertexId nearestVertex(const Mesh& mesh, const Vec3& p) {
-  VertexId best = 0;
-  for (VertexId v = 1; v < mesh.vertexCount(); ++v)
-    if ((mesh.point(v) - p).squaredNorm() < (mesh.point(best) - p).squaredNorm()) best = v;
-  return best;
-}
-
-std::vector<Vec3> pathPoints(const Mesh& mesh, const std::vector<VertexId>& path) {
-  std::vector<Vec3> points;
-  for (VertexId v : path) points.push_back(mesh.point(v));
-  return points;
-}
-
-// Molar with height noise of `noise` L (uniform in [-noise, noise] L on every vertex).
-SampleMesh noisyMolar(double noise) {
-  SampleMesh sample = generateMolar({120, 1});
-  if (noise > 0) {
-    const double L = Mesh(sample.geometry).meanEdgeLength();
-    std::mt19937 random(11);
-    std::uniform_real_distribution<double> u(-noise * L, noise * L);
-    for (Vec3& p : sample.geometry.points) p.z() += u(random);
-  }
-  return sample;
-}
-
 struct MolarScore {
   Deviation raw, refined;  // worst mean and worst max over the fissures
   double ms = 0.0;
@@ -90,7 +69,7 @@ struct MolarScore {
 };
 
 MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOptions refine = {}) {
-  const SampleMesh sample = noisyMolar(noise);
+  const SampleMesh sample = test::molarSample(noise);
   const Mesh mesh(sample.geometry);
   MeshFields fields(mesh);
   const FieldSet& set = fields.update();
@@ -105,13 +84,7 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     request.refine.mode = RefineMode::Feature;
     request.interpolation = interpolation;
     FeatureTracer tracer(mesh, set, request);
-    const std::vector<VertexId> seeds =
-        closed ? std::vector<VertexId>{nearestVertex(mesh, line.front()),
-                                       nearestVertex(mesh, line[line.size() / 3]),
-                                       nearestVertex(mesh, line[2 * line.size() / 3])}
-               : std::vector<VertexId>{nearestVertex(mesh, line.front()),
-                                       nearestVertex(mesh, line.back())};
-    const TracedFeature traced = tracer.trace(seeds);
+    const TracedFeature traced = tracer.trace(test::fissureSeeds(mesh, sample, f));
     EXPECT_TRUE(traced.trace.found);
     EXPECT_TRUE(traced.refined.has_value());
     if (!traced.refined) continue;
@@ -230,7 +203,7 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
   block.irregular = true;
   std::vector<Case> cases;
   cases.push_back({generateCreaseBlock(block), {"sharp-bottom-front", "sharp-top-back"}});
-  cases.push_back({generateMolar({120, 1}), {"central", "buccal", "lingual", "distobuccal"}});
+  cases.push_back({test::molarSample(), {"central", "buccal", "lingual", "distobuccal"}});
   double offSum = 0.0;
   int offCount = 0;
   for (const Case& c : cases) {
