@@ -1,5 +1,5 @@
-// The densities of the three --cost modes, and the Gauss-Legendre integral of rho along a
-// straight piece inside one triangle that both the Steiner graph and the straightening use.
+// The densities of the three --cost modes, the Gauss-Legendre integral of rho along a straight
+// piece inside one triangle (Steiner graph and straightening) and its closed-form derivatives.
 #include "core/refine/cost_density.h"
 
 #include <Eigen/Cholesky>
@@ -232,13 +232,13 @@ class EdgeWeightDensity final : public CostDensity {
     return best > 0.0 ? best : 1.0;
   }
 
-  // Least-squares gradient of g over v's one-ring in v's tangent plane.
   double cachedG(VertexId v, VertexCache& cache) const {
     const auto [it, inserted] = cache.try_emplace(v);
     if (inserted) it->second.g = vertexG(v);
     return it->second.g;
   }
 
+  // Least-squares gradient of g over v's one-ring in v's tangent plane.
   Vec3 vertexGradient(VertexId v, double gv, VertexCache* cache = nullptr) const {
     const Vec3 n = mesh().vertexNormal(v);
     Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);

@@ -28,9 +28,10 @@ RefineMode parseRefineMode(const std::string&);  // throws InvalidArgument
 // the graph's shortest path is within N rho_max l_max / (k + 1) of the optimum over curves
 // that are straight inside each triangle (N crossings, l_max the longest band edge). The
 // straightening then slides every crossing along its edge to minimise its two pieces
-// (coordinate descent; convex for rho constant per triangle, where its fixed point satisfies
-// Snell's law at every crossing, the optimality condition of Mitchell & Papadimitriou's
-// weighted region problem, JACM 38, 1991). Each move never raises the cost.
+// (projected Newton, Brent sweeps where Newton finds no descent; convex for rho constant per
+// triangle, where its fixed point satisfies Snell's law at every crossing, the optimality
+// condition of Mitchell & Papadimitriou's weighted region problem, JACM 38, 1991). Each move
+// never raises the cost.
 struct RefineOptions {
   RefineMode mode = RefineMode::Feature;
   int steinerPoints = 3;  // k per band edge; k -> 2k + 1 nests the point sets

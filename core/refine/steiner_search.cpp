@@ -1,5 +1,5 @@
 // The Steiner graph of a band and Dijkstra in it (ALGORITHMS.md section 8, step 2; Lanthier,
-// Maheshwari & Sack 2001): nodes are decoded from their ids and pieces costed as relaxed.
+// Maheshwari & Sack 2001): node ids over the band, pieces costed as relaxed (nothing stored).
 #include <algorithm>
 #include <limits>
 #include <queue>

@@ -12,6 +12,7 @@
 #include "core/feature/feature_tracer.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
+#include "core/smooth/closest_point.h"
 #include "tests/support/molar_fixture.h"
 
 namespace meshwire::core {
@@ -68,7 +69,12 @@ struct MolarScore {
   bool costNeverAbove = true;
 };
 
-MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOptions refine = {}) {
+// How the fissures' seeds are placed: at the nearest vertices of the analytic points, or at
+// the surface points nearest to them (what a click on the fissure gives, ALGORITHMS.md 7).
+enum class SeedPlacement { Vertex, SurfacePoint };
+
+MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOptions refine = {},
+                      SeedPlacement placement = SeedPlacement::Vertex) {
   const SampleMesh sample = test::molarSample(noise);
   const Mesh mesh(sample.geometry);
   MeshFields fields(mesh);
@@ -84,7 +90,21 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     request.refine.mode = RefineMode::Feature;
     request.interpolation = interpolation;
     FeatureTracer tracer(mesh, set, request);
-    const TracedFeature traced = tracer.trace(test::fissureSeeds(mesh, sample, f));
+    const std::vector<VertexId> vertexSeeds = test::fissureSeeds(mesh, sample, f);
+    std::vector<SurfacePoint> pointSeeds;
+    if (placement == SeedPlacement::SurfacePoint) {
+      // The analytic points the vertex seeds were taken nearest to, projected on the mesh.
+      const TriangleClosestPoint surface(mesh);
+      const std::vector<Vec3> at =
+          closed ? std::vector<Vec3>{line.front(), line[line.size() / 3], line[2 * line.size() / 3]}
+                 : std::vector<Vec3>{line.front(), line.back()};
+      for (const Vec3& p : at) {
+        const ClosestPointResult c = surface.query(p);
+        pointSeeds.push_back(SurfacePoint::inTriangle(mesh, c.triangle, c.barycentric));
+      }
+    }
+    const TracedFeature traced =
+        placement == SeedPlacement::Vertex ? tracer.trace(vertexSeeds) : tracer.trace(pointSeeds);
     EXPECT_TRUE(traced.trace.found);
     EXPECT_TRUE(traced.refined.has_value());
     if (!traced.refined) continue;
@@ -119,6 +139,20 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
       EXPECT_LE(s.refined.mean, s.raw.mean);
       EXPECT_LE(s.refined.max, s.raw.max);
     }
+  }
+}
+
+// Seeds at the surface points of the fissures' analytic ends (as a click on the fissure places
+// them) instead of at the nearest vertices, which lie up to about half an edge off the line.
+TEST(RefinedTracing, MolarFissuresSeedsAtSurfacePoints) {
+  for (double noise : {0.0, 0.05, 0.10}) {
+    const MolarScore s =
+        scoreMolar(noise, DensityInterpolation::Smooth, {}, SeedPlacement::SurfacePoint);
+    std::printf(
+        "surface-point seeds, noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean "
+        "%.3f max %.3f\n",
+        noise, s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
+    EXPECT_TRUE(s.costNeverAbove);
   }
 }
 
