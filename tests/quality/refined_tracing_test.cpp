@@ -10,6 +10,8 @@
 #include <random>
 
 #include "core/feature/feature_tracer.h"
+#include "core/region/curve_cut.h"
+#include "core/region/region_cut.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
 #include "core/smooth/closest_point.h"
@@ -224,6 +226,56 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
     ++checked;
   }
   EXPECT_EQ(checked, 5);
+}
+
+// The region cut along a refined closed curve (core/region/curve_cut) on the irregular block's
+// end caps: their creases lie on edges, so the edge-loop region (regionInside) is the cap
+// exactly; the refined loop's cut region matches it up to where the loop cuts the 90-degree
+// corners (at most a quarter edge, so well under 1% of the cap's area).
+TEST(RefinedTracing, CutAlongTheRefinedLoopGivesTheEndCap) {
+  CreaseBlockOptions options;
+  options.irregular = true;
+  const SampleMesh sample = generateCreaseBlock(options);
+  const Mesh mesh(sample.geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  int checked = 0;
+  for (size_t f = 0; f < sample.features.size(); ++f) {
+    if (sample.featureNames[f].rfind("sharp-end", 0) != 0) continue;
+    const Polyline& line = sample.features[f];
+    FeatureRequest request;
+    request.closed = true;
+    request.refine.mode = RefineMode::Feature;
+    FeatureTracer tracer(mesh, set, request);
+    const TracedFeature traced = tracer.trace(
+        {nearestVertex(mesh, line.front()), nearestVertex(mesh, line[line.size() / 2])});
+    ASSERT_TRUE(traced.refined.has_value());
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : line) centre += p / static_cast<double>(line.size());
+    const VertexId middle = nearestVertex(mesh, centre);
+    const int inside = mesh.ringFaces(middle)[0];
+    const RegionResult edgeRegion = regionInside(mesh, traced.trace.vertexPath, middle);
+    ASSERT_TRUE(edgeRegion.ok()) << edgeRegion.error;
+    double edgeArea = 0.0;
+    for (int t : edgeRegion.triangles) {
+      const Triangle& tri = mesh.triangle(t);
+      edgeArea += 0.5 * (mesh.point(tri[1]) - mesh.point(tri[0]))
+                            .cross(mesh.point(tri[2]) - mesh.point(tri[0]))
+                            .norm();
+    }
+    const CurveCutResult cut = cutAlongCurve(mesh, traced.refined->points, inside);
+    ASSERT_TRUE(cut.ok()) << sample.featureNames[f] << ": " << cut.error;
+    double cutArea = 0.0;
+    for (const Triangle& t : cut.geometry.triangles)
+      cutArea += 0.5 * (cut.geometry.points[t[1]] - cut.geometry.points[t[0]])
+                           .cross(cut.geometry.points[t[2]] - cut.geometry.points[t[0]])
+                           .norm();
+    std::printf("cut %s: edge-loop region %.6f, refined-curve cut %.6f\n",
+                sample.featureNames[f].c_str(), edgeArea, cutArea);
+    EXPECT_NEAR(cutArea, edgeArea, 0.01 * edgeArea) << sample.featureNames[f];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 // Snapping with refinement: seeds one to two L off the feature climb to a feature vertex (the
