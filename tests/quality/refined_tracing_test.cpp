@@ -10,11 +10,18 @@
 #include <random>
 
 #include "core/feature/feature_tracer.h"
+#include "core/region/curve_cut.h"
+#include "core/region/region_cut.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
+#include "core/smooth/closest_point.h"
+#include "tests/support/molar_fixture.h"
 
 namespace meshwire::core {
 namespace {
+
+using test::nearestVertex;
+using test::pathPoints;
 
 double distanceToPolyline(const Vec3& p, const Polyline& line, bool closed) {
   double best = 1e300;
@@ -58,39 +65,19 @@ Deviation deviation(const std::vector<Vec3>& curve, const Polyline& truth, bool 
   return d;
 }
 
-VertexId nearestVertex(const Mesh& mesh, const Vec3& p) {
-  VertexId best = 0;
-  for (VertexId v = 1; v < mesh.vertexCount(); ++v)
-    if ((mesh.point(v) - p).squaredNorm() < (mesh.point(best) - p).squaredNorm()) best = v;
-  return best;
-}
-
-std::vector<Vec3> pathPoints(const Mesh& mesh, const std::vector<VertexId>& path) {
-  std::vector<Vec3> points;
-  for (VertexId v : path) points.push_back(mesh.point(v));
-  return points;
-}
-
-// Molar with height noise of `noise` L (uniform in [-noise, noise] L on every vertex).
-SampleMesh noisyMolar(double noise) {
-  SampleMesh sample = generateMolar({120, 1});
-  if (noise > 0) {
-    const double L = Mesh(sample.geometry).meanEdgeLength();
-    std::mt19937 random(11);
-    std::uniform_real_distribution<double> u(-noise * L, noise * L);
-    for (Vec3& p : sample.geometry.points) p.z() += u(random);
-  }
-  return sample;
-}
-
 struct MolarScore {
   Deviation raw, refined;  // worst mean and worst max over the fissures
   double ms = 0.0;
   bool costNeverAbove = true;
 };
 
-MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOptions refine = {}) {
-  const SampleMesh sample = noisyMolar(noise);
+// How the fissures' seeds are placed: at the nearest vertices of the analytic points, or at
+// the surface points nearest to them (what a click on the fissure gives, ALGORITHMS.md 7).
+enum class SeedPlacement { Vertex, SurfacePoint };
+
+MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOptions refine = {},
+                      SeedPlacement placement = SeedPlacement::Vertex) {
+  const SampleMesh sample = test::molarSample(noise);
   const Mesh mesh(sample.geometry);
   MeshFields fields(mesh);
   const FieldSet& set = fields.update();
@@ -105,13 +92,21 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     request.refine.mode = RefineMode::Feature;
     request.interpolation = interpolation;
     FeatureTracer tracer(mesh, set, request);
-    const std::vector<VertexId> seeds =
-        closed ? std::vector<VertexId>{nearestVertex(mesh, line.front()),
-                                       nearestVertex(mesh, line[line.size() / 3]),
-                                       nearestVertex(mesh, line[2 * line.size() / 3])}
-               : std::vector<VertexId>{nearestVertex(mesh, line.front()),
-                                       nearestVertex(mesh, line.back())};
-    const TracedFeature traced = tracer.trace(seeds);
+    const std::vector<VertexId> vertexSeeds = test::fissureSeeds(mesh, sample, f);
+    std::vector<SurfacePoint> pointSeeds;
+    if (placement == SeedPlacement::SurfacePoint) {
+      // The analytic points the vertex seeds were taken nearest to, projected on the mesh.
+      const TriangleClosestPoint surface(mesh);
+      const std::vector<Vec3> at =
+          closed ? std::vector<Vec3>{line.front(), line[line.size() / 3], line[2 * line.size() / 3]}
+                 : std::vector<Vec3>{line.front(), line.back()};
+      for (const Vec3& p : at) {
+        const ClosestPointResult c = surface.query(p);
+        pointSeeds.push_back(SurfacePoint::inTriangle(mesh, c.triangle, c.barycentric));
+      }
+    }
+    const TracedFeature traced =
+        placement == SeedPlacement::Vertex ? tracer.trace(vertexSeeds) : tracer.trace(pointSeeds);
     EXPECT_TRUE(traced.trace.found);
     EXPECT_TRUE(traced.refined.has_value());
     if (!traced.refined) continue;
@@ -146,6 +141,20 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
       EXPECT_LE(s.refined.mean, s.raw.mean);
       EXPECT_LE(s.refined.max, s.raw.max);
     }
+  }
+}
+
+// Seeds at the surface points of the fissures' analytic ends (as a click on the fissure places
+// them) instead of at the nearest vertices, which lie up to about half an edge off the line.
+TEST(RefinedTracing, MolarFissuresSeedsAtSurfacePoints) {
+  for (double noise : {0.0, 0.05, 0.10}) {
+    const MolarScore s =
+        scoreMolar(noise, DensityInterpolation::Smooth, {}, SeedPlacement::SurfacePoint);
+    std::printf(
+        "surface-point seeds, noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean "
+        "%.3f max %.3f\n",
+        noise, s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
+    EXPECT_TRUE(s.costNeverAbove);
   }
 }
 
@@ -219,6 +228,56 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
   EXPECT_EQ(checked, 5);
 }
 
+// The region cut along a refined closed curve (core/region/curve_cut) on the irregular block's
+// end caps: their creases lie on edges, so the edge-loop region (regionInside) is the cap
+// exactly; the refined loop's cut region matches it up to where the loop cuts the 90-degree
+// corners (at most a quarter edge, so well under 1% of the cap's area).
+TEST(RefinedTracing, CutAlongTheRefinedLoopGivesTheEndCap) {
+  CreaseBlockOptions options;
+  options.irregular = true;
+  const SampleMesh sample = generateCreaseBlock(options);
+  const Mesh mesh(sample.geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  int checked = 0;
+  for (size_t f = 0; f < sample.features.size(); ++f) {
+    if (sample.featureNames[f].rfind("sharp-end", 0) != 0) continue;
+    const Polyline& line = sample.features[f];
+    FeatureRequest request;
+    request.closed = true;
+    request.refine.mode = RefineMode::Feature;
+    FeatureTracer tracer(mesh, set, request);
+    const TracedFeature traced = tracer.trace(
+        {nearestVertex(mesh, line.front()), nearestVertex(mesh, line[line.size() / 2])});
+    ASSERT_TRUE(traced.refined.has_value());
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : line) centre += p / static_cast<double>(line.size());
+    const VertexId middle = nearestVertex(mesh, centre);
+    const int inside = mesh.ringFaces(middle)[0];
+    const RegionResult edgeRegion = regionInside(mesh, traced.trace.vertexPath, middle);
+    ASSERT_TRUE(edgeRegion.ok()) << edgeRegion.error;
+    double edgeArea = 0.0;
+    for (int t : edgeRegion.triangles) {
+      const Triangle& tri = mesh.triangle(t);
+      edgeArea += 0.5 * (mesh.point(tri[1]) - mesh.point(tri[0]))
+                            .cross(mesh.point(tri[2]) - mesh.point(tri[0]))
+                            .norm();
+    }
+    const CurveCutResult cut = cutAlongCurve(mesh, traced.refined->points, inside);
+    ASSERT_TRUE(cut.ok()) << sample.featureNames[f] << ": " << cut.error;
+    double cutArea = 0.0;
+    for (const Triangle& t : cut.geometry.triangles)
+      cutArea += 0.5 * (cut.geometry.points[t[1]] - cut.geometry.points[t[0]])
+                           .cross(cut.geometry.points[t[2]] - cut.geometry.points[t[0]])
+                           .norm();
+    std::printf("cut %s: edge-loop region %.6f, refined-curve cut %.6f\n",
+                sample.featureNames[f].c_str(), edgeArea, cutArea);
+    EXPECT_NEAR(cutArea, edgeArea, 0.01 * edgeArea) << sample.featureNames[f];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+}
+
 // Snapping with refinement: seeds one to two L off the feature climb to a feature vertex (the
 // paper's hill-climb), then move to the least-rho point of its fan.
 TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
@@ -230,7 +289,7 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
   block.irregular = true;
   std::vector<Case> cases;
   cases.push_back({generateCreaseBlock(block), {"sharp-bottom-front", "sharp-top-back"}});
-  cases.push_back({generateMolar({120, 1}), {"central", "buccal", "lingual", "distobuccal"}});
+  cases.push_back({test::molarSample(), {"central", "buccal", "lingual", "distobuccal"}});
   double offSum = 0.0;
   int offCount = 0;
   for (const Case& c : cases) {
