@@ -21,6 +21,7 @@
 #include "core/io/file_checks.h"
 #include "core/mesh/parallel_for.h"
 #include "core/refine/path_refiner.h"
+#include "core/sample/painted_stroke.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/shortest_path_tree.h"
 #include "core/wrap/snapping.h"
@@ -40,6 +41,9 @@ struct BenchArgs {
   int minMoves = 200;
   bool noRender = false;
   bool noTrace = false;
+  // A generated painted stroke (core/sample/painted_stroke.h): a `fields_colors` row, the
+  // fields with the colour term on, beside the same run's vtkCurvatures.
+  bool colors = false;
   // Hidden: files timed by the load rows (`info` as a whole process against VTK's reader).
   std::vector<std::string> loadFiles;
   bool loadOnly = false;  // hidden: only the load rows (quick checks of a reader change)
@@ -281,6 +285,25 @@ nlohmann::json runBench(const BenchArgs& args) {
     ms.push_back(clock.ms());
   }
   timings["fields"] = samples.add("fields", ms);
+  if (args.colors) {
+    // The colour term at the given weight (1 if none), on the mesh's own stroke.
+    core::FieldOptions colorOptions = fieldOptions;
+    if (!(colorOptions.cost.colorWeight > 0.0)) colorOptions.cost.colorWeight = 1.0;
+    const std::vector<std::array<uint8_t, 3>> stroke = core::paintPlaneStroke(mesh, args.seed);
+    ms.clear();
+    for (int i = 0; i < n; ++i) {
+      fields.reset();
+      Stopwatch clock;
+      fields.emplace(mesh, colorOptions);
+      fields->setVertexColors(stroke);
+      fields->update();
+      ms.push_back(clock.ms());
+    }
+    timings["fields_colors"] = samples.add("fields_colors", ms);
+    fields.reset();
+    fields.emplace(mesh, fieldOptions);
+    if (fieldOptions.cost.colorWeight > 0.0) fields->setVertexColors(loaded->vertexColors);
+  }
   const core::FieldSet& set = fields->update();
   const std::span<const float> weights(set.weight);
 
@@ -494,6 +517,9 @@ nlohmann::json runBench(const BenchArgs& args) {
   ratios["fields_vs_vtkCurvatures_mean"] = ratio(timings["fields"], anchors["vtkCurvatures_mean"]);
   ratios["fields_vs_vtkCurvatures_gauss"] =
       ratio(timings["fields"], anchors["vtkCurvatures_gauss"]);
+  if (timings.contains("fields_colors"))
+    ratios["fields_colors_vs_vtkCurvatures_mean"] =
+        ratio(timings["fields_colors"], anchors["vtkCurvatures_mean"]);
   ratios["full_tree_vs_vtkDijkstra"] = ratio(timings["full_tree"], anchors["vtkDijkstra_full"]);
   ratios["full_tree_vs_vtkDijkstra_cold"] =
       ratio(timings["full_tree"], anchors["vtkDijkstra_full_cold"]);
@@ -530,6 +556,8 @@ void registerBench(CLI::App& app, CommandRunner& runner) {
       ->capture_default_str();
   command->add_flag("--no-render", args->noRender, "pick by ray casting even with a display");
   command->add_flag("--no-trace", args->noTrace, "skip the peak memory of a scissors trace");
+  command->add_flag("--colors", args->colors,
+                    "also time the fields with the colour term on a generated painted stroke");
   command->add_option("--load-files", args->loadFiles, "load rows: files timed against VTK")
       ->delimiter(',')
       ->group("");

@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <map>
 
+#include "core/fields/approximate_curvature.h"
+#include "core/fields/color_field.h"
+#include "core/fields/edge_costs.h"
 #include "core/fields/mesh_fields.h"
 #include "core/fields/noise_scale.h"
 #include "core/sample/scan_part_generator.h"
@@ -90,6 +93,16 @@ std::vector<float> weightsFor(const Scan& scan, CostMode mode, double colorWeigh
   MeshFields fields(scan.mesh, options);
   fields.setVertexColors(scan.part.sample.vertexColors);
   return fields.update().weight;
+}
+
+// The default cost with the colour term read from a colour field spread by `blur`.
+std::vector<float> weightsWithBlur(const Scan& scan, ColorBlur blur, double colorWeight) {
+  FieldOptions options;
+  options.cost.colorWeight = colorWeight;
+  MeshFields fields(scan.mesh, options);  // no colours given: its own colour term is off
+  const std::vector<float> color = colorEdgeField(scan.mesh, scan.part.sample.vertexColors, blur);
+  const auto normals = faceNormalArray(scan.mesh);
+  return computeEdgeCosts(scan.mesh, fields.update().bac, options.cost, normals, color).weight;
 }
 
 const char* kinds(const ScanFeatureInfo& info) {
@@ -197,6 +210,27 @@ TEST(ScanPartVariants, DISABLED_Table) {
     }
     row("oracle", [&](size_t f) { return oracle(scan.mesh, scan.part, f); });
     (void)kinds;
+  }
+}
+
+// The colour field's two spreads (ColorBlur) on the painted stroke, as docs/scan-accuracy.md
+// reports them.
+TEST(ScanPartVariants, DISABLED_ColourBlurTable) {
+  for (double noise : {0.0, 0.05, 0.10, 0.15}) {
+    const Scan scan(noise);
+    for (size_t f = 0; f < scan.part.info.size(); ++f) {
+      if (scan.part.info[f].kind != ScanFeatureKind::Painted) continue;
+      for (ColorBlur blur : {ColorBlur::TwoPass, ColorBlur::GaussianTwoRing})
+        for (double c : {1.0, 2.0}) {
+          const Deviation d = deviation(
+              scan.mesh,
+              scissors(scan.mesh, weightsWithBlur(scan, blur, c), scan.part.info[f].seeds),
+              scan.part.sample.features[f]);
+          std::printf("noise %.2f %s weight %.1f: %.3f / %.2f\n", noise,
+                      blur == ColorBlur::TwoPass ? "two-pass" : "gaussian-two-ring", c, d.mean,
+                      d.max);
+        }
+    }
   }
 }
 

@@ -83,20 +83,61 @@ std::vector<Rgb> stripe(const Mesh& mesh, double y0, double halfWidth) {
   return colors;
 }
 
-TEST(ColorField, OneColourIsZeroAndAStripePeaksOnItsCentreLine) {
+class ColorFieldBlur : public ::testing::TestWithParam<ColorBlur> {};
+
+TEST_P(ColorFieldBlur, OneColourIsZeroAndAStripePeaksOnItsCentreLine) {
   const Mesh mesh(test::grid(30, 30, true));
   const std::vector<Rgb> plain(mesh.vertexCount(), Rgb{200, 10, 10});
-  for (float x : colorEdgeField(mesh, plain)) EXPECT_EQ(x, 0.0f);
-  const std::vector<float> field = colorEdgeField(mesh, stripe(mesh, 15.0, 1.0));
-  // Along a column, the largest value sits on the stripe's centre row.
+  for (float x : colorEdgeField(mesh, plain, GetParam())) EXPECT_EQ(x, 0.0f);
+  const std::vector<float> field = colorEdgeField(mesh, stripe(mesh, 15.0, 1.0), GetParam());
+  // Along a column, the largest value sits on the stripe's centre row, which has no colour
+  // gradient of its own: the two borders' gradients merged.
   for (int column : {5, 15, 25}) {
     int best = 0;
     for (int row = 0; row <= 30; ++row)
       if (field[row * 31 + column] > field[best * 31 + column]) best = row;
     EXPECT_EQ(best, 15) << column;
+    EXPECT_GT(field[15 * 31 + column], field[16 * 31 + column]) << column;
   }
-  EXPECT_THROW(colorEdgeField(mesh, std::vector<Rgb>(3)), InvalidArgument);
+  EXPECT_THROW(colorEdgeField(mesh, std::vector<Rgb>(3), GetParam()), InvalidArgument);
 }
+
+// CIE 1976 Delta E from sRGB in double precision, the reference for the field's float Lab.
+double deltaE(const Rgb& p, const Rgb& q) {
+  auto lab = [](const Rgb& c) {
+    double rgb[3];
+    for (int i = 0; i < 3; ++i) {
+      const double x = c[i] / 255.0;
+      rgb[i] = x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+    }
+    const double X = (0.4124 * rgb[0] + 0.3576 * rgb[1] + 0.1805 * rgb[2]) / 0.95047;
+    const double Y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    const double Z = (0.0193 * rgb[0] + 0.1192 * rgb[1] + 0.9505 * rgb[2]) / 1.08883;
+    auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
+    return Vec3(116 * f(Y) - 16, 500 * (f(X) - f(Y)), 200 * (f(Y) - f(Z)));
+  };
+  return (lab(p) - lab(q)).norm();
+}
+
+// The field is linear in the colour difference: a stripe of one paint on the left half and of
+// another on the right (same geometry, two columns of the grid's period apart) read in the
+// ratio of their Delta E to the background, to the float Lab conversion's precision.
+TEST_P(ColorFieldBlur, ReadsTheStripesInTheRatioOfTheirDeltaE) {
+  const Mesh mesh(test::grid(30, 30, true));
+  const Rgb background{230, 220, 200}, left{40, 70, 200}, right{200, 90, 30};
+  std::vector<Rgb> colors(mesh.vertexCount(), background);
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (std::abs(mesh.point(v).y() - 15.0) <= 1.0)
+      colors[v] = mesh.point(v).x() < 15.0 ? left : right;
+  const std::vector<float> field = colorEdgeField(mesh, colors, GetParam());
+  const double expected = deltaE(left, background) / deltaE(right, background);
+  ASSERT_GT(std::abs(expected - 1.0), 0.05);  // the two paints do differ in contrast
+  for (int row : {13, 14, 15, 16, 17})
+    EXPECT_NEAR(field[row * 31 + 5] / field[row * 31 + 25], expected, 1e-4 * expected) << row;
+}
+
+INSTANTIATE_TEST_SUITE_P(Blurs, ColorFieldBlur,
+                         ::testing::Values(ColorBlur::TwoPass, ColorBlur::GaussianTwoRing));
 
 TEST(ColorTerm, EveryModeStaysSymmetricAndTheStripeGetsCheaper) {
   const Mesh mesh(noisyGrid(30, 0.05, 9));
