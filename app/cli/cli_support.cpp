@@ -27,7 +27,8 @@ void FieldArgs::addTo(CLI::App& command) {
   command.add_option("--threshold", threshold, "fz threshold on BAC")->capture_default_str();
   command
       .add_option("--cost", cost,
-                  "wrapping weight: default|paper|length|edge-bac|robust|scaled|scaled-robust|aniso")
+                  "wrapping weight: default|paper|length|edge-bac|robust|scaled|scaled-robust|"
+                  "aniso|multiscale")
       ->capture_default_str();
   command
       .add_option("--color-weight", colorWeight,

@@ -116,7 +116,7 @@ namespace {
 
 bool isEdgeFamily(CostMode m) {
   return m == CostMode::EdgeBac || m == CostMode::Robust || m == CostMode::Scaled ||
-         m == CostMode::ScaledRobust || m == CostMode::Aniso;
+         m == CostMode::ScaledRobust || m == CostMode::Aniso || m == CostMode::MultiScale;
 }
 
 // The 99th percentile of the positive edge terms (a strided sample of at most 65536): noise
@@ -183,22 +183,42 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   // mesh without noise they are the unscaled modes exactly.
   std::vector<float> scaledBac;
   std::vector<Eigen::Vector3f> across;
-  const bool scaled =
-      mode == CostMode::Scaled || mode == CostMode::ScaledRobust || mode == CostMode::Aniso;
+  const bool scaled = mode == CostMode::Scaled || mode == CostMode::ScaledRobust ||
+                      mode == CostMode::Aniso || mode == CostMode::MultiScale;
   if (isEdgeFamily(mode)) {
     const int passes = scaled ? smoothingPasses(estimateNoise(mesh, faceNormals)) : 0;
-    HugePageVector<Vec3> own;
+    HugePageVector<Vec3> own, raw;
     std::span<const Vec3> normals = faceNormals;
     if (passes > 0 || mode == CostMode::Aniso) {
-      if (normals.empty()) own = faceNormalArray(mesh);
-      own = smoothFaceNormals(mesh, own.empty() ? normals : std::span<const Vec3>(own), passes);
+      if (normals.empty()) raw = faceNormalArray(mesh);
+      const std::span<const Vec3> base = raw.empty() ? normals : std::span<const Vec3>(raw);
+      own = smoothFaceNormals(mesh, base, passes);
       normals = own;
+      if (mode == CostMode::MultiScale) {
+        // One pass finer localises the crease (the coarse term is flat across a band as wide
+        // as its scale), the coarse scale keeps noise out: an edge must be strong at both.
+        // Each is read over its own percentile; the mean is read over its own again below.
+        weight = edgeDihedralTerm(
+            mesh,
+            passes > 1 ? std::span<const Vec3>(smoothFaceNormals(mesh, base, passes - 1)) : base);
+        const float fineScale = robustScale(weight);
+        const std::vector<float> coarse = edgeDihedralTerm(mesh, normals);
+        const float coarseScale = robustScale(coarse);
+        if (fineScale > 0.0f && coarseScale > 0.0f)
+          for (size_t e = 0; e < weight.size(); ++e)
+            weight[e] = std::sqrt(std::min(1.0f, weight[e] / fineScale) *
+                                  std::min(1.0f, coarse[e] / coarseScale));
+      }
+      HugePageVector<Vec3>().swap(raw);
     }
-    weight = edgeDihedralTerm(mesh, normals);
-    if (passes > 0) scaledBac = blurCurvature(mesh, approximateCurvature(mesh, CurvatureKind::Normal, normals), {});
+    if (mode != CostMode::MultiScale || passes == 0) weight = edgeDihedralTerm(mesh, normals);
+    if (passes > 0)
+      scaledBac =
+          blurCurvature(mesh, approximateCurvature(mesh, CurvatureKind::Normal, normals), {});
     if (mode == CostMode::Aniso) across = acrossDirections(mesh, normals);
     float scale = 0.0f;
-    if (mode == CostMode::Robust || mode == CostMode::ScaledRobust || mode == CostMode::Aniso)
+    if (mode == CostMode::Robust || mode == CostMode::ScaledRobust || mode == CostMode::Aniso ||
+        mode == CostMode::MultiScale)
       scale = robustScale(weight);
     if (scale <= 0.0f)
       for (float x : weight) scale = std::max(scale, x);
@@ -224,7 +244,8 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
             eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a, aNorm, b, bNorm);
         chunkMax = std::max(chunkMax, cost);
         const double length = bNorm / L;
-        const double paint = color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
+        const double paint =
+            color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
         if (mode == CostMode::Length) {
           weight[e] = static_cast<float>(length / ((1.0 + paint) * (1.0 + paint)));
         } else if (isEdgeFamily(mode)) {

@@ -35,6 +35,7 @@ std::string toString(CostMode mode) {
     case CostMode::Scaled: return "scaled";
     case CostMode::ScaledRobust: return "scaled-robust";
     case CostMode::Aniso: return "aniso";
+    case CostMode::MultiScale: return "multiscale";
   }
   return "?";
 }
@@ -55,11 +56,12 @@ BlurMode parseBlurMode(const std::string& name) {
 
 CostMode parseCostMode(const std::string& name) {
   for (auto m : {CostMode::Default, CostMode::Paper, CostMode::Length, CostMode::EdgeBac,
-                 CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso})
+                 CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso,
+                 CostMode::MultiScale})
     if (toString(m) == name) return m;
   throw InvalidArgument("unknown cost '" + name +
                         "' (expected default, paper, length, edge-bac, robust, scaled, "
-                        "scaled-robust or aniso)");
+                        "scaled-robust, aniso or multiscale)");
 }
 
 CostMode resolveCostMode(CostMode mode) {

@@ -14,8 +14,19 @@ enum class BlurMode { Normalized, Paper, None };
 // design (edge dihedral + BAC, normalised by the maximum); Robust normalises by the 99th
 // percentile instead; Scaled reads curvature from face normals averaged at a scale set by
 // the mesh's own noise; ScaledRobust is both; Aniso adds to ScaledRobust a penalty on edges
-// that cross the feature's direction.
-enum class CostMode { Default, Paper, Length, EdgeBac, Robust, Scaled, ScaledRobust, Aniso };
+// that cross the feature's direction; MultiScale reads ScaledRobust's edge term at the noise's
+// scale and one smoothing pass finer and takes their geometric mean.
+enum class CostMode {
+  Default,
+  Paper,
+  Length,
+  EdgeBac,
+  Robust,
+  Scaled,
+  ScaledRobust,
+  Aniso,
+  MultiScale
+};
 
 struct CurvatureOptions {
   CurvatureKind kind = CurvatureKind::Normal;
@@ -45,7 +56,7 @@ struct Eq5Weights {
 
 struct CostOptions : Eq5Weights {
   CostMode mode = CostMode::Default;
-  double threshold = 0.75;                 // fz: BAC > threshold
+  double threshold = 0.75;  // fz: BAC > threshold
   // Additive edge-length term lambda * |uv| / L; nullopt = the mode's own default.
   std::optional<double> lengthWeight;
   // Attraction to painted lines (ALGORITHMS.md section 3), 0 = off; needs vertex colours.

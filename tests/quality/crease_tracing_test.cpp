@@ -122,7 +122,8 @@ TEST(CreaseTracing, DISABLED_VariantTable) {
   std::vector<Mesh> loaded;
   for (const char* name : meshes) loaded.push_back(loadCgal(name));
   for (CostMode mode : {CostMode::Length, CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled,
-                        CostMode::ScaledRobust, CostMode::Aniso, CostMode::Default}) {
+                        CostMode::ScaledRobust, CostMode::Aniso, CostMode::MultiScale,
+                        CostMode::Default}) {
     std::printf("| %s |", toString(mode).c_str());
     for (const Mesh& mesh : loaded) {
       if (mesh.vertexCount() == 0) {

@@ -152,8 +152,10 @@ class ScanPartPainted : public ::testing::TestWithParam<double> {};
 // A painted stroke on a smooth surface: only the colour term can hold it; without it the path
 // cuts the curve (the distance is to the stroke's centre line).
 TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
-  const Scan scan(GetParam());
+  const double noise = GetParam();
+  const Scan scan(noise);
   const std::vector<float> on = weightsFor(scan, CostMode::Default, 1.0);
+  const std::vector<float> strong = weightsFor(scan, CostMode::Default, 2.0);
   const std::vector<float> off = weightsFor(scan, CostMode::Default, 0.0);
   int checked = 0;
   for (size_t f = 0; f < scan.part.info.size(); ++f) {
@@ -161,12 +163,16 @@ TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
     if (info.kind != ScanFeatureKind::Painted) continue;
     const Polyline& line = scan.part.sample.features[f];
     const Deviation with = deviation(scan.mesh, scissors(scan.mesh, on, info.seeds), line);
+    const Deviation withTwo = deviation(scan.mesh, scissors(scan.mesh, strong, info.seeds), line);
     const Deviation without = deviation(scan.mesh, scissors(scan.mesh, off, info.seeds), line);
-    // Target 0.3 L: met on the smooth surface up to 5% noise; 0.31 L at 10% (guarded at 0.35;
-    // --color-weight 2 gives 0.30 there, the surface's noise competing with the paint).
-    EXPECT_LE(with.mean, GetParam() <= 0.05 ? 0.3 : 0.35);
-    EXPECT_LE(with.max, 1.5);
-    EXPECT_GE(without.max, 2.0);
+    // Target 0.3 L, max 1.5 L: met with --color-weight 2 up to 10% noise (0.26 / 0.28 / 0.29
+    // L); with 1, met up to 5%, 0.302 L at 10% (guarded at 0.31: the surface's noise
+    // competing with the paint).
+    EXPECT_LE(withTwo.mean, 0.3) << noise;
+    EXPECT_LE(withTwo.max, 1.5) << noise;
+    EXPECT_LE(with.mean, noise <= 0.05 ? 0.3 : 0.31) << noise;
+    EXPECT_LE(with.max, 1.5) << noise;
+    EXPECT_GE(without.max, 2.0) << noise;
     ++checked;
   }
   EXPECT_EQ(checked, 1);
@@ -177,9 +183,10 @@ INSTANTIATE_TEST_SUITE_P(Noise, ScanPartPainted, ::testing::Values(0.0, 0.05, 0.
 // Every variant at every noise level beside the oracle, as docs/scan-accuracy.md reports it
 // (run with --gtest_also_run_disabled_tests; it prints markdown rows).
 TEST(ScanPartVariants, DISABLED_Table) {
-  const std::vector<CostMode> modes = {CostMode::Length, CostMode::Paper,  CostMode::EdgeBac,
-                                       CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust,
-                                       CostMode::Aniso,  CostMode::Default};
+  const std::vector<CostMode> modes = {
+      CostMode::Length, CostMode::Paper,      CostMode::EdgeBac,
+      CostMode::Robust, CostMode::Scaled,     CostMode::ScaledRobust,
+      CostMode::Aniso,  CostMode::MultiScale, CostMode::Default};
   for (double noise : {0.0, 0.05, 0.10, 0.15}) {
     const Scan scan(noise);
     std::printf("\nnoise %.2f L\n| variant |", noise);

@@ -73,6 +73,7 @@ TEST(ScaledCost, IsTheUnscaledModeBitForBitWithoutNoise) {
   const Mesh mesh(test::cube(2.0, 6));
   EXPECT_EQ(weights(mesh, CostMode::Scaled), weights(mesh, CostMode::EdgeBac));
   EXPECT_EQ(weights(mesh, CostMode::ScaledRobust), weights(mesh, CostMode::Robust));
+  EXPECT_EQ(weights(mesh, CostMode::MultiScale), weights(mesh, CostMode::Robust));
 }
 
 // A stripe of paint two cells wide across a grid.
@@ -142,8 +143,9 @@ INSTANTIATE_TEST_SUITE_P(Blurs, ColorFieldBlur,
 TEST(ColorTerm, EveryModeStaysSymmetricAndTheStripeGetsCheaper) {
   const Mesh mesh(noisyGrid(30, 0.05, 9));
   const std::vector<Rgb> colors = stripe(mesh, 15.0, 1.0);
-  for (CostMode mode : {CostMode::Default, CostMode::Length, CostMode::EdgeBac, CostMode::Robust,
-                        CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso}) {
+  for (CostMode mode :
+       {CostMode::Default, CostMode::Length, CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled,
+        CostMode::ScaledRobust, CostMode::Aniso, CostMode::MultiScale}) {
     const std::vector<float> w = weights(mesh, mode, 1.0, colors);
     const std::vector<float> off = weights(mesh, mode, 0.0, colors);
     for (VertexId u = 0; u < mesh.vertexCount(); ++u)
