@@ -32,15 +32,18 @@ float linear(uint8_t c) {
 }
 
 // t^(1/3) for t in (0.0088, 1.1] (XYZ over the white point): the exponent's third as a first
-// guess, then three Newton steps (relative error below 1e-9, far under one Delta E). cbrtf
-// was a third of the colour field's time.
+// guess (within a few per cent), then two Halley steps, each cubing the relative error
+// (below 1e-7 after them, far under one Delta E). cbrtf was a third of the field's time.
 float cubeRoot(float t) {
   uint32_t bits;
   std::memcpy(&bits, &t, sizeof bits);
   bits = bits / 3 + 709921077u;  // 127 * 2^23 * 2/3, the bias of the exponent's third
   float y;
   std::memcpy(&y, &bits, sizeof y);
-  for (int i = 0; i < 3; ++i) y = (2.0f * y + t / (y * y)) * (1.0f / 3.0f);
+  for (int i = 0; i < 2; ++i) {
+    const float y3 = y * y * y;
+    y *= (y3 + 2.0f * t) / (2.0f * y3 + t);
+  }
   return y;
 }
 
