@@ -1,5 +1,5 @@
-// sRGB -> CIELAB (D65) per vertex, the one-ring gradient and the BAC-style blur; about 16
-// bytes a vertex while it runs, 4 kept (the field itself).
+// sRGB -> CIELAB (D65) per vertex, the one-ring gradient and its two-ring spread; about 16
+// bytes a vertex while it runs (Lab and the gradient, then the gradient and one sum), 4 kept.
 #include "core/fields/color_field.h"
 
 #include <algorithm>
@@ -104,7 +104,7 @@ std::vector<float> colorEdgeField(const Mesh& mesh, std::span<const Rgb> colors,
   if (colors.size() != static_cast<size_t>(n))
     throw InvalidArgument("colour field: one colour per vertex");
   const double L = mesh.meanEdgeLength() > 0.0 ? mesh.meanEdgeLength() : 1.0;
-  const float inverseL2 = static_cast<float>(1.0 / (L * L));
+  const double inverseL2 = 1.0 / (L * L);
   std::vector<float> gradient(n, 0.0f);
   {
     std::vector<Eigen::Vector3f> lab(n);
@@ -118,11 +118,14 @@ std::vector<float> colorEdgeField(const Mesh& mesh, std::span<const Rgb> colors,
       for (VertexId v = begin; v < end; ++v) {
         float bestNum = 0.0f, bestDen = 1.0f;
         for (VertexId u : mesh.neighbors(v)) {
-          const float d2 = static_cast<float>((mesh.point(u) - mesh.point(v)).squaredNorm());
+          // In L^2, in double first: a model in micrometres or kilometres must not under- or
+          // overflow the float.
+          const float d2 =
+              static_cast<float>((mesh.point(u) - mesh.point(v)).squaredNorm() * inverseL2);
           const float c2 = (lab[u] - lab[v]).squaredNorm();
           if (d2 > 0.0f && c2 * bestDen > bestNum * d2) bestNum = c2, bestDen = d2;
         }
-        gradient[v] = std::sqrt(bestNum / (bestDen * inverseL2));
+        gradient[v] = std::sqrt(bestNum / bestDen);
       }
     });
   }

@@ -137,6 +137,22 @@ TEST_P(ColorFieldBlur, ReadsTheStripesInTheRatioOfTheirDeltaE) {
     EXPECT_NEAR(field[row * 31 + 5] / field[row * 31 + 25], expected, 1e-4 * expected) << row;
 }
 
+// The field reads distances in mean edge lengths: the same painted grid 1e20 times smaller
+// (squared edge lengths below float's range) or 1e13 times larger gives the same field. The
+// default spread only: the Gaussian one shares the BAC blur's float exponent.
+TEST(ColorField, DoesNotDependOnTheModelsUnits) {
+  const MeshGeometry unit = test::grid(30, 30, true);
+  const std::vector<Rgb> colors = stripe(Mesh(unit), 15.0, 1.0);
+  const std::vector<float> reference = colorEdgeField(Mesh(unit), colors);
+  for (double scale : {1e-20, 1e13}) {  // the mesh refuses coordinates beyond 1e15
+    MeshGeometry g = unit;
+    for (Vec3& p : g.points) p *= scale;
+    const std::vector<float> field = colorEdgeField(Mesh(g), colors);
+    ASSERT_EQ(field.size(), reference.size());
+    for (size_t v = 0; v < field.size(); ++v) EXPECT_NEAR(field[v], reference[v], 1e-5) << scale;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Blurs, ColorFieldBlur,
                          ::testing::Values(ColorBlur::TwoPass, ColorBlur::GaussianTwoRing));
 
