@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <map>
 
+#include "core/fields/approximate_curvature.h"
+#include "core/fields/color_field.h"
+#include "core/fields/edge_costs.h"
 #include "core/fields/mesh_fields.h"
 #include "core/fields/noise_scale.h"
 #include "core/sample/scan_part_generator.h"
@@ -92,6 +95,16 @@ std::vector<float> weightsFor(const Scan& scan, CostMode mode, double colorWeigh
   return fields.update().weight;
 }
 
+// The default cost with the colour term read from a colour field spread by `blur`.
+std::vector<float> weightsWithBlur(const Scan& scan, ColorBlur blur, double colorWeight) {
+  FieldOptions options;
+  options.cost.colorWeight = colorWeight;
+  MeshFields fields(scan.mesh, options);  // no colours given: its own colour term is off
+  const std::vector<float> color = colorEdgeField(scan.mesh, scan.part.sample.vertexColors, blur);
+  const auto normals = faceNormalArray(scan.mesh);
+  return computeEdgeCosts(scan.mesh, fields.update().bac, options.cost, normals, color).weight;
+}
+
 const char* kinds(const ScanFeatureInfo& info) {
   return info.kind == ScanFeatureKind::Painted ? "painted"
          : info.roundingInL > 0                ? "fissure"
@@ -139,8 +152,10 @@ class ScanPartPainted : public ::testing::TestWithParam<double> {};
 // A painted stroke on a smooth surface: only the colour term can hold it; without it the path
 // cuts the curve (the distance is to the stroke's centre line).
 TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
-  const Scan scan(GetParam());
+  const double noise = GetParam();
+  const Scan scan(noise);
   const std::vector<float> on = weightsFor(scan, CostMode::Default, 1.0);
+  const std::vector<float> strong = weightsFor(scan, CostMode::Default, 2.0);
   const std::vector<float> off = weightsFor(scan, CostMode::Default, 0.0);
   int checked = 0;
   for (size_t f = 0; f < scan.part.info.size(); ++f) {
@@ -148,12 +163,16 @@ TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
     if (info.kind != ScanFeatureKind::Painted) continue;
     const Polyline& line = scan.part.sample.features[f];
     const Deviation with = deviation(scan.mesh, scissors(scan.mesh, on, info.seeds), line);
+    const Deviation withTwo = deviation(scan.mesh, scissors(scan.mesh, strong, info.seeds), line);
     const Deviation without = deviation(scan.mesh, scissors(scan.mesh, off, info.seeds), line);
-    // Target 0.3 L: met on the smooth surface up to 5% noise; 0.31 L at 10% (guarded at 0.35;
-    // --color-weight 2 gives 0.30 there, the surface's noise competing with the paint).
-    EXPECT_LE(with.mean, GetParam() <= 0.05 ? 0.3 : 0.35);
-    EXPECT_LE(with.max, 1.5);
-    EXPECT_GE(without.max, 2.0);
+    // Target 0.3 L, max 1.5 L: met with --color-weight 2 up to 10% noise (0.26 / 0.28 / 0.29
+    // L); with 1, met up to 5%, 0.302 L at 10% (guarded at 0.31: the surface's noise
+    // competing with the paint).
+    EXPECT_LE(withTwo.mean, 0.3) << noise;
+    EXPECT_LE(withTwo.max, 1.5) << noise;
+    EXPECT_LE(with.mean, noise <= 0.05 ? 0.3 : 0.31) << noise;
+    EXPECT_LE(with.max, 1.5) << noise;
+    EXPECT_GE(without.max, 2.0) << noise;
     ++checked;
   }
   EXPECT_EQ(checked, 1);
@@ -164,9 +183,10 @@ INSTANTIATE_TEST_SUITE_P(Noise, ScanPartPainted, ::testing::Values(0.0, 0.05, 0.
 // Every variant at every noise level beside the oracle, as docs/scan-accuracy.md reports it
 // (run with --gtest_also_run_disabled_tests; it prints markdown rows).
 TEST(ScanPartVariants, DISABLED_Table) {
-  const std::vector<CostMode> modes = {CostMode::Length, CostMode::Paper,  CostMode::EdgeBac,
-                                       CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust,
-                                       CostMode::Aniso,  CostMode::Default};
+  const std::vector<CostMode> modes = {
+      CostMode::Length, CostMode::Paper,      CostMode::EdgeBac,
+      CostMode::Robust, CostMode::Scaled,     CostMode::ScaledRobust,
+      CostMode::Aniso,  CostMode::MultiScale, CostMode::Default};
   for (double noise : {0.0, 0.05, 0.10, 0.15}) {
     const Scan scan(noise);
     std::printf("\nnoise %.2f L\n| variant |", noise);
@@ -197,6 +217,27 @@ TEST(ScanPartVariants, DISABLED_Table) {
     }
     row("oracle", [&](size_t f) { return oracle(scan.mesh, scan.part, f); });
     (void)kinds;
+  }
+}
+
+// The colour field's two spreads (ColorBlur) on the painted stroke, as docs/scan-accuracy.md
+// reports them.
+TEST(ScanPartVariants, DISABLED_ColourBlurTable) {
+  for (double noise : {0.0, 0.05, 0.10, 0.15}) {
+    const Scan scan(noise);
+    for (size_t f = 0; f < scan.part.info.size(); ++f) {
+      if (scan.part.info[f].kind != ScanFeatureKind::Painted) continue;
+      for (ColorBlur blur : {ColorBlur::TwoPass, ColorBlur::GaussianTwoRing})
+        for (double c : {1.0, 2.0}) {
+          const Deviation d = deviation(
+              scan.mesh,
+              scissors(scan.mesh, weightsWithBlur(scan, blur, c), scan.part.info[f].seeds),
+              scan.part.sample.features[f]);
+          std::printf("noise %.2f %s weight %.1f: %.3f / %.2f\n", noise,
+                      blur == ColorBlur::TwoPass ? "two-pass" : "gaussian-two-ring", c, d.mean,
+                      d.max);
+        }
+    }
   }
 }
 

@@ -73,6 +73,7 @@ TEST(ScaledCost, IsTheUnscaledModeBitForBitWithoutNoise) {
   const Mesh mesh(test::cube(2.0, 6));
   EXPECT_EQ(weights(mesh, CostMode::Scaled), weights(mesh, CostMode::EdgeBac));
   EXPECT_EQ(weights(mesh, CostMode::ScaledRobust), weights(mesh, CostMode::Robust));
+  EXPECT_EQ(weights(mesh, CostMode::MultiScale), weights(mesh, CostMode::Robust));
 }
 
 // A stripe of paint two cells wide across a grid.
@@ -83,26 +84,84 @@ std::vector<Rgb> stripe(const Mesh& mesh, double y0, double halfWidth) {
   return colors;
 }
 
-TEST(ColorField, OneColourIsZeroAndAStripePeaksOnItsCentreLine) {
+class ColorFieldBlur : public ::testing::TestWithParam<ColorBlur> {};
+
+TEST_P(ColorFieldBlur, OneColourIsZeroAndAStripePeaksOnItsCentreLine) {
   const Mesh mesh(test::grid(30, 30, true));
   const std::vector<Rgb> plain(mesh.vertexCount(), Rgb{200, 10, 10});
-  for (float x : colorEdgeField(mesh, plain)) EXPECT_EQ(x, 0.0f);
-  const std::vector<float> field = colorEdgeField(mesh, stripe(mesh, 15.0, 1.0));
-  // Along a column, the largest value sits on the stripe's centre row.
+  for (float x : colorEdgeField(mesh, plain, GetParam())) EXPECT_EQ(x, 0.0f);
+  const std::vector<float> field = colorEdgeField(mesh, stripe(mesh, 15.0, 1.0), GetParam());
+  // Along a column, the largest value sits on the stripe's centre row, which has no colour
+  // gradient of its own: the two borders' gradients merged.
   for (int column : {5, 15, 25}) {
     int best = 0;
     for (int row = 0; row <= 30; ++row)
       if (field[row * 31 + column] > field[best * 31 + column]) best = row;
     EXPECT_EQ(best, 15) << column;
+    EXPECT_GT(field[15 * 31 + column], field[16 * 31 + column]) << column;
   }
-  EXPECT_THROW(colorEdgeField(mesh, std::vector<Rgb>(3)), InvalidArgument);
+  EXPECT_THROW(colorEdgeField(mesh, std::vector<Rgb>(3), GetParam()), InvalidArgument);
 }
+
+// CIE 1976 Delta E from sRGB in double precision, the reference for the field's float Lab.
+double deltaE(const Rgb& p, const Rgb& q) {
+  auto lab = [](const Rgb& c) {
+    double rgb[3];
+    for (int i = 0; i < 3; ++i) {
+      const double x = c[i] / 255.0;
+      rgb[i] = x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+    }
+    const double X = (0.4124 * rgb[0] + 0.3576 * rgb[1] + 0.1805 * rgb[2]) / 0.95047;
+    const double Y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    const double Z = (0.0193 * rgb[0] + 0.1192 * rgb[1] + 0.9505 * rgb[2]) / 1.08883;
+    auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
+    return Vec3(116 * f(Y) - 16, 500 * (f(X) - f(Y)), 200 * (f(Y) - f(Z)));
+  };
+  return (lab(p) - lab(q)).norm();
+}
+
+// The field is linear in the colour difference: a stripe of one paint on the left half and of
+// another on the right (same geometry, two columns of the grid's period apart) read in the
+// ratio of their Delta E to the background, to the float Lab conversion's precision.
+TEST_P(ColorFieldBlur, ReadsTheStripesInTheRatioOfTheirDeltaE) {
+  const Mesh mesh(test::grid(30, 30, true));
+  const Rgb background{230, 220, 200}, left{40, 70, 200}, right{200, 90, 30};
+  std::vector<Rgb> colors(mesh.vertexCount(), background);
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (std::abs(mesh.point(v).y() - 15.0) <= 1.0)
+      colors[v] = mesh.point(v).x() < 15.0 ? left : right;
+  const std::vector<float> field = colorEdgeField(mesh, colors, GetParam());
+  const double expected = deltaE(left, background) / deltaE(right, background);
+  ASSERT_GT(std::abs(expected - 1.0), 0.05);  // the two paints do differ in contrast
+  for (int row : {13, 14, 15, 16, 17})
+    EXPECT_NEAR(field[row * 31 + 5] / field[row * 31 + 25], expected, 1e-4 * expected) << row;
+}
+
+// The field reads distances in mean edge lengths: the same painted grid 1e20 times smaller
+// (squared edge lengths below float's range) or 1e13 times larger gives the same field. The
+// default spread only: the Gaussian one shares the BAC blur's float exponent.
+TEST(ColorField, DoesNotDependOnTheModelsUnits) {
+  const MeshGeometry unit = test::grid(30, 30, true);
+  const std::vector<Rgb> colors = stripe(Mesh(unit), 15.0, 1.0);
+  const std::vector<float> reference = colorEdgeField(Mesh(unit), colors);
+  for (double scale : {1e-20, 1e13}) {  // the mesh refuses coordinates beyond 1e15
+    MeshGeometry g = unit;
+    for (Vec3& p : g.points) p *= scale;
+    const std::vector<float> field = colorEdgeField(Mesh(g), colors);
+    ASSERT_EQ(field.size(), reference.size());
+    for (size_t v = 0; v < field.size(); ++v) EXPECT_NEAR(field[v], reference[v], 1e-5) << scale;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Blurs, ColorFieldBlur,
+                         ::testing::Values(ColorBlur::TwoPass, ColorBlur::GaussianTwoRing));
 
 TEST(ColorTerm, EveryModeStaysSymmetricAndTheStripeGetsCheaper) {
   const Mesh mesh(noisyGrid(30, 0.05, 9));
   const std::vector<Rgb> colors = stripe(mesh, 15.0, 1.0);
-  for (CostMode mode : {CostMode::Default, CostMode::Length, CostMode::EdgeBac, CostMode::Robust,
-                        CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso}) {
+  for (CostMode mode :
+       {CostMode::Default, CostMode::Length, CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled,
+        CostMode::ScaledRobust, CostMode::Aniso, CostMode::MultiScale}) {
     const std::vector<float> w = weights(mesh, mode, 1.0, colors);
     const std::vector<float> off = weights(mesh, mode, 0.0, colors);
     for (VertexId u = 0; u < mesh.vertexCount(); ++u)
