@@ -17,11 +17,15 @@ double msSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request)
-    : mesh_(mesh), fields_(fields), request_(std::move(request)) {}
+FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
+                             const TriangleClosestPoint* surface)
+    : mesh_(mesh), fields_(fields), request_(std::move(request)), surface_(surface) {}
 
 const TriangleClosestPoint& FeatureTracer::surface() {
-  if (!surface_) surface_ = std::make_unique<TriangleClosestPoint>(mesh_);
+  if (!surface_) {
+    ownSurface_ = std::make_unique<TriangleClosestPoint>(mesh_);
+    surface_ = ownSurface_.get();
+  }
   return *surface_;
 }
 
@@ -83,6 +87,25 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
   }
   out.traceMs = msSince(start);
   if (!out.trace.found) return out;
+  refineAndSmooth(out, input, vertices, points, request_.snap && !request_.cursorMode);
+  return out;
+}
+
+TracedFeature FeatureTracer::curveOf(const FeaturePath& feature) {
+  TracedFeature out = tracedFeatureOf(mesh_, feature);
+  if (!out.trace.found || feature.seeds.size() < 2) return out;
+  // The seeds as the CLI's trace would have been given them: with snapping on they were
+  // snapped when placed, and refinement moves them on to the feature line as trace does.
+  std::vector<VertexId> seeds;
+  for (const Seed& seed : feature.seeds) seeds.push_back(seed.vertex);
+  refineAndSmooth(out, seeds, seeds, nullptr,
+                  request_.snap && feature.method != WrapMethod::Livelane);
+  return out;
+}
+
+void FeatureTracer::refineAndSmooth(TracedFeature& out, const std::vector<VertexId>& input,
+                                    const std::vector<VertexId>& vertices,
+                                    const std::vector<SurfacePoint>* points, bool snapSeeds) {
   if (request_.refine.mode == RefineMode::Feature) {
     const auto refineStart = std::chrono::steady_clock::now();
     if (!density_)
@@ -93,7 +116,8 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
     for (const auto& segment : out.trace.segments)
       if (!segment.empty()) segments.push_back(segment);
     std::vector<SurfacePoint> seeds;
-    for (const auto& segment : segments) seeds.push_back(SurfacePoint::atVertex(mesh_, segment.front()));
+    for (const auto& segment : segments)
+      seeds.push_back(SurfacePoint::atVertex(mesh_, segment.front()));
     if (!out.trace.closed && !segments.empty())
       seeds.push_back(SurfacePoint::atVertex(mesh_, segments.back().back()));
     if (points && seeds.size() == points->size()) {
@@ -102,12 +126,12 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
     }
     // Snapping moves each user seed on from the vertex the hill-climb reached to the least-rho
     // point of that vertex's fan: onto the feature line between the vertices.
-    if (request_.snap && !request_.cursorMode && seeds.size() == input.size())
+    if (snapSeeds && seeds.size() == input.size())
       for (size_t i = 0; i < seeds.size(); ++i)
         seeds[i] = snapToDensityMinimum(mesh_, *density_, input[i]);
     if (!segments.empty())
-      out.refined = refineFeature(mesh_, *density_, segments, seeds, out.trace.closed,
-                                  request_.refine);
+      out.refined =
+          refineFeature(mesh_, *density_, segments, seeds, out.trace.closed, request_.refine);
     out.refineMs = msSince(refineStart);
   }
   if (request_.smooth.mode != SmoothMode::None) {
@@ -123,7 +147,6 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
     }
     out.smoothMs = msSince(smoothStart);
   }
-  return out;
 }
 
 }  // namespace meshwire::core

@@ -2,6 +2,10 @@
 // post-processing (3.4.3) in the order the CLI, the VTK feature-path filter and the GUI share.
 #pragma once
 
+#include <memory>
+#include <optional>
+#include <vector>
+
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/surface_point.h"
 #include "core/refine/path_refiner.h"
@@ -9,10 +13,6 @@
 #include "core/smooth/feature_spline.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/snapping.h"
-
-#include <memory>
-#include <optional>
-#include <vector>
 
 namespace meshwire::core {
 
@@ -48,7 +48,10 @@ struct TracedFeature {
 // Holds what is built once per mesh (the closest-point hierarchy) across features.
 class FeatureTracer {
  public:
-  FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request);
+  // `surface`: a closest-point hierarchy of this mesh to reuse (the GUI session's), else one is
+  // built when smoothing first needs it.
+  FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
+                const TriangleClosestPoint* surface = nullptr);
 
   // `vertices`: seeds in order, or the livelane cursor walk when request.cursorMode.
   // trace.found is false (with the reason) when no path exists; throws InvalidArgument on
@@ -57,9 +60,18 @@ class FeatureTracer {
   // Seeds anywhere on the surface: the graph search runs between the nearest corners of their
   // triangles, and refinement (when on) joins the exact points. Not for cursor mode.
   TracedFeature trace(const std::vector<SurfacePoint>& seeds);
+  // An edited feature (the GUI's: seeds placed, dragged, closed) through the same refine and
+  // smooth steps as trace(): the curve the CLI's trace gives for those seeds and routes.
+  TracedFeature curveOf(const FeaturePath& feature);
   const FeatureRequest& request() const { return request_; }
 
  private:
+  // Refinement and smoothing of a traced feature; `input` are the seed (or cursor) vertices
+  // after snapping, `vertices` as given, `points` the exact seed points when given;
+  // `snapSeeds` moves user seeds on to the least-rho point of their fan (snapping, not a walk).
+  void refineAndSmooth(TracedFeature& out, const std::vector<VertexId>& input,
+                       const std::vector<VertexId>& vertices,
+                       const std::vector<SurfacePoint>* points, bool snapSeeds);
   const TriangleClosestPoint& surface();
   TracedFeature traceWith(const std::vector<VertexId>& vertices,
                           const std::vector<SurfacePoint>* points);
@@ -67,7 +79,8 @@ class FeatureTracer {
   const Mesh& mesh_;
   const FieldSet& fields_;
   FeatureRequest request_;
-  std::unique_ptr<TriangleClosestPoint> surface_;
+  std::unique_ptr<TriangleClosestPoint> ownSurface_;
+  const TriangleClosestPoint* surface_ = nullptr;
   std::unique_ptr<CostDensity> density_;
 };
 

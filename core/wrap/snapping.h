@@ -31,6 +31,7 @@ struct SnapOptions {
   // Candidates that are not neighbours of u are scored with eq. 5's weights as the fields
   // hold them (FieldSet derives from Eq5Weights: one place for wz, wd, wg); neighbours use
   // eq. 5 of their edge (FieldSet::cost if stored, else edgeCost()).
+  bool operator==(const SnapOptions&) const = default;
 };
 
 struct SnapResult {

@@ -30,7 +30,7 @@ void Document::setMesh(core::LoadedMesh mesh) {
   features_.reset();
   region_.clear();
   regionFeature_.reset();
-  smoothCache_.clear();
+  forgetCurves();
   notify(Change::Mesh);
 }
 
@@ -46,16 +46,19 @@ void Document::updateFields(const core::ProgressCallback& progress) {
 void Document::fieldsUpdated() {
   if (!session_.publishFields()) return;
   seeding_.fieldsChanged();
-  smoothCache_.clear();
+  forgetCurves();
   notify(Change::Fields);
 }
 
 void Document::setToolSettings(const ToolSettings& settings) {
   const ToolSettings& old = seeding_.toolSettings();
-  const bool smoothStale =
-      settings.smoothing != old.smoothing || settings.sampleSpacing != old.sampleSpacing;
+  // The tools the curves are post-processed with (snapping moves refined seeds too).
+  const bool curvesStale = settings.smoothing != old.smoothing ||
+                           settings.sampleSpacing != old.sampleSpacing ||
+                           settings.refine != old.refine || settings.snap != old.snap ||
+                           !(settings.snapOptions == old.snapOptions);
   seeding_.setToolSettings(settings);
-  if (smoothStale) smoothCache_.clear();
+  if (curvesStale) forgetCurves();
   notify(Change::Settings);
 }
 
@@ -177,32 +180,43 @@ double Document::featureLength(int index) const {
   return core::pathLength(mesh(), features_.at(index).path());
 }
 
-std::optional<core::SmoothedCurve> Document::smoothedCurve(int index) const {
-  const ToolSettings& tools = seeding_.toolSettings();
-  if (!hasMesh() || tools.smoothing == core::SmoothMode::None || !features_.valid(index))
-    return std::nullopt;
+void Document::forgetCurves() {
+  curveCache_.clear();
+  tracer_.reset();
+}
+
+const core::TracedFeature* Document::featureCurve(int index) const {
+  if (!hasMesh() || !fieldsReady() || !features_.valid(index)) return nullptr;
   const Feature& feature = features_.at(index);
-  if (feature.seeds.size() < 2) return std::nullopt;
-  smoothCache_.resize(features_.items().size());
-  SmoothCache& cache = smoothCache_[static_cast<size_t>(index)];
-  if (cache.valid && cache.revision == revision() && cache.mode == tools.smoothing &&
-      cache.spacing == tools.sampleSpacing)
-    return cache.curve;
-  cache = {};
-  cache.revision = revision();
-  cache.mode = tools.smoothing;
-  cache.spacing = tools.sampleSpacing;
+  if (feature.seeds.size() < 2) return nullptr;
+  curveCache_.resize(features_.items().size());
+  CurveCache& cache = curveCache_[static_cast<size_t>(index)];
+  // Keyed by the feature itself: an edit of one feature keeps every other curve.
+  if (cache.valid && cache.feature == feature.core()) return cache.curve ? &*cache.curve : nullptr;
+  if (!tracer_) {
+    const ToolSettings& tools = seeding_.toolSettings();
+    core::FeatureRequest request;
+    request.snap = tools.snap;
+    request.snapOptions = tools.snapOptions;
+    request.smooth.mode = tools.smoothing;
+    request.smooth.sampleSpacing = tools.sampleSpacing;
+    request.refine.mode = tools.refine;
+    request.cost = fieldOptions().cost;
+    tracer_ = std::make_unique<core::FeatureTracer>(mesh(), fields(), request, &session_.surface());
+  }
+  cache.feature = feature.core();
   cache.valid = true;
   try {
-    core::SmoothOptions options;
-    options.mode = tools.smoothing;
-    options.sampleSpacing = tools.sampleSpacing;
-    cache.curve = core::smoothFeature(mesh(), session_.surface(), feature.path(),
-                                      feature.seedPositions(), feature.closed, options);
+    cache.curve = tracer_->curveOf(feature.core());
   } catch (const std::exception&) {
-    cache.curve.reset();
+    cache.curve.reset();  // drawn and exported as its edge path
   }
-  return cache.curve;
+  return cache.curve ? &*cache.curve : nullptr;
+}
+
+std::optional<core::SmoothedCurve> Document::smoothedCurve(int index) const {
+  const core::TracedFeature* curve = featureCurve(index);
+  return curve ? curve->smoothed : std::nullopt;
 }
 
 std::optional<core::MeasuredCurve> Document::measureFeature(int index) const {
@@ -282,9 +296,9 @@ void Document::exportVtp(const std::string& path) const {
   for (int i = 0; i < features_.size(); ++i) {
     const Feature& feature = features_.at(i);
     if (feature.seeds.size() < 2) continue;
-    core::TracedFeature traced = core::tracedFeatureOf(mesh(), feature.core());
-    traced.smoothed = smoothedCurve(i);
-    exported.push_back(vtk::toExportFeature(traced));
+    const core::TracedFeature* curve = featureCurve(i);
+    exported.push_back(
+        vtk::toExportFeature(curve ? *curve : core::tracedFeatureOf(mesh(), feature.core())));
   }
   const ToolSettings& tools = seeding_.toolSettings();
   vtk::ExportParameters parameters;
@@ -292,6 +306,7 @@ void Document::exportVtp(const std::string& path) const {
   parameters.window = tools.window;
   parameters.windowEdges = tools.windowEdges;
   parameters.smooth = core::smoothModeName(tools.smoothing);
+  parameters.refine = core::toString(tools.refine);
   vtk::writeFeatureExport(path, loadedMesh(), fields(), exported, parameters);
 }
 

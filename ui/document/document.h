@@ -5,10 +5,12 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/feature/feature_tracer.h"
 #include "core/measure/measured_curve.h"
 #include "core/smooth/feature_spline.h"
 #include "ui/document/feature.h"
@@ -91,8 +93,12 @@ class Document {
   bool setFeatureColor(int index, std::array<uint8_t, 3> color);
   bool setFeatureVisible(int index, bool visible);
   double featureLength(int index) const;
-  // The smoothed curve of a feature under the current smoothing (cached); nullopt with
-  // smoothing off or on failure.
+  // A feature's curve as `meshwire-cli trace` gives it for the same seeds and routes: the
+  // refined curve (tools' refine on) and the smoothed one (smoothing on), through the same
+  // core::FeatureTracer. Cached per feature until it, the fields or those tools change;
+  // nullptr without fields, for a feature of one seed, or when post-processing failed.
+  const core::TracedFeature* featureCurve(int index) const;
+  // The smoothed curve of featureCurve (nullopt with smoothing off or on failure).
   std::optional<core::SmoothedCurve> smoothedCurve(int index) const;
   std::optional<std::pair<int, int>> seedAt(VertexId vertex) const {
     return features_.seedAt(vertex);
@@ -153,14 +159,15 @@ class Document {
   std::optional<int> regionFeature_;
   std::string error_;
 
-  struct SmoothCache {
-    uint64_t revision = 0;
-    core::SmoothMode mode = core::SmoothMode::None;
-    std::optional<double> spacing;
-    std::optional<core::SmoothedCurve> curve;
+  // Drops every cached curve and the tracer (fields, mesh or curve tools changed).
+  void forgetCurves();
+  struct CurveCache {
+    core::FeaturePath feature;  // what the curve was computed for
+    std::optional<core::TracedFeature> curve;
     bool valid = false;
   };
-  mutable std::vector<SmoothCache> smoothCache_;
+  mutable std::vector<CurveCache> curveCache_;
+  mutable std::unique_ptr<core::FeatureTracer> tracer_;
 
   std::vector<std::pair<int, Listener>> listeners_;
   int nextListener_ = 1;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/refine/path_refiner.h"
 #include "core/smooth/feature_spline.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/snapping.h"
@@ -26,9 +27,12 @@ struct ToolSettings {
   std::optional<double> window;  // livelane wd, model units; unset: windowEdges * L
   double windowEdges = 8.0;
   core::SmoothMode smoothing = core::SmoothMode::None;
+  // Refinement of committed features off the edge graph (ALGORITHMS.md section 8), as
+  // `trace --refine` (default feature); the live segment stays the edge path.
+  core::RefineMode refine = core::RefineMode::Feature;
   std::optional<double> sampleSpacing;
-  bool showTree = false;        // scissors shortest-path tree (paper Fig. 4a)
-  bool showTrajectory = false;  // snapping trajectory polyline
+  bool showTree = false;         // scissors shortest-path tree (paper Fig. 4a)
+  bool showTrajectory = false;   // snapping trajectory polyline
   bool colorLinesByBac = false;  // committed lines coloured by BAC along them
 };
 
@@ -101,7 +105,7 @@ class SeedingController {
   FeatureList& features_;
   ToolSettings tools_;
   std::unique_ptr<core::LivePath> editor_;
-  int loaded_ = -1;            // the list index the editor holds
+  int loaded_ = -1;              // the list index the editor holds
   uint64_t loadedRevision_ = 0;  // the list revision it was loaded or stored at
   Hover hover_;
   std::optional<std::pair<int, int>> drag_;

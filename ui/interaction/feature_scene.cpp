@@ -4,8 +4,8 @@
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
-#include <vtkLookupTable.h>
 #include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -48,6 +48,15 @@ void setPolyline(vtkPolyData* data, const core::Mesh& mesh, const std::vector<Ve
   data->SetLines(lines);
   data->GetPointData()->AddArray(ids);
   data->Modified();
+}
+
+// A vertex field at a surface point: its barycentric mix over the point's triangle.
+float interpolated(const core::Mesh& mesh, const std::vector<float>& field,
+                   const core::SurfacePoint& p) {
+  const auto& corners = mesh.triangles()[static_cast<size_t>(p.triangle)];
+  double value = 0.0;
+  for (int k = 0; k < 3; ++k) value += p.barycentric[k] * field[static_cast<size_t>(corners[k])];
+  return static_cast<float>(value);
 }
 
 vtkSmartPointer<vtkPolyData> pointsPolyline(const std::vector<core::Vec3>& pts, bool closed) {
@@ -162,12 +171,12 @@ vtkSmartPointer<vtkActor> FeatureScene::tubeActor(vtkPolyData* data, const doubl
 }
 
 void FeatureScene::colorByBac(vtkActor* actor, vtkPolyData* data,
-                              const std::vector<VertexId>& path, const std::vector<float>& bac) {
+                              const std::vector<float>& bacAlong) {
   vtkNew<vtkFloatArray> values;
   values->SetName("BAC");
-  values->SetNumberOfValues(static_cast<vtkIdType>(path.size()));
-  for (size_t i = 0; i < path.size(); ++i)
-    values->SetValue(static_cast<vtkIdType>(i), bac[static_cast<size_t>(path[i])]);
+  values->SetNumberOfValues(static_cast<vtkIdType>(bacAlong.size()));
+  for (size_t i = 0; i < bacAlong.size(); ++i)
+    values->SetValue(static_cast<vtkIdType>(i), bacAlong[i]);
   data->GetPointData()->SetScalars(values);
   // Magenta (flat) to yellow (sharp): apart from the mesh's blue-to-red map, so a line coloured
   // by its own curvature still stands out on a BAC-coloured surface.
@@ -216,12 +225,41 @@ void FeatureScene::updateFeatures(const Document& document) {
     const Feature& feature = features[static_cast<size_t>(f)];
     const double rgb[3] = {feature.color[0] / 255.0, feature.color[1] / 255.0,
                            feature.color[2] / 255.0};
-    auto data = vtkSmartPointer<vtkPolyData>::New();
-    setPolyline(data, mesh, feature.path(), up);
+    // The feature's line: its refined curve (refinement on: the curve crosses triangles), as
+    // trace and the export give it, else the edge path.
+    const core::TracedFeature* traced = document.featureCurve(f);
+    const core::RefinedCurve* refined =
+        traced && traced->refined && traced->refined->points.size() >= 2 ? &*traced->refined
+                                                                         : nullptr;
+    vtkSmartPointer<vtkPolyData> data;
+    std::vector<float> bacAlong;
+    const bool byBac = document.toolSettings().colorLinesByBac && document.fieldsReady();
+    if (refined) {
+      std::vector<core::Vec3> pts;
+      for (size_t i = 0; i < refined->points.size(); ++i) {
+        const core::SurfacePoint& p = refined->points[i];
+        const int v = refined->meshVertex[i];
+        const core::Vec3 n = v >= 0 ? mesh.vertexNormals()[static_cast<size_t>(v)]
+                                    : mesh.faceNormals()[static_cast<size_t>(p.triangle)];
+        pts.push_back(p.position + up * n);
+        if (byBac) bacAlong.push_back(interpolated(mesh, document.fields().bac, p));
+      }
+      // A closed curve may repeat its first point; the polyline closes it once.
+      const bool repeatsFirst = refined->closed && pts.front() == pts.back();
+      if (repeatsFirst) {
+        pts.pop_back();
+        if (byBac) bacAlong.pop_back();
+      }
+      data = pointsPolyline(pts, refined->closed);
+    } else {
+      data = vtkSmartPointer<vtkPolyData>::New();
+      setPolyline(data, mesh, feature.path(), up);
+      if (byBac)
+        for (VertexId v : feature.path()) bacAlong.push_back(document.fields().bac[v]);
+    }
     // Tubes: wide GL lines are not available everywhere (Mesa's core profile draws 1 px).
     auto path = tubeActor(data, rgb, 0.28 * L);
-    if (document.toolSettings().colorLinesByBac && document.fieldsReady())
-      colorByBac(path, data, feature.path(), document.fields().bac);
+    if (byBac) colorByBac(path, data, bacAlong);
     path->SetVisibility(feature.visible);
     renderer_->AddActor(path);
     paths_.push_back(path);
@@ -249,8 +287,17 @@ void FeatureScene::updateFeatures(const Document& document) {
     vtkNew<vtkUnsignedCharArray> colors;
     colors->SetName("SeedColor");
     colors->SetNumberOfComponents(3);
-    for (const core::Seed& s : feature.seeds) {
-      const core::Vec3 p = lifted(mesh, s.vertex, up);
+    // On the refined curve a snapped seed sits on the feature line, off its vertex.
+    const bool seedsOnCurve = refined && refined->seedPositions.size() >= feature.seeds.size();
+    for (size_t k = 0; k < feature.seeds.size(); ++k) {
+      const core::Seed& s = feature.seeds[k];
+      const core::Vec3 p =
+          seedsOnCurve
+              ? refined->points[static_cast<size_t>(refined->seedPositions[k])].position +
+                    up * mesh.faceNormals()[static_cast<size_t>(
+                             refined->points[static_cast<size_t>(refined->seedPositions[k])]
+                                 .triangle)]
+              : lifted(mesh, s.vertex, up);
       points->InsertNextPoint(p.x(), p.y(), p.z());
       const double* c = s.kind == core::SeedKind::Automatic ? kAutoSeed : kUserSeed;
       colors->InsertNextTuple3(c[0] * 255, c[1] * 255, c[2] * 255);

@@ -48,9 +48,9 @@ class FeatureScene {
   void removeFeatureActors();
   vtkSmartPointer<vtkActor> lineActor(vtkPolyData* data, const double rgb[3], double width);
   vtkSmartPointer<vtkActor> tubeActor(vtkPolyData* data, const double rgb[3], double radius);
-  // Point scalars BAC along `path` on the line's data and a lookup table on its mapper.
-  static void colorByBac(vtkActor* actor, vtkPolyData* data, const std::vector<VertexId>& path,
-                         const std::vector<float>& bac);
+  // Point scalars BAC (one value per point of the line's data) and a lookup table on its
+  // mapper.
+  static void colorByBac(vtkActor* actor, vtkPolyData* data, const std::vector<float>& bacAlong);
   double lift(const Document& document) const;
 
   vtkSmartPointer<vtkRenderer> renderer_;
