@@ -1,19 +1,19 @@
 // `meshwire-cli trace MESH --seeds A,B,...`: geometric wrapping (paper 3.4.2: scissors,
 // livewire, livelane), spline post-processing (3.4.3), VTP export and region cut-out.
-#include "cli_support.h"
-#include "snap_args.h"
+#include <algorithm>
+#include <iostream>
+#include <sstream>
 
+#include "cli_support.h"
 #include "core/feature/feature_tracer.h"
 #include "core/fields/mesh_fields.h"
-#include "core/region/region_cut.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/surface_point.h"
+#include "core/region/feature_region.h"
+#include "snap_args.h"
 #include "vtkfilters/feature_export.h"
 #include "vtkfilters/region_export.h"
 #include "vtkfilters/traced_feature_export.h"
-
-#include <algorithm>
-#include <sstream>
 
 namespace meshwire::cli {
 namespace {
@@ -73,8 +73,8 @@ std::vector<core::SurfacePoint> parseSeedPoints(const core::Mesh& mesh, const st
       if (u1 != b1.size() || u2 != b2.size()) throw std::invalid_argument(token);
       if (t < 0 || t >= mesh.triangleCount())
         throw CliError(kUsage, "--seed-points: triangle " + f + " is not in the mesh");
-      points.push_back(core::SurfacePoint::inTriangle(mesh, static_cast<int>(t),
-                                                      {1.0 - w1 - w2, w1, w2}));
+      points.push_back(
+          core::SurfacePoint::inTriangle(mesh, static_cast<int>(t), {1.0 - w1 - w2, w1, w2}));
     } catch (const CliError&) {
       throw;
     } catch (const core::InvalidArgument& e) {
@@ -202,8 +202,7 @@ nlohmann::json runTrace(const TraceArgs& args) {
         g >= firstPointGroup && request.refine.mode == core::RefineMode::Feature
             ? tracer.trace(pointGroups[g - firstPointGroup])
             : tracer.trace(groups[g]);
-    if (!feature.trace.found)
-      throw CliError(kNoPath, "no path: " + feature.trace.noPathReason);
+    if (!feature.trace.found) throw CliError(kNoPath, "no path: " + feature.trace.noPathReason);
     features.push_back(std::move(feature));
   }
 
@@ -218,22 +217,27 @@ nlohmann::json runTrace(const TraceArgs& args) {
   if (!args.regionOut.empty()) {
     if (features.size() != 1 || !features[0].trace.closed)
       throw CliError(kUsage, "--region-out needs exactly one closed feature (--closed)");
-    const core::RegionResult region =
-        core::regionInside(loaded.mesh, features[0].trace.vertexPath, *inside);
+    // Refined (the default): cut along the refined closed curve; --refine none: the edge loop.
+    const auto& refined = features[0].refined;
+    const core::FeatureRegion region = core::featureRegion(
+        loaded.mesh, features[0].trace.vertexPath, refined ? &refined->points : nullptr, *inside);
+    if (!region.fallback.empty())
+      std::cerr << "region: the cut along the refined curve failed (" << region.fallback
+                << "); writing the edge-loop region\n";
     if (!region.ok()) throw CliError(kNoPath, "region: " + region.error);
-    writeOutput(args.regionOut, [&] { vtk::writeRegion(args.regionOut, loaded, region.triangles); });
-    out["region_triangles"] = region.triangles.size();
+    writeOutput(args.regionOut, [&] { vtk::writeRegion(args.regionOut, loaded, region); });
+    out["region_triangles"] = region.triangleCount();
   }
   if (!args.out.empty()) {
     std::vector<vtk::ExportFeature> exports;
     for (const auto& feature : features) exports.push_back(vtk::toExportFeature(feature));
     const vtk::ExportParameters parameters = vtk::exportParameters(fieldOptions, request);
-    writeOutput(args.out, [&] { vtk::writeFeatureExport(args.out, loaded, set, exports, parameters); });
+    writeOutput(args.out,
+                [&] { vtk::writeFeatureExport(args.out, loaded, set, exports, parameters); });
   }
   if (!args.meshOut.empty()) {
-    writeOutput(args.meshOut, [&] {
-      vtk::writeMeshWithFields(args.meshOut, loaded, set, fieldOptions);
-    });
+    writeOutput(args.meshOut,
+                [&] { vtk::writeMeshWithFields(args.meshOut, loaded, set, fieldOptions); });
   }
   out["timings_ms"]["load"] = loadMs;
   out["timings_ms"]["fields"] = fieldsMs;
@@ -247,21 +251,28 @@ void registerTrace(CLI::App& app, CommandRunner& runner) {
   auto args = std::make_shared<TraceArgs>();
   command->add_option("MESH", args->path, "mesh file")->required();
   command->add_option("--seeds", args->seedGroups, "A,B[,C...]: one feature per --seeds option");
-  command->add_option("--seed-points", args->seedPointGroups,
-                      "F:B1:B2,...: seeds on triangles (weights 1-B1-B2, B1, B2); one feature each");
+  command->add_option(
+      "--seed-points", args->seedPointGroups,
+      "F:B1:B2,...: seeds on triangles (weights 1-B1-B2, B1, B2); one feature each");
   command->add_option("--refine", args->refine, "feature|none: refine the edge path off the graph")
       ->capture_default_str();
-  command->add_option("--cursor", args->cursor, "livelane: V0,V1,...: first seed, then cursor vertices");
-  command->add_option("--method", args->method, "scissors|livewire|livelane")->capture_default_str();
+  command->add_option("--cursor", args->cursor,
+                      "livelane: V0,V1,...: first seed, then cursor vertices");
+  command->add_option("--method", args->method, "scissors|livewire|livelane")
+      ->capture_default_str();
   command->add_flag("--closed", args->closed, "close the feature into a loop");
-  command->add_flag("--snap", args->snap, "snap seeds and cursor vertices to the nearest feature first");
+  command->add_flag("--snap", args->snap,
+                    "snap seeds and cursor vertices to the nearest feature first");
   args->snapArgs.addTo(*command);
   command->add_option("--smooth", args->smooth, "none|bspline|seed-spline")->capture_default_str();
-  command->add_option("--sample-spacing", args->sampleSpacing, "spacing of smoothed samples (model units)");
+  command->add_option("--sample-spacing", args->sampleSpacing,
+                      "spacing of smoothed samples (model units)");
   command->add_option("-o,--output", args->out, "write the feature lines as VTP");
   command->add_option("--mesh-out", args->meshOut, "write the mesh with its fields as VTP");
-  command->add_option("--region-out", args->regionOut, "write the triangles inside a closed feature");
-  command->add_option("--inside", args->inside, "a vertex on the region's side (with --region-out)");
+  command->add_option("--region-out", args->regionOut,
+                      "write the triangles inside a closed feature");
+  command->add_option("--inside", args->inside,
+                      "a vertex on the region's side (with --region-out)");
   args->fields.addTo(*command);
   command->callback([&runner, args] { runner = [args] { return runTrace(*args); }; });
 }

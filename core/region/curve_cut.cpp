@@ -271,6 +271,8 @@ CurveCutResult cutAlongCurve(const Mesh& mesh, const std::vector<SurfacePoint>& 
       if (c < 0) {
         c = static_cast<int>(result.geometry.points.size());
         result.geometry.points.push_back(positions[triangles[i][k]]);
+        // Nodes below vertexCount are the mesh's own vertices; the rest are curve points.
+        result.sourceVertex.push_back(triangles[i][k] < mesh.vertexCount() ? triangles[i][k] : -1);
       }
       tri[k] = c;
     }

@@ -11,10 +11,11 @@
 namespace meshwire::core {
 
 struct CurveCutResult {
-  // The region as its own mesh: the mesh's vertices it uses, then one new vertex per curve
-  // point off the mesh's vertices; triangles oriented as their source triangles.
+  // The region as its own mesh: the mesh's vertices it uses and one new vertex per curve point
+  // off the mesh's vertices (in order of first use); triangles oriented as their sources.
   MeshGeometry geometry;
   std::vector<int> sourceTriangle;  // per region triangle, the mesh triangle it lies in
+  std::vector<int> sourceVertex;    // per region point, its mesh vertex; -1 for a new point
   std::string error;                // empty on success
   bool ok() const { return error.empty(); }
 };

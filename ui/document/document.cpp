@@ -1,9 +1,11 @@
 // Document: the three parts wired together, plus region, export and notifications.
 #include "ui/document/document.h"
 
+#include <algorithm>
+
 #include "core/feature/feature_tracer.h"
 #include "core/mesh/errors.h"
-#include "core/region/region_cut.h"
+#include "core/region/feature_region.h"
 #include "vtkfilters/feature_export.h"
 #include "vtkfilters/region_export.h"
 #include "vtkfilters/traced_feature_export.h"
@@ -29,6 +31,7 @@ void Document::setMesh(core::LoadedMesh mesh) {
   session_.setMesh(std::move(mesh));
   features_.reset();
   region_.clear();
+  regionCut_ = {};
   regionFeature_.reset();
   smoothCache_.clear();
   notify(Change::Mesh);
@@ -232,22 +235,32 @@ void Document::setFeatures(std::vector<Feature> features) {
 
 bool Document::selectRegion(VertexId inside) {
   std::optional<int> best;
-  std::vector<int> bestTriangles;
+  core::FeatureRegion bestRegion;
   for (int f = 0; f < features_.size(); ++f) {
     const Feature& feature = features_.at(f);
     if (!feature.closed || !feature.visible) continue;
     try {
-      core::RegionResult r = core::regionInside(mesh(), feature.path(), inside);
+      // The CLI's --region-out function. The GUI's features keep no refined curve yet (null:
+      // the edge loop); once they do, passing it here makes the export cut along it.
+      core::FeatureRegion r = core::featureRegion(mesh(), feature.path(), nullptr, inside);
       // The loop that encloses the click most tightly.
-      if (r.ok() && (!best || r.triangles.size() < bestTriangles.size())) {
+      if (r.ok() && (!best || r.triangleCount() < bestRegion.triangleCount())) {
         best = f;
-        bestTriangles = std::move(r.triangles);
+        bestRegion = std::move(r);
       }
     } catch (const std::exception&) {
     }
   }
   if (!best) return fail("the click is not inside a closed feature");
-  region_ = std::move(bestTriangles);
+  // The highlight shows mesh triangles: those the region's triangles lie in.
+  std::vector<int> triangles = bestRegion.triangles;
+  if (bestRegion.cut) {
+    triangles = bestRegion.cut->sourceTriangle;
+    std::sort(triangles.begin(), triangles.end());
+    triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+  }
+  region_ = std::move(triangles);
+  regionCut_ = std::move(bestRegion);
   regionFeature_ = best;
   notify(Change::Selection);
   return true;
@@ -256,6 +269,7 @@ bool Document::selectRegion(VertexId inside) {
 void Document::clearRegion() {
   if (region_.empty() && !regionFeature_) return;
   region_.clear();
+  regionCut_ = {};
   regionFeature_.reset();
   notify(Change::Selection);
 }
@@ -297,7 +311,7 @@ void Document::exportVtp(const std::string& path) const {
 
 void Document::exportRegion(const std::string& path) const {
   if (!hasMesh() || region_.empty()) throw core::InvalidArgument("no region selected");
-  vtk::writeRegion(path, loadedMesh(), region_);
+  vtk::writeRegion(path, loadedMesh(), regionCut_);
 }
 
 int Document::addListener(Listener listener) {

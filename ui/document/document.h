@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/measure/measured_curve.h"
+#include "core/region/feature_region.h"
 #include "core/smooth/feature_spline.h"
 #include "ui/document/feature.h"
 #include "ui/document/feature_list.h"
@@ -149,7 +150,8 @@ class Document {
   FeatureList features_;
   SeedingController seeding_{session_, features_};
 
-  std::vector<int> region_;
+  std::vector<int> region_;        // mesh triangles (the highlight)
+  core::FeatureRegion regionCut_;  // what the export writes
   std::optional<int> regionFeature_;
   std::string error_;
 
