@@ -11,10 +11,14 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
+#include "core/mesh/large_array.h"
+#include "core/mesh/parallel_for.h"
 
 namespace meshwire::vtk {
 
@@ -70,10 +74,52 @@ vtkSmartPointer<vtkPolyData> toPolyData(const core::LoadedMesh& loaded) {
   return data;
 }
 
+namespace {
+
+// Points of a float or double array copied and checked on every core; the first bad point in
+// id order is reported, as by a serial scan. False (nothing done) for other layouts.
+template <typename Value>
+bool copyCheckedPoints(const Value* coords, vtkIdType n, const std::string& context,
+                       const std::string& element, std::vector<core::Vec3>& points) {
+  core::assignLarge(points, static_cast<size_t>(n));
+  const int count = static_cast<int>(n);
+  std::atomic<int> firstBad{count};
+  core::parallelFor(count, [&](int b, int e) {
+    for (int i = b; i < e; ++i) {
+      const Value* c = coords + 3 * int64_t{i};
+      const core::Vec3 p(c[0], c[1], c[2]);
+      // Finite and in range is the rule (NaN fails every comparison): the message only then.
+      constexpr double kMax = core::kMaxCoordinate;
+      if (!(std::abs(p.x()) <= kMax && std::abs(p.y()) <= kMax && std::abs(p.z()) <= kMax) &&
+          core::pointProblem(c)) {
+        int seen = firstBad.load();
+        while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
+        }
+        return;
+      }
+      points[static_cast<size_t>(i)] = p;
+    }
+  });
+  if (const int i = firstBad.load(); i < count)
+    throw core::InvalidMesh(context + element + " " + std::to_string(i) + " has " +
+                            *core::pointProblem(coords + 3 * int64_t{i}));
+  return true;
+}
+
+}  // namespace
+
 std::vector<core::Vec3> checkedPoints(vtkPolyData* data, const std::string& context,
                                       const std::string& element) {
   const vtkIdType n = data->GetNumberOfPoints();
-  std::vector<core::Vec3> points(static_cast<size_t>(n));
+  std::vector<core::Vec3> points;
+  vtkDataArray* array = data->GetPoints() ? data->GetPoints()->GetData() : nullptr;
+  if (array && array->GetNumberOfComponents() == 3 && n < std::numeric_limits<int>::max()) {
+    if (auto* d = vtkDoubleArray::FastDownCast(array))
+      if (copyCheckedPoints(d->GetPointer(0), n, context, element, points)) return points;
+    if (auto* f = vtkFloatArray::FastDownCast(array))
+      if (copyCheckedPoints(f->GetPointer(0), n, context, element, points)) return points;
+  }
+  points.assign(static_cast<size_t>(n), core::Vec3::Zero());
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     data->GetPoint(i, p);

@@ -25,6 +25,7 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
+#include "core/mesh/phase_timer.h"
 #include "vtkfilters/polydata_convert.h"
 #include "vtkfilters/vtk_error_capture.h"
 
@@ -125,10 +126,14 @@ FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> 
   auto* rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("RGB"));
   if (!rgb) rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
   if (rgb && rgb->GetNumberOfComponents() >= 3 && rgb->GetNumberOfTuples() == n) {
-    geometry.colors.resize(static_cast<size_t>(n));
-    for (vtkIdType i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k)
-        geometry.colors[static_cast<size_t>(i)][k] = rgb->GetTypedComponent(i, k);
+    core::assignLarge(geometry.colors, static_cast<size_t>(n));
+    const unsigned char* bytes = rgb->GetPointer(0);
+    const int stride = rgb->GetNumberOfComponents();
+    core::parallelFor(static_cast<int>(n), [&](int b, int e) {
+      for (int i = b; i < e; ++i)
+        for (int k = 0; k < 3; ++k)
+          geometry.colors[static_cast<size_t>(i)][k] = bytes[int64_t{stride} * i + k];
+    });
   }
 
   if (copied) return geometry;
@@ -166,6 +171,7 @@ FileGeometry fromPolyData(const std::string& path, vtkSmartPointer<vtkPolyData> 
 
 template <typename Reader>
 FileGeometry readWithVtk(const std::string& path, vtkSmartPointer<Reader> reader) {
+  core::PhaseTimer timer;
   vtkSmartPointer<vtkPolyData> output;
   {
     ScopedVtkErrorCapture capture;
@@ -181,9 +187,12 @@ FileGeometry readWithVtk(const std::string& path, vtkSmartPointer<Reader> reader
     output = reader->GetOutput();
     reader = nullptr;  // the output survives on its own reference
   }
+  timer.mark("vtk reader");
   if (!output || output->GetNumberOfPoints() == 0)
     throw core::InvalidMesh(path + ": the file holds no vertices");
-  return fromPolyData(path, std::move(output));
+  FileGeometry geometry = fromPolyData(path, std::move(output));
+  timer.mark("from polydata");
+  return geometry;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
+#include "core/mesh/phase_timer.h"
 #include "core/mesh/vertex_order.h"
 
 namespace meshwire::core::io {
@@ -60,7 +61,9 @@ LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
   // The merge and the vertex order come from one sort. Vertices follow a Morton curve: graph
   // neighbours then share cache lines, which makes the wrapping searches about 1.5x faster on
   // scans (the file-id maps follow).
+  PhaseTimer timer;
   MergedOrder order = mergeInMortonOrder(geometry.points);
+  timer.mark("merge+morton");
   std::vector<Vec3>().swap(geometry.points);
   MeshGeometry merged;
   merged.points = std::move(order.points);
@@ -69,7 +72,9 @@ LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
   if (merged.triangles.empty())
     throw InvalidMesh(path + ": the mesh has no triangles (" + std::to_string(n) +
                       " vertices, no face with three distinct vertices)");
+  timer.mark("remap");
   sortTrianglesBySmallestVertex(merged.triangles, static_cast<int>(merged.points.size()));
+  timer.mark("sort triangles");
   if (!geometry.colors.empty()) {
     assignLarge(loaded.vertexColors, merged.points.size());
     parallelFor(static_cast<int>(merged.points.size()), [&](int b, int e) {
@@ -93,6 +98,7 @@ LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
     loaded.vertexOfFileId = std::move(order.vertexOfPoint);
     loaded.fileIdOfVertex = std::move(order.firstPointOfVertex);
   }
+  timer.mark("colors+file ids");
   try {
     loaded.mesh = Mesh(std::move(merged));
   } catch (const InvalidMesh& e) {
@@ -111,7 +117,12 @@ LoadedMesh readNativeMesh(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext == ".off") return buildLoadedMesh(path, readOffFile(path));
   if (ext == ".obj") return buildLoadedMesh(path, readObj(path));
-  if (ext == ".ply") return buildLoadedMesh(path, readPly(path));
+  if (ext == ".ply") {
+    PhaseTimer timer;
+    FileGeometry geometry = readPly(path);
+    timer.mark("read ply");
+    return buildLoadedMesh(path, std::move(geometry));
+  }
   if (ext == ".stl") return buildLoadedMesh(path, readStl(path), true);
   throw InvalidMesh(path + ": unknown mesh format '" + ext +
                     "' (expected .off, .obj, .stl, .ply, .vtp or .vtk)");

@@ -2,8 +2,11 @@
 // kernel then maps 2 MiB pages on first touch when THP is in `madvise` or `always` mode).
 #include "core/mesh/large_array.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+
+#include "core/mesh/parallel_for.h"
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -29,6 +32,25 @@ void adviseHugePages(const void* data, size_t bytes) {
   (void)data;
   (void)bytes;
 #endif
+}
+
+void touchPagesInParallel(void* data, size_t bytes) {
+  // Below this one thread start costs more than the faults it shares (a 4 MiB array is two
+  // huge pages or a thousand small ones).
+  constexpr size_t kMinBytes = size_t{4} << 20;
+  constexpr size_t kBlock = size_t{1} << 20;
+  if (!data || bytes < kMinBytes || workerCount() < 2) return;
+  const int blocks = static_cast<int>((bytes + kBlock - 1) / kBlock);
+  char* const bytesOf = static_cast<char*>(data);
+  parallelFor(
+      blocks,
+      [&](int b, int e) {
+        // Zero bytes, one a 4 KiB page: the fault maps (and the kernel zeroes) the page;
+        // the caller's fill then runs at memory speed.
+        const size_t end = std::min(bytes, static_cast<size_t>(e) * kBlock);
+        for (size_t i = static_cast<size_t>(b) * kBlock; i < end; i += 4096) bytesOf[i] = 0;
+      },
+      1);
 }
 
 void* allocateHugeAligned(size_t bytes) {

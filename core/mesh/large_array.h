@@ -12,6 +12,11 @@ namespace meshwire::core {
 // elsewhere and for small ranges. Call before the memory is first written.
 void adviseHugePages(const void* data, size_t bytes);
 
+// Writes every page of [data, data + bytes) once, split over the worker threads, so the
+// kernel's zeroing of fresh pages (a quarter of the CPU time of `info` at 2.4M vertices) runs
+// on every core instead of in the one thread that fills the array. Call on raw storage only.
+void touchPagesInParallel(void* data, size_t bytes);
+
 // v = n copies of value, in fresh memory advised for huge pages. Measured on this project's
 // VM: the page faults of first-touching a 58 MB array took ~250 ms with 4 KiB pages, ~17 ms
 // with 2 MiB pages, and they were most of the fields' time at 2.4M vertices.
@@ -20,6 +25,7 @@ void assignLarge(std::vector<T>& v, size_t n, const T& value = T()) {
   std::vector<T> fresh;
   fresh.reserve(n);
   adviseHugePages(fresh.data(), n * sizeof(T));
+  touchPagesInParallel(fresh.data(), n * sizeof(T));  // before any element lives there
   fresh.assign(n, value);
   v.swap(fresh);
 }

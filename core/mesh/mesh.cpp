@@ -12,6 +12,7 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
+#include "core/mesh/phase_timer.h"
 
 namespace meshwire::core {
 namespace {
@@ -36,16 +37,67 @@ int cornerOf(const Triangle& t, int v) {
   return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
 }
 
+constexpr uint32_t kNoFace = ~uint32_t{0};
+
 }  // namespace
 
 Mesh::Mesh(MeshGeometry geometry)
     : points_(std::move(geometry.points)), triangles_(std::move(geometry.triangles)) {
+  PhaseTimer timer;
+  validate();
+  timer.mark("validate");
+  std::vector<int> vfOffsets, vfFaces;
+  buildVertexFaces(vertexCount(), triangles_, vfOffsets, vfFaces);
+  timer.mark("vertex faces");
+  std::vector<uint32_t> across;
+  buildAcrossAndValences(vfOffsets, vfFaces, across);
+  timer.mark("across+valences");
+  const std::vector<uint8_t> faceOrientable = orientFaces(across);
+  std::vector<uint32_t>().swap(across);
+  timer.mark("orient");
+  buildRings(vfOffsets, vfFaces);
+  timer.mark("rings");
+  buildEdgeData();
+  timer.mark("edge data");
+  buildComponents(faceOrientable);
+  timer.mark("components");
+  buildBoundingBox();
+  timer.mark("bbox");
+}
+
+// Both loops look for the first bad element on every core; the message names the first one
+// in id order, as a serial scan would (the chunks' first finds are compared).
+void Mesh::validate() const {
   const int n = vertexCount();
-  for (int v = 0; v < n; ++v) {
-    if (auto problem = pointProblem(points_[v]))
-      throw InvalidMesh("vertex " + std::to_string(v) + " has " + *problem);
-  }
-  for (int f = 0; f < triangleCount(); ++f) {
+  const int m = triangleCount();
+  std::atomic<int> firstBadPoint{n};
+  parallelFor(n, [&](int b, int e) {
+    for (int v = b; v < e; ++v)
+      if (pointProblem(points_[v])) {
+        int seen = firstBadPoint.load();
+        while (v < seen && !firstBadPoint.compare_exchange_weak(seen, v)) {
+        }
+        return;
+      }
+  });
+  if (const int v = firstBadPoint.load(); v < n)
+    throw InvalidMesh("vertex " + std::to_string(v) + " has " + *pointProblem(points_[v]));
+  auto bad = [&](const Triangle& t) {
+    for (int v : t)
+      if (v < 0 || v >= n) return true;
+    return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+  };
+  std::atomic<int> firstBadFace{m};
+  parallelFor(m, [&](int b, int e) {
+    for (int f = b; f < e; ++f)
+      if (bad(triangles_[f])) {
+        int seen = firstBadFace.load();
+        while (f < seen && !firstBadFace.compare_exchange_weak(seen, f)) {
+        }
+        return;
+      }
+  });
+  if (const int f = firstBadFace.load(); f < m) {
     const Triangle& t = triangles_[f];
     for (int v : t) {
       if (v < 0 || v >= n)
@@ -53,16 +105,8 @@ Mesh::Mesh(MeshGeometry geometry)
                           std::to_string(v) + ", but the mesh has " + std::to_string(n) +
                           " vertices");
     }
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      throw InvalidMesh("triangle " + std::to_string(f) + " repeats a vertex");
+    throw InvalidMesh("triangle " + std::to_string(f) + " repeats a vertex");
   }
-  std::vector<int> vfOffsets, vfFaces;
-  buildVertexFaces(n, triangles_, vfOffsets, vfFaces);
-  const std::vector<uint8_t> faceOrientable = orientFaces(vfOffsets, vfFaces);
-  buildRings(vfOffsets, vfFaces);
-  buildEdgeData();
-  buildComponents(faceOrientable);
-  buildBoundingBox();
 }
 
 VertexId Mesh::edgeSource(EdgeId e) const {
@@ -77,43 +121,100 @@ EdgeId Mesh::findEdge(VertexId u, VertexId v) const {
   return -1;
 }
 
-// Breadth-first over faces across manifold edges: a neighbour that traverses the shared edge
-// in the same direction is flipped. A conflict marks the component non-orientable. Finding the
-// face across each edge is most of the work and does not depend on the flips (a flip swaps two
-// corners, not the face's vertex set), so it is done first, on every core; the search itself
-// is one serial pass over that table.
-std::vector<uint8_t> Mesh::orientFaces(const std::vector<int>& vfOffsets,
-                                       const std::vector<int>& vfFaces) {
-  const int faceCount = triangleCount();
-  // across[3f + k]: 2 g + s for the one other face g on edge (t[k], t[k+1]) of face f as
-  // given, s = 1 when g runs along the edge in the same direction; kNoFace for a boundary or
-  // non-manifold edge (orientation does not cross it).
-  constexpr uint32_t kNoFace = ~uint32_t{0};
-  std::vector<uint32_t> across;
-  assignLarge(across, size_t{3} * faceCount);
-  parallelFor(faceCount, [&](int fb, int fe) {
-    for (int f = fb; f < fe; ++f) {
-      const Triangle& t = triangles_[f];
-      for (int k = 0; k < 3; ++k) {
-        const int a = t[k], b = t[(k + 1) % 3];
-        int other = -1, count = 0;
-        for (int i = vfOffsets[a]; i < vfOffsets[a + 1]; ++i) {
-          const int g = vfFaces[i];
-          if (g != f && cornerOf(triangles_[g], b) >= 0) {
-            other = g;
-            ++count;
+// The face across each edge, and each vertex's number of distinct neighbours, from one pass
+// over the vertices before orientation (neither depends on it: a flip swaps two corners, not
+// the face's vertex set). Each edge is looked up at its smaller endpoint, among the few faces
+// already loaded there, instead of from both ends through the triangle array (that lookup
+// was a fifth of the mesh build at 2.4M vertices). Vertices are independent: every core.
+//
+// across[3f + k]: 2 g + s for the one other face g on edge (t[k], t[k+1]) of face f as given,
+// s = 1 when g runs along the edge in the same direction; kNoFace for a boundary or
+// non-manifold edge (orientation does not cross it). edgeOffsets_[v + 1] gets v's count.
+void Mesh::buildAcrossAndValences(const std::vector<int>& vfOffsets,
+                                  const std::vector<int>& vfFaces, std::vector<uint32_t>& across) {
+  const int n = vertexCount();
+  assignLarge(across, size_t{3} * triangleCount());
+  assignLarge(edgeOffsets_, static_cast<size_t>(n) + 1, 0);
+  parallelFor(n, [&](int vb, int ve) {
+    std::vector<int> aOf, bOf, cOf, distinct;
+    std::vector<std::pair<int, int>> byCorner;  // (corner vertex, 2 i + side), large rings only
+    for (int v = vb; v < ve; ++v) {
+      const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
+      aOf.resize(count);
+      bOf.resize(count);
+      cOf.resize(count);
+      for (int i = 0; i < count; ++i) {
+        const Triangle& t = triangles_[vfFaces[begin + i]];
+        const int c = cornerOf(t, v);
+        cOf[i] = c;
+        aOf[i] = t[(c + 1) % 3];  // the face runs v -> a -> b
+        bOf[i] = t[(c + 2) % 3];
+      }
+      // Rings of scans hold about six faces: linear scans beat sorting them.
+      const bool small = count <= 16;
+      distinct.clear();
+      if (small) {
+        for (int i = 0; i < count; ++i)
+          for (int x : {aOf[i], bOf[i]})
+            if (std::find(distinct.begin(), distinct.end(), x) == distinct.end())
+              distinct.push_back(x);
+      } else {
+        distinct.insert(distinct.end(), aOf.begin(), aOf.end());
+        distinct.insert(distinct.end(), bOf.begin(), bOf.end());
+        std::sort(distinct.begin(), distinct.end());
+        distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+        byCorner.clear();
+        for (int i = 0; i < count; ++i) {
+          byCorner.push_back({aOf[i], 2 * i});
+          byCorner.push_back({bOf[i], 2 * i + 1});
+        }
+        std::sort(byCorner.begin(), byCorner.end());
+      }
+      edgeOffsets_[v + 1] = static_cast<int>(distinct.size());
+      for (int i = 0; i < count; ++i) {
+        const int f = vfFaces[begin + i];
+        // Side 0: the edge v -> a, edge cOf[i] of the face; side 1: b -> v, edge cOf[i] + 2.
+        for (int side = 0; side < 2; ++side) {
+          const int x = side == 0 ? aOf[i] : bOf[i];
+          if (x < v) continue;  // looked up at x
+          int other = -1, found = 0;
+          bool otherFromV = false;  // the other face runs v -> x
+          auto consider = [&](int j, bool fromV) {
+            if (j == i) return;
+            ++found;
+            other = j;
+            otherFromV = fromV;
+          };
+          if (small) {
+            for (int j = 0; j < count; ++j) {
+              if (aOf[j] == x)
+                consider(j, true);
+              else if (bOf[j] == x)
+                consider(j, false);
+            }
+          } else {
+            auto it = std::lower_bound(byCorner.begin(), byCorner.end(), std::make_pair(x, -1));
+            for (; it != byCorner.end() && it->first == x; ++it)
+              consider(it->second >> 1, (it->second & 1) == 0);
           }
+          uint32_t entry = kNoFace;
+          if (found == 1) {
+            const bool same = (side == 0) == otherFromV;
+            entry = 2 * static_cast<uint32_t>(vfFaces[begin + other]) + (same ? 1 : 0);
+          }
+          across[3 * size_t(f) + (side == 0 ? cOf[i] : (cOf[i] + 2) % 3)] = entry;
         }
-        uint32_t entry = kNoFace;
-        if (count == 1) {
-          const Triangle& u = triangles_[other];
-          const bool same = u[(cornerOf(u, a) + 1) % 3] == b;
-          entry = 2 * static_cast<uint32_t>(other) + (same ? 1 : 0);
-        }
-        across[3 * size_t(f) + k] = entry;
       }
     }
   });
+  for (int v = 0; v < n; ++v) edgeOffsets_[v + 1] += edgeOffsets_[v];
+}
+
+// Breadth-first over faces across manifold edges: a neighbour that traverses the shared edge
+// in the same direction is flipped. A conflict marks the component non-orientable. The faces
+// across the edges come from buildAcrossAndValences; the search is one serial pass over them.
+std::vector<uint8_t> Mesh::orientFaces(const std::vector<uint32_t>& across) {
+  const int faceCount = triangleCount();
   std::vector<uint8_t> orientable;
   std::vector<int> faceComponent;
   assignLarge(faceComponent, static_cast<size_t>(faceCount), -1);
@@ -170,10 +271,9 @@ std::vector<uint8_t> Mesh::orientFaces(const std::vector<int>& vfOffsets,
 // One-rings: around v each face (v, a, b) in CCW order links a -> b; the next face CCW is
 // the one whose `a` is this face's `b`. Fans are chained from their open ends first. Lookups
 // go through sorted (key, face) pairs so a vertex of valence k costs O(k log k). Vertices are
-// independent, so they are built on every core: a first pass counts each vertex's distinct
-// neighbours (the corners a and b of its faces) to place its edges, the second builds the rings
-// straight into the CSR arrays (no per-thread buffers, which held 60 MB at scan scale and
-// stayed in the heap afterwards).
+// independent, so they are built on every core, straight into the CSR arrays placed by the
+// valences of buildAcrossAndValences (no per-thread buffers, which held 60 MB at scan scale
+// and stayed in the heap afterwards).
 void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces) {
   const int n = vertexCount();
   assignLarge(ringOffsets_, vfOffsets.size());
@@ -181,26 +281,7 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
   assignLarge(ringFaces_, vfFaces.size());
   assignLarge(ringLinked_, vfFaces.size(), uint8_t{0});
   assignLarge(vertexFlags_, static_cast<size_t>(n), uint8_t{0});
-  assignLarge(edgeOffsets_, static_cast<size_t>(n) + 1, 0);
-
-  auto neighbourOf = [&](int f, int v, int step) {
-    const Triangle& t = triangles_[f];
-    return t[(cornerOf(t, v) + step) % 3];
-  };
-  parallelFor(n, [&](int vb, int ve) {
-    std::vector<int> corners;
-    for (int v = vb; v < ve; ++v) {
-      corners.clear();
-      for (int i = vfOffsets[v]; i < vfOffsets[v + 1]; ++i) {
-        corners.push_back(neighbourOf(vfFaces[i], v, 1));
-        corners.push_back(neighbourOf(vfFaces[i], v, 2));
-      }
-      std::sort(corners.begin(), corners.end());
-      edgeOffsets_[v + 1] =
-          static_cast<int>(std::unique(corners.begin(), corners.end()) - corners.begin());
-    }
-  });
-  for (int v = 0; v < n; ++v) edgeOffsets_[v + 1] += edgeOffsets_[v];
+  // edgeOffsets_ holds the valences already (buildAcrossAndValences).
   assignLarge(edgeTargets_, static_cast<size_t>(edgeOffsets_[n]));
   assignLarge(edgeFaceCounts_, static_cast<size_t>(edgeOffsets_[n]), uint8_t{0});
 
@@ -305,6 +386,14 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
               ringLinked_[begin + i] = linked[i];
             }
             vertexFlags_[v] = (boundary ? kBoundary : 0) | (nonManifold ? kNonManifold : 0);
+            if (!boundary && !nonManifold && ringEnd - ring == count) {
+              // One closed fan whose corners a are all distinct (as many neighbours as faces):
+              // each neighbour is the a of one face and the b of the one before, so every edge
+              // has two faces (most vertices of a scan; the general count below is quadratic).
+              std::fill(edgeFaceCounts_.data() + (ring - edgeTargets_.data()),
+                        edgeFaceCounts_.data() + (ringEnd - edgeTargets_.data()), uint8_t{2});
+              continue;
+            }
             // Faces on edge v -> x: the ring faces (v, a, b) with a == x or b == x.
             for (VertexId* x = ring; x != ringEnd; ++x) {
               int faces = 0;
@@ -326,54 +415,92 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
   }
 }
 
-// The mean edge length (the face counts per edge come with the rings): one serial loop, so
-// its rounding does not depend on the thread count.
+// The mean edge length (the face counts per edge come with the rings). The lengths are
+// computed on every core, a block of vertices at a time, and summed in one serial loop in edge
+// order, so the rounding is that of a plain loop over the edges whatever the thread count (an
+// edge counted from its other end adds +0.0, which leaves every sum's bits as they are).
 void Mesh::buildEdgeData() {
   const int n = vertexCount();
   const int m = directedEdgeCount();
+  constexpr int kBlock = 1 << 17;  // vertices: ~6 MB of lengths, reused block after block
+  std::vector<double> lengths;
   double lengthSum = 0.0;
-  for (int u = 0; u < n; ++u)
-    for (EdgeId edge = edgeBegin(u); edge < edgeEnd(u); ++edge)
-      if (const int v = edgeTargets_[edge]; u < v) lengthSum += (points_[u] - points_[v]).norm();
+  for (int vb = 0; vb < n; vb += kBlock) {
+    const int ve = std::min(n, vb + kBlock);
+    const EdgeId first = edgeOffsets_[vb];
+    lengths.resize(static_cast<size_t>(edgeOffsets_[ve] - first));
+    parallelFor(ve - vb, [&](int b, int e) {
+      for (int u = vb + b; u < vb + e; ++u)
+        for (EdgeId edge = edgeBegin(u); edge < edgeEnd(u); ++edge) {
+          const int v = edgeTargets_[edge];
+          lengths[edge - first] = u < v ? (points_[u] - points_[v]).norm() : 0.0;
+        }
+    });
+    for (const double length : lengths) lengthSum += length;
+  }
   meanEdgeLength_ = m > 0 ? lengthSum / (m / 2) : 0.0;
 }
 
+// Components over edges by a lock-free union-find on every core: a root is only ever linked
+// below a smaller root, so each set's root ends as its smallest vertex. Numbering components
+// by that vertex gives what a serial search seeded in vertex order does (the ids the
+// orientation pass and the tests expect), without its serial walk over every edge.
 void Mesh::buildComponents(const std::vector<uint8_t>& faceOrientable) {
   const int n = vertexCount();
-  assignLarge(component_, static_cast<size_t>(n), -1);
-  std::vector<int> stack;
-  int next = 0;
-  componentCount_ = 0;
-  // Components with triangles first, so their ids match the orientation pass's count.
-  for (int s = 0; s < n; ++s) {
-    if (component_[s] >= 0 || valence(s) == 0) continue;
-    const int c = next++;
-    component_[s] = c;
-    stack.assign(1, s);
-    while (!stack.empty()) {
-      const int u = stack.back();
-      stack.pop_back();
-      for (int v : neighbors(u)) {
-        if (component_[v] < 0) {
-          component_[v] = c;
-          stack.push_back(v);
+  assignLarge(component_, static_cast<size_t>(n));
+  parallelFor(n,
+              [&](int b, int e) { std::iota(component_.begin() + b, component_.begin() + e, b); });
+  auto parent = [&](int v) { return std::atomic_ref<int>(component_[v]); };
+  auto find = [&](int v) {
+    while (true) {
+      int p = parent(v).load(std::memory_order_relaxed);
+      if (p == v) return v;
+      const int g = parent(p).load(std::memory_order_relaxed);
+      // Path halving: v skips to its grandparent (a failed exchange only means less halving).
+      if (g != p) parent(v).compare_exchange_weak(p, g, std::memory_order_relaxed);
+      v = g;
+    }
+  };
+  parallelFor(n, [&](int b, int e) {
+    for (int u = b; u < e; ++u) {
+      for (int w : neighbors(u)) {
+        if (w < u) continue;
+        int x = find(u), y = find(w);
+        while (x != y) {
+          if (x > y) std::swap(x, y);
+          // Link root y below x; if y stopped being a root meanwhile, retry from the new roots.
+          int expected = y;
+          if (parent(y).compare_exchange_strong(expected, x, std::memory_order_relaxed)) break;
+          x = find(x);
+          y = find(y);
         }
       }
     }
-  }
+  });
+  // Roots resolved on every core (joins order the links before these reads), then numbered.
+  parallelFor(n, [&](int b, int e) {
+    for (int v = b; v < e; ++v) component_[v] = find(v);
+  });
+  std::vector<int> idOfRoot;
+  assignLarge(idOfRoot, static_cast<size_t>(n));
+  int next = 0;
+  // Components with triangles first, so their ids match the orientation pass's count.
+  for (int v = 0; v < n; ++v)
+    if (component_[v] == v && valence(v) > 0) idOfRoot[v] = next++;
   componentCount_ = next;
-  // Orientation crossed manifold edges only; a component is orientable if all its faces are.
-  componentOrientable_.assign(componentCount_, 1);
-  for (int f = 0; f < triangleCount(); ++f)
-    if (!faceOrientable[f]) componentOrientable_[component_[triangles_[f][0]]] = 0;
   isolatedVertices_ = 0;
-  for (int v = 0; v < n; ++v) {
-    if (component_[v] < 0) {
-      component_[v] = next++;
+  for (int v = 0; v < n; ++v)
+    if (valence(v) == 0) {
+      idOfRoot[v] = next++;
       ++isolatedVertices_;
     }
-  }
-  componentOrientable_.resize(next, 1);
+  parallelFor(n, [&](int b, int e) {
+    for (int v = b; v < e; ++v) component_[v] = idOfRoot[component_[v]];
+  });
+  // Orientation crossed manifold edges only; a component is orientable if all its faces are.
+  componentOrientable_.assign(next, 1);
+  for (int f = 0; f < triangleCount(); ++f)
+    if (!faceOrientable[f]) componentOrientable_[component_[triangles_[f][0]]] = 0;
 }
 
 namespace {

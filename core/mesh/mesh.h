@@ -111,9 +111,11 @@ class Mesh {
 
  private:
   enum : uint8_t { kBoundary = 1, kNonManifold = 2 };
+  void validate() const;
+  void buildAcrossAndValences(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces,
+                              std::vector<uint32_t>& across);
   // Returns per face whether its orientation patch is consistent.
-  std::vector<uint8_t> orientFaces(const std::vector<int>& vfOffsets,
-                                   const std::vector<int>& vfFaces);
+  std::vector<uint8_t> orientFaces(const std::vector<uint32_t>& across);
   void buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces);
   void buildEdgeData();
   void buildComponents(const std::vector<uint8_t>& faceOrientable);
