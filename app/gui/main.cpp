@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QThread>
 #include <QWindow>
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "drag_bench.h"
 #include "hover_bench.h"
 #include "meshwire/version.h"
+#include "open_bench.h"
 #include "ui/app/app_controller.h"
 #include "ui/log/log_sink.h"
 #include "ui/panels/tools_panel.h"
@@ -56,6 +58,7 @@ struct Args {
   int benchHover = 0;
   double zoom = 1.0;
   std::string benchOut;
+  std::string benchOpen;  // "SEED,HOVER" file vertex ids
 };
 
 bool waitExposed(QWidget& widget, int timeoutMs) {
@@ -77,6 +80,7 @@ std::vector<long long> parseIds(const std::string& text) {
 }
 
 int run(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
   Args args;
   CLI::App cli{"MeshWire: user-steered feature lines on triangle meshes (Yoo & Ha 2005)"};
   cli.set_version_flag("--version", std::string(MESHWIRE_VERSION));
@@ -112,7 +116,11 @@ int run(int argc, char** argv) {
                  "Synthesise N mouse moves (livewire, livelane), print medians and exit");
   cli.add_option("--bench-drag", args.benchDrag,
                  "Synthesise a seed drag of N mouse moves (livewire), print medians and exit");
-  cli.add_option("--bench-out", args.benchOut, "Write the --bench-hover/--bench-drag JSON here too");
+  cli.add_option("--bench-open", args.benchOpen,
+                 "Open MESH, seed at the first file vertex id, hover the second (SEED,HOVER); "
+                 "print the time to that hover's path and the peak RSS as JSON, and exit");
+  cli.add_option("--bench-out", args.benchOut,
+                 "Write the --bench-hover/--bench-drag JSON here too");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -136,9 +144,8 @@ int run(int argc, char** argv) {
   QApplication::setApplicationName(QStringLiteral("meshwire"));
   meshwire::ui::installVtkLogRouting();
 
-  const bool headless =
-      !args.screenshot.empty() || !args.dumpSession.empty() || args.benchHover > 0 ||
-      args.benchDrag > 0;
+  const bool headless = !args.screenshot.empty() || !args.dumpSession.empty() ||
+                        args.benchHover > 0 || args.benchDrag > 0 || !args.benchOpen.empty();
   meshwire::ui::MainWindow window;
   meshwire::ui::AppController controller(&window);
   window.resize(width, height);
@@ -174,6 +181,23 @@ int run(int argc, char** argv) {
   // Screenshots and benchmarks never touch the user's recovery file unless recovering.
   if (headless && !recovered) controller.setAutosave(false);
 
+  if (!args.benchOpen.empty()) {
+    // Opens the file itself (the way File > Open does), so nothing is loaded before it.
+    std::vector<long long> ids;
+    try {
+      ids = parseIds(args.benchOpen);
+    } catch (const std::exception&) {
+    }
+    if (ids.size() != 2 || args.mesh.empty()) {
+      std::cerr << "meshwire: --bench-open needs MESH and two file vertex ids (SEED,HOVER)\n";
+      return 2;
+    }
+    const nlohmann::json result = meshwire::app::runOpenBench(
+        controller, QString::fromStdString(args.mesh), ids[0], ids[1], start);
+    std::cout << result.dump(2) << "\n";
+    if (!args.benchOut.empty()) std::ofstream(args.benchOut) << result.dump(2) << "\n";
+    return result.contains("error") ? 3 : 0;
+  }
   if (!recovered) {
     bool ok = false;
     if (!args.session.empty()) {

@@ -1,0 +1,64 @@
+// Open to first hover, as a technician feels it: the file opened the way File > Open does
+// (fields on the worker thread), the first frame with the mesh, then the seed and the hover.
+#include "open_bench.h"
+
+#include <sys/resource.h>
+
+#include <QApplication>
+#include <algorithm>
+
+#include "ui/app/app_controller.h"
+#include "ui/view/vtk_view_widget.h"
+#include "ui/window/main_window.h"
+
+namespace meshwire::app {
+
+nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
+                            long long seedFileId, long long hoverFileId,
+                            std::chrono::steady_clock::time_point start) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [&] {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  };
+  nlohmann::json out;
+  out["file"] = path.toStdString();
+  const double beforeOpen = since();
+  if (!controller.openMesh(path, false)) {
+    out["error"] = "cannot open the mesh";
+    return out;
+  }
+  controller.window()->view()->grabFrame();  // the first frame that shows the mesh
+  out["first_frame_ms"] = since();
+  if (!controller.waitForFields(600000) || !controller.document().fieldsReady()) {
+    out["error"] = "the fields were not computed";
+    return out;
+  }
+  out["fields_ready_ms"] = since();
+  ui::Document& doc = controller.document();
+  const auto seed = doc.loadedMesh().toVertex(seedFileId);
+  const auto target = doc.loadedMesh().toVertex(hoverFileId);
+  if (!seed || !target) {
+    out["error"] = "a bench vertex is out of range";
+    return out;
+  }
+  doc.hover(*seed);
+  if (!doc.placeSeed()) {
+    out["error"] = "placing the seed failed: " + doc.lastError();
+    return out;
+  }
+  const ui::Hover& hover = doc.hover(*target);
+  const double firstHover = since();
+  out["first_hover_ms"] = firstHover;
+  out["open_to_first_hover_ms"] = firstHover - beforeOpen;
+  out["path_vertices"] = hover.livePath.size();
+  if (hover.livePath.empty()) out["error"] = "the hover returned no path";
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peakBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
+  out["peak_rss_bytes"] = peakBytes;
+  out["vertices"] = doc.mesh().vertexCount();
+  out["peak_rss_bytes_per_vertex"] = peakBytes / std::max(1, doc.mesh().vertexCount());
+  return out;
+}
+
+}  // namespace meshwire::app
