@@ -8,6 +8,7 @@
 #include <numeric>
 #include <string>
 
+#include "core/mesh/bucket_sort.h"
 #include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
@@ -17,19 +18,16 @@
 namespace meshwire::core {
 namespace {
 
-// Vertex -> incident faces, as CSR (counting sort: linear time, no hashing).
+// Vertex -> incident faces, as CSR, each list in face order (a counting sort: linear time, no
+// hashing; on every core).
 void buildVertexFaces(int vertexCount, const std::vector<Triangle>& triangles,
                       std::vector<int>& offsets, std::vector<int>& faces) {
-  assignLarge(offsets, static_cast<size_t>(vertexCount) + 1, 0);
-  for (const Triangle& t : triangles)
-    for (int v : t) ++offsets[v + 1];
-  for (int v = 0; v < vertexCount; ++v) offsets[v + 1] += offsets[v];
-  assignLarge(faces, static_cast<size_t>(offsets.back()));
-  std::vector<int> cursor;
-  assignLarge(cursor, static_cast<size_t>(vertexCount));
-  std::copy(offsets.begin(), offsets.end() - 1, cursor.begin());
-  for (int f = 0; f < static_cast<int>(triangles.size()); ++f)
-    for (int v : triangles[f]) faces[cursor[v]++] = f;
+  offsets = stableBucketSort(
+      static_cast<int>(triangles.size()), vertexCount,
+      [&](int f, auto&& emit) {
+        for (int v : triangles[f]) emit(v);
+      },
+      [&](size_t total) { assignLarge(faces, total); }, [&](int f, int slot) { faces[slot] = f; });
 }
 
 // Position of v in triangle t (0..2), or -1.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <numeric>
 
+#include "core/mesh/bucket_sort.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 
@@ -144,14 +145,16 @@ MergedOrder mergeInMortonOrder(const std::vector<Vec3>& points) {
 }
 
 void sortTrianglesBySmallestVertex(std::vector<Triangle>& triangles, int vertexCount) {
-  // A counting sort gives what a stable sort does, in linear time.
-  std::vector<int> start(static_cast<size_t>(vertexCount) + 1, 0);
-  auto key = [](const Triangle& t) { return std::min({t[0], t[1], t[2]}); };
-  for (const Triangle& t : triangles) ++start[key(t) + 1];
-  for (int v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+  // A counting sort gives what a stable sort does, in linear time (on every core).
   std::vector<Triangle> sorted;
-  assignLarge(sorted, triangles.size());
-  for (const Triangle& t : triangles) sorted[start[key(t)]++] = t;
+  stableBucketSort(
+      static_cast<int>(triangles.size()), vertexCount,
+      [&](int f, auto&& emit) {
+        const Triangle& t = triangles[f];
+        emit(std::min({t[0], t[1], t[2]}));
+      },
+      [&](size_t total) { assignLarge(sorted, total); },
+      [&](int f, int slot) { sorted[slot] = triangles[f]; });
   triangles.swap(sorted);
 }
 
