@@ -53,7 +53,7 @@ Mesh::Mesh(MeshGeometry geometry)
   const std::vector<uint8_t> faceOrientable = orientFaces(across);
   std::vector<uint32_t>().swap(across);
   timer.mark("orient");
-  buildRings(vfOffsets, vfFaces);
+  buildRings(std::move(vfOffsets), std::move(vfFaces));
   timer.mark("rings");
   buildEdgeData();
   timer.mark("edge data");
@@ -272,12 +272,13 @@ std::vector<uint8_t> Mesh::orientFaces(const std::vector<uint32_t>& across) {
 // independent, so they are built on every core, straight into the CSR arrays placed by the
 // valences of buildAcrossAndValences (no per-thread buffers, which held 60 MB at scan scale
 // and stayed in the heap afterwards).
-void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces) {
+void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) {
   const int n = vertexCount();
-  assignLarge(ringOffsets_, vfOffsets.size());
-  std::copy(vfOffsets.begin(), vfOffsets.end(), ringOffsets_.begin());
-  assignLarge(ringFaces_, vfFaces.size());
-  assignLarge(ringLinked_, vfFaces.size(), uint8_t{0});
+  // The ring faces are each vertex's faces reordered in place: the table becomes the rings
+  // (no second 58 MB array to fault in at scan scale).
+  ringOffsets_ = std::move(vfOffsets);
+  ringFaces_ = std::move(vfFaces);
+  assignLarge(ringLinked_, ringFaces_.size(), uint8_t{0});
   assignLarge(vertexFlags_, static_cast<size_t>(n), uint8_t{0});
   // edgeOffsets_ holds the valences already (buildAcrossAndValences).
   assignLarge(edgeTargets_, static_cast<size_t>(edgeOffsets_[n]));
@@ -290,13 +291,14 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
   parallelFor(
       chunks,
       [&](int cb, int ce) {
-        std::vector<int> aOf, bOf, order, starts;
+        std::vector<int> faces, aOf, bOf, order, starts;
         std::vector<std::pair<int, int>> byA, byB;
         std::vector<uint8_t> used, linked;
         for (int chunk = cb; chunk < ce; ++chunk) {
           const int vBegin = std::min(n, chunk * chunkSize), vEnd = std::min(n, vBegin + chunkSize);
           for (int v = vBegin; v < vEnd; ++v) {
-            const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
+            const int begin = ringOffsets_[v], count = ringOffsets_[v + 1] - begin;
+            faces.assign(ringFaces_.begin() + begin, ringFaces_.begin() + begin + count);
             // v's edges, in ring order, go to [edgeOffsets_[v], edgeOffsets_[v + 1]).
             VertexId* const ring = edgeTargets_.data() + edgeOffsets_[v];
             VertexId* ringEnd = ring;
@@ -305,7 +307,7 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
             byA.resize(count);
             byB.resize(count);
             for (int i = 0; i < count; ++i) {
-              const Triangle& t = triangles_[vfFaces[begin + i]];
+              const Triangle& t = triangles_[faces[i]];
               const int c = cornerOf(t, v);
               aOf[i] = t[(c + 1) % 3];
               bOf[i] = t[(c + 2) % 3];
@@ -380,7 +382,7 @@ void Mesh::buildRings(const std::vector<int>& vfOffsets, const std::vector<int>&
             }
             if (fans > 1) nonManifold = true;
             for (int i = 0; i < count; ++i) {
-              ringFaces_[begin + i] = vfFaces[begin + order[i]];
+              ringFaces_[begin + i] = faces[order[i]];
               ringLinked_[begin + i] = linked[i];
             }
             vertexFlags_[v] = (boundary ? kBoundary : 0) | (nonManifold ? kNonManifold : 0);

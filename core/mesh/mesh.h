@@ -116,7 +116,7 @@ class Mesh {
                               std::vector<uint32_t>& across);
   // Returns per face whether its orientation patch is consistent.
   std::vector<uint8_t> orientFaces(const std::vector<uint32_t>& across);
-  void buildRings(const std::vector<int>& vfOffsets, const std::vector<int>& vfFaces);
+  void buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces);
   void buildEdgeData();
   void buildComponents(const std::vector<uint8_t>& faceOrientable);
   void buildBoundingBox();
