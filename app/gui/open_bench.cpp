@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <algorithm>
 
+#include "core/wrap/feature_path.h"
 #include "ui/app/app_controller.h"
 #include "ui/view/vtk_view_widget.h"
 #include "ui/window/main_window.h"
@@ -35,6 +36,11 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
   }
   out["fields_ready_ms"] = since();
   ui::Document& doc = controller.document();
+  // Livewire: the hover's path runs from the seed to the cursor whatever the distance (a
+  // livelane path stops at its window).
+  ui::ToolSettings tools = doc.toolSettings();
+  tools.method = core::WrapMethod::Livewire;
+  doc.setToolSettings(tools);
   const auto seed = doc.loadedMesh().toVertex(seedFileId);
   const auto target = doc.loadedMesh().toVertex(hoverFileId);
   if (!seed || !target) {

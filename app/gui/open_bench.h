@@ -13,7 +13,8 @@ class AppController;
 namespace meshwire::app {
 
 // `seedFileId` and `hoverFileId` are file vertex ids (the CLI bench walk's ends). Times are
-// milliseconds since `start` (taken at the top of main). The JSON has "error" on a failure.
+// milliseconds since `start` (taken at the top of main); the hover is a livewire one. The
+// JSON has "error" on a failure.
 nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
                             long long seedFileId, long long hoverFileId,
                             std::chrono::steady_clock::time_point start);
