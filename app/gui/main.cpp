@@ -54,6 +54,7 @@ struct Args {
   bool closeTrace = false;
   std::optional<bool> snap;  // --snap / --no-snap: the tools panel's snapping
   bool colorLinesByBac = false;
+  std::string refine;  // --refine feature|none: the tools panel's refinement
   int benchDrag = 0;
   int benchHover = 0;
   double zoom = 1.0;
@@ -104,6 +105,10 @@ int run(int argc, char** argv) {
   cli.add_flag_function(
       "--snap,!--no-snap", [&](int64_t count) { args.snap = count > 0; },
       "Snap the cursor to features (the default) or not, as `meshwire-cli trace --snap`");
+  cli.add_option("--refine", args.refine,
+                 "feature (the default) or none: committed lines cross triangles, as "
+                 "`meshwire-cli trace --refine`")
+      ->check(CLI::IsMember({"feature", "none"}));
   cli.add_flag("--color-lines-by-bac", args.colorLinesByBac,
                "Colour the feature lines by BAC along them (Features panel)");
   cli.add_option("--color-by", args.colorBy,
@@ -212,11 +217,12 @@ int run(int argc, char** argv) {
     }
   }
   controller.waitForFields();
-  if (!args.method.empty() || args.snap || args.colorLinesByBac) {
+  if (!args.method.empty() || args.snap || args.colorLinesByBac || !args.refine.empty()) {
     try {
       auto tools = controller.document().toolSettings();
       if (!args.method.empty()) tools.method = meshwire::core::parseWrapMethod(args.method);
       if (args.snap) tools.snap = *args.snap;
+      if (!args.refine.empty()) tools.refine = meshwire::core::parseRefineMode(args.refine);
       tools.colorLinesByBac = tools.colorLinesByBac || args.colorLinesByBac;
       controller.document().setToolSettings(tools);
       controller.toolsPanel()->setSettings(tools);

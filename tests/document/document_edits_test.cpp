@@ -53,8 +53,8 @@ class DocumentEdits : public ::testing::Test {
 };
 
 TEST_F(DocumentEdits, CloseWithTwoSeedsIsCoresLoop) {
-  ASSERT_TRUE(test::traceInDocument(document_, WrapMethod::Livewire, false, true,
-                                    {seeds_[0], seeds_[2]}));
+  ASSERT_TRUE(
+      test::traceInDocument(document_, WrapMethod::Livewire, false, true, {seeds_[0], seeds_[2]}));
   core::LivePath editor(molar_.mesh, document_.fields().weight);
   editor.start(seeds_[0]);
   editor.hover(seeds_[2]);
@@ -102,8 +102,8 @@ TEST_F(DocumentEdits, DragIsMovesWithOneUndoStep) {
 TEST_F(DocumentEdits, InsertSeed) {
   const FeaturePath before = traced();
   const VertexId onPath = before.segments[0][before.segments[0].size() / 2];
-  const FeaturePath expected = coreAnswer(
-      before, [&](core::LivePath& e) { return e.insertSeed(onPath).has_value(); });
+  const FeaturePath expected =
+      coreAnswer(before, [&](core::LivePath& e) { return e.insertSeed(onPath).has_value(); });
   const auto at = document_.insertSeed(0, onPath);
   ASSERT_TRUE(at);
   EXPECT_EQ(*at, 1);

@@ -44,7 +44,8 @@ bool traceInDocument(ui::Document& document, core::WrapMethod method, bool snap,
 }
 
 core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, bool snap,
-                               bool closed, const std::vector<core::VertexId>& vertices) {
+                               bool closed, const std::vector<core::VertexId>& vertices,
+                               core::RefineMode refine) {
   const core::FieldOptions options;
   core::MeshFields fields(mesh, options);
   const core::FieldSet& set = fields.update();
@@ -54,6 +55,8 @@ core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, 
   request.snap = snap;
   request.windowRadius = 8.0 * mesh.meanEdgeLength();
   request.cursorMode = method == core::WrapMethod::Livelane;
+  request.refine.mode = refine;  // as trace --refine does it
+  request.cost = options.cost;
   core::FeatureTracer tracer(mesh, set, request);
   return tracer.trace(vertices);
 }

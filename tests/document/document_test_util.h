@@ -28,6 +28,7 @@ bool traceInDocument(ui::Document& document, core::WrapMethod method, bool snap,
 // What `meshwire-cli trace` runs for the same request (default options, snapping as the CLI's
 // defaults, window 8 L).
 core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, bool snap,
-                               bool closed, const std::vector<core::VertexId>& vertices);
+                               bool closed, const std::vector<core::VertexId>& vertices,
+                               core::RefineMode refine = core::RefineMode::None);
 
 }  // namespace meshwire::test

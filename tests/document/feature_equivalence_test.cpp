@@ -67,6 +67,43 @@ TEST(FeatureEquivalence, GuiDocumentEqualsCliTraceVertexForVertex) {
   EXPECT_GE(compared, 24);  // the two generated meshes at least, every combination
 }
 
+// The curve the GUI draws and exports for a committed feature is trace's refined curve for the
+// same seeds (refinement on, the default of both), point for point.
+TEST(FeatureEquivalence, GuiRefinedCurveEqualsCliTraceRefinedCurve) {
+  int compared = 0;
+  for (MeshCase& c : cases()) {
+    if (!c.mesh || c.name == "anchor_dense") continue;  // three meshes are enough here
+    const std::vector<VertexId> seeds = vertices(*c.mesh, c.fileIds);
+    ui::Document document;
+    test::openInDocument(document, *c.mesh);
+    ASSERT_EQ(document.toolSettings().refine, core::RefineMode::Feature);
+    for (WrapMethod method : {WrapMethod::Livewire, WrapMethod::Livelane})
+      for (bool closed : {false, true})
+        for (bool snap : {false, true}) {
+          const std::string what = c.name + " " + core::toString(method) +
+                                   (closed ? " closed" : " open") + (snap ? " snap" : "");
+          const core::TracedFeature cli = test::traceAsCli(c.mesh->mesh, method, snap, closed,
+                                                           seeds, core::RefineMode::Feature);
+          document.cancelFeature();
+          if (!test::traceInDocument(document, method, snap, closed, seeds)) continue;
+          const core::TracedFeature* gui =
+              document.featureCurve(static_cast<int>(document.features().size()) - 1);
+          ASSERT_TRUE(gui && gui->refined && cli.refined) << what;
+          ASSERT_EQ(gui->refined->points.size(), cli.refined->points.size()) << what;
+          for (size_t i = 0; i < cli.refined->points.size(); ++i) {
+            EXPECT_EQ(gui->refined->points[i].triangle, cli.refined->points[i].triangle) << what;
+            EXPECT_EQ(gui->refined->points[i].position, cli.refined->points[i].position) << what;
+          }
+          // Off the edge graph: some point lies inside a triangle or on an edge, not on a vertex.
+          EXPECT_TRUE(
+              std::count(gui->refined->meshVertex.begin(), gui->refined->meshVertex.end(), -1) > 0)
+              << what;
+          ++compared;
+        }
+  }
+  EXPECT_GE(compared, 16);
+}
+
 TEST(FeatureEquivalence, TwoSeedLoopOnFandiskEnclosesSomething) {
   // The GUI's two-seed loop used to retrace its first segment (59 + 59 vertices, 59 distinct).
   auto mesh = test::loadCgalMesh("fandisk.off");

@@ -254,9 +254,12 @@ bool Document::selectRegion(VertexId inside) {
     const Feature& feature = features_.at(f);
     if (!feature.closed || !feature.visible) continue;
     try {
-      // The CLI's --region-out function. The GUI's features keep no refined curve yet (null:
-      // the edge loop); once they do, passing it here makes the export cut along it.
-      core::FeatureRegion r = core::featureRegion(mesh(), feature.path(), nullptr, inside);
+      // The CLI's --region-out function, along the refined curve when there is one (the
+      // region's boundary is then the curve itself), else the edge loop.
+      const core::TracedFeature* curve = featureCurve(f);
+      const std::vector<core::SurfacePoint>* refined =
+          curve && curve->refined ? &curve->refined->points : nullptr;
+      core::FeatureRegion r = core::featureRegion(mesh(), feature.path(), refined, inside);
       // The loop that encloses the click most tightly.
       if (r.ok() && (!best || r.triangleCount() < bestRegion.triangleCount())) {
         best = f;

@@ -16,8 +16,8 @@ namespace meshwire::ui {
 FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   table_ = new QTableWidget(0, ColumnCount);
-  table_->setHorizontalHeaderLabels({tr("Name"), tr(""), tr("Kind"), tr("Seeds"), tr("Length"),
-                                     tr("BAC"), tr("Turning")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Name"), tr(""), tr("Kind"), tr("Seeds"), tr("Length"), tr("BAC"), tr("Turning")});
   table_->horizontalHeaderItem(BacColumn)->setToolTip(tr("Mean BAC along the path"));
   table_->horizontalHeaderItem(TurningColumn)
       ->setToolTip(tr("Total turning angle along the path, degrees"));

@@ -72,9 +72,19 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Weight wd"), wd_);
   form->addRow(tr("Weight wg"), wg_);
   cost_ = new QComboBox;
-  for (auto mode : {core::CostMode::Default, core::CostMode::Paper, core::CostMode::Length})
+  for (auto mode :
+       {core::CostMode::Default, core::CostMode::Paper, core::CostMode::Length,
+        core::CostMode::EdgeBac, core::CostMode::Robust, core::CostMode::Scaled,
+        core::CostMode::ScaledRobust, core::CostMode::Aniso, core::CostMode::MultiScale})
     cost_->addItem(QString::fromStdString(core::toString(mode)), static_cast<int>(mode));
   form->addRow(tr("Cost"), cost_);
+  // --color-weight: attraction to painted lines (ALGORITHMS.md section 3); 0 = off.
+  colorWeight_ = spin(0.0, 10.0, 0.25, 2);
+  colorWeight_->setSpecialValueText(tr("off"));
+  colorWeight_->setToolTip(
+      tr("Attraction to painted lines in the scan's vertex colours "
+         "(meshwire-cli --color-weight); 0 = off"));
+  form->addRow(tr("Colour weight"), colorWeight_);
   auto* lengthRow = new QHBoxLayout;
   lengthOverride_ = new QCheckBox(tr("override"));
   length_ = spin(0.0, 100.0, 0.01, 3);
@@ -102,8 +112,8 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   for (QComboBox* box : {curvature_, blur_, cost_})
     connect(box, &QComboBox::currentIndexChanged, this, &PipelinePanel::emitChanged);
   connect(rings_, &QSpinBox::valueChanged, this, &PipelinePanel::emitChanged);
-  for (QDoubleSpinBox* box : {sigma_, threshold_, wz_, wd_, wg_, length_, sigmaTable_[0],
-                              sigmaTable_[1], sigmaTable_[2], sigmaTable_[3]})
+  for (QDoubleSpinBox* box : {sigma_, threshold_, wz_, wd_, wg_, length_, colorWeight_,
+                              sigmaTable_[0], sigmaTable_[1], sigmaTable_[2], sigmaTable_[3]})
     connect(box, &QDoubleSpinBox::valueChanged, this, &PipelinePanel::emitChanged);
   connect(sigmaOverride_, &QCheckBox::toggled, this, [this](bool on) {
     sigma_->setEnabled(on);
@@ -130,6 +140,7 @@ void PipelinePanel::setOptions(const core::FieldOptions& o) {
   wd_->setValue(o.cost.wd);
   wg_->setValue(o.cost.wg);
   cost_->setCurrentIndex(cost_->findData(static_cast<int>(o.cost.mode)));
+  colorWeight_->setValue(o.cost.colorWeight);
   lengthOverride_->setChecked(o.cost.lengthWeight.has_value());
   length_->setEnabled(o.cost.lengthWeight.has_value());
   length_->setValue(o.cost.lengthWeight.value_or(core::effectiveLengthWeight(o.cost)));
@@ -148,6 +159,7 @@ core::FieldOptions PipelinePanel::options() const {
   o.cost.wd = wd_->value();
   o.cost.wg = wg_->value();
   o.cost.mode = static_cast<core::CostMode>(cost_->currentData().toInt());
+  o.cost.colorWeight = colorWeight_->value();
   if (lengthOverride_->isChecked()) o.cost.lengthWeight = length_->value();
   return o;
 }

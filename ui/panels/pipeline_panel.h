@@ -54,6 +54,7 @@ class PipelinePanel : public QWidget {
   QComboBox* cost_;
   QCheckBox* lengthOverride_;
   QDoubleSpinBox* length_;
+  QDoubleSpinBox* colorWeight_;
   QProgressBar* progress_;
   QPushButton* cancel_;
   QLabel* status_;

@@ -45,6 +45,11 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
   for (auto m : {core::SmoothMode::None, core::SmoothMode::BSpline, core::SmoothMode::SeedSpline})
     smoothing_->addItem(QString::fromStdString(core::smoothModeName(m)), static_cast<int>(m));
   form->addRow(tr("Smoothing"), smoothing_);
+  refine_ = new QCheckBox(tr("refine off the edges (trace --refine feature)"));
+  refine_->setToolTip(
+      tr("Committed lines cross triangles along the feature's cost minimum "
+         "(ALGORITHMS.md section 8) instead of following mesh edges"));
+  form->addRow(tr("Refinement"), refine_);
   tree_ = new QCheckBox(tr("scissors shortest-path tree"));
   trajectory_ = new QCheckBox(tr("snapping trajectory"));
   form->addRow(tr("Show"), tree_);
@@ -53,7 +58,7 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
 
   for (QComboBox* box : {strategy_, method_, smoothing_})
     connect(box, &QComboBox::currentIndexChanged, this, &ToolsPanel::emitChanged);
-  for (QCheckBox* box : {snap_, tree_, trajectory_})
+  for (QCheckBox* box : {snap_, refine_, tree_, trajectory_})
     connect(box, &QCheckBox::toggled, this, &ToolsPanel::emitChanged);
   connect(radiusEdges_, &QDoubleSpinBox::valueChanged, this, &ToolsPanel::emitChanged);
   connect(windowEdges_, &QDoubleSpinBox::valueChanged, this, &ToolsPanel::emitChanged);
@@ -70,6 +75,7 @@ void ToolsPanel::setSettings(const ToolSettings& s) {
   method_->setCurrentIndex(method_->findData(static_cast<int>(s.method)));
   windowEdges_->setValue(s.windowEdges);
   smoothing_->setCurrentIndex(smoothing_->findData(static_cast<int>(s.smoothing)));
+  refine_->setChecked(s.refine == core::RefineMode::Feature);
   tree_->setChecked(s.showTree);
   trajectory_->setChecked(s.showTrajectory);
   updateEnabled();
@@ -88,6 +94,7 @@ ToolSettings ToolsPanel::settings() const {
   s.window.reset();
   s.windowEdges = windowEdges_->value();
   s.smoothing = static_cast<core::SmoothMode>(smoothing_->currentData().toInt());
+  s.refine = refine_->isChecked() ? core::RefineMode::Feature : core::RefineMode::None;
   s.showTree = tree_->isChecked();
   s.showTrajectory = trajectory_->isChecked();
   return s;

@@ -39,6 +39,7 @@ class ToolsPanel : public QWidget {
   QComboBox* method_;
   QDoubleSpinBox* windowEdges_;
   QComboBox* smoothing_;
+  QCheckBox* refine_;
   QCheckBox* tree_;
   QCheckBox* trajectory_;
   ToolSettings base_;
