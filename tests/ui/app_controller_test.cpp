@@ -304,7 +304,13 @@ class AppControllerTest : public QObject {
     vtkNew<vtkXMLPolyDataReader> regionReader;
     regionReader->SetFileName(regionPath.toUtf8().constData());
     regionReader->Update();
-    QCOMPARE(regionReader->GetOutput()->GetNumberOfCells(), static_cast<vtkIdType>(region.size()));
+    // Cut along the refined loop (refinement is on by default): the file has the cut's
+    // triangles, more than the mesh triangles they lie in, which the highlight shows.
+    const core::FeatureRegion& cut = doc().selectedRegionCut();
+    QVERIFY(cut.cut.has_value());
+    QVERIFY(cut.triangleCount() > region.size());
+    QCOMPARE(regionReader->GetOutput()->GetNumberOfCells(),
+             static_cast<vtkIdType>(cut.triangleCount()));
   }
 
   void editsBackspaceEscapeDragInsert() {

@@ -120,6 +120,8 @@ class Document {
   // it; false (lastError) when none does.
   bool selectRegion(VertexId inside);
   const std::vector<int>& selectedRegion() const { return region_; }
+  // What exportRegion writes: the region cut along the refined curve, or the edge-loop one.
+  const core::FeatureRegion& selectedRegionCut() const { return regionCut_; }
   std::optional<int> regionFeature() const { return regionFeature_; }
   void clearRegion();
 
