@@ -9,6 +9,7 @@
 
 #include "core/fields/mesh_fields.h"
 #include "core/wrap/live_path.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -16,29 +17,17 @@ namespace {
 // Unit square [0, 1]^2 (z = 0), n x n cells, alternating diagonals; interior vertices
 // jittered by up to `jitter` cells in x only off the row y = 1/2 (which stays a grid line).
 Mesh plane(int n, double jitter = 0.0, uint32_t seed = 3) {
-  MeshGeometry g;
+  MeshGeometry g = test::grid(n, n, true);
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> u(-jitter, jitter);
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
-      double x = double(i) / n, y = double(j) / n;
+      Vec3& p = g.points[static_cast<size_t>(j * (n + 1) + i)];
       if (i > 0 && i < n && j > 0 && j < n) {
-        x += u(random) / n;
-        if (2 * j != n) y += u(random) / n;
+        p.x() += u(random);
+        if (2 * j != n) p.y() += u(random);
       }
-      g.points.emplace_back(x, y, 0.0);
-    }
-  auto at = [&](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      if ((i + j) % 2 == 0) {
-        g.triangles.push_back({a, b, c});
-        g.triangles.push_back({a, c, d});
-      } else {
-        g.triangles.push_back({a, b, d});
-        g.triangles.push_back({b, c, d});
-      }
+      p /= n;
     }
   return Mesh(std::move(g));
 }

@@ -9,32 +9,21 @@
 #include <random>
 
 #include "core/mesh/errors.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
 
 // [0, n]^2 in unit cells, alternating diagonals, interior vertices jittered by up to 0.3 cells.
 Mesh jitteredPlane(int n) {
-  MeshGeometry g;
+  MeshGeometry g = test::grid(n, n, true);
   std::mt19937 random(5);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const bool interior = i > 0 && i < n && j > 0 && j < n;
-      g.points.emplace_back(i + (interior ? u(random) : 0.0), j + (interior ? u(random) : 0.0),
-                            0.0);
-    }
-  auto at = [&](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      if ((i + j) % 2 == 0) {
-        g.triangles.push_back({a, b, c});
-        g.triangles.push_back({a, c, d});
-      } else {
-        g.triangles.push_back({a, b, d});
-        g.triangles.push_back({b, c, d});
-      }
+  for (int j = 1; j < n; ++j)
+    for (int i = 1; i < n; ++i) {
+      Vec3& p = g.points[static_cast<size_t>(j * (n + 1) + i)];
+      p.x() += u(random);
+      p.y() += u(random);
     }
   return Mesh(std::move(g));
 }
