@@ -63,39 +63,21 @@ Mesh::Mesh(MeshGeometry geometry)
   timer.mark("bbox");
 }
 
-// Both loops look for the first bad element on every core; the message names the first one
-// in id order, as a serial scan would (the chunks' first finds are compared).
+// Both checks look for the first bad element on every core; the message names the first one
+// in id order, as a serial scan would (parallelFindFirst).
 void Mesh::validate() const {
   const int n = vertexCount();
   const int m = triangleCount();
-  std::atomic<int> firstBadPoint{n};
-  parallelFor(n, [&](int b, int e) {
-    for (int v = b; v < e; ++v)
-      if (pointProblem(points_[v])) {
-        int seen = firstBadPoint.load();
-        while (v < seen && !firstBadPoint.compare_exchange_weak(seen, v)) {
-        }
-        return;
-      }
-  });
-  if (const int v = firstBadPoint.load(); v < n)
+  if (const int v =
+          parallelFindFirst(n, [&](int i) { return pointProblem(points_[i]).has_value(); });
+      v < n)
     throw InvalidMesh("vertex " + std::to_string(v) + " has " + *pointProblem(points_[v]));
   auto bad = [&](const Triangle& t) {
     for (int v : t)
       if (v < 0 || v >= n) return true;
     return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
   };
-  std::atomic<int> firstBadFace{m};
-  parallelFor(m, [&](int b, int e) {
-    for (int f = b; f < e; ++f)
-      if (bad(triangles_[f])) {
-        int seen = firstBadFace.load();
-        while (f < seen && !firstBadFace.compare_exchange_weak(seen, f)) {
-        }
-        return;
-      }
-  });
-  if (const int f = firstBadFace.load(); f < m) {
+  if (const int f = parallelFindFirst(m, [&](int i) { return bad(triangles_[i]); }); f < m) {
     const Triangle& t = triangles_[f];
     for (int v : t) {
       if (v < 0 || v >= n)

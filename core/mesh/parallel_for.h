@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <thread>
 #include <vector>
@@ -37,6 +38,23 @@ void parallelFor(int n, Body&& body, int minChunk = 4096) {
   for (auto& t : threads) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+// The smallest i in [0, n) with found(i), or n: every core scans its chunk up to its first
+// find, and the finds are compared, so the answer is the one a serial scan gives.
+template <typename Predicate>
+int parallelFindFirst(int n, Predicate&& found) {
+  std::atomic<int> first{n};
+  parallelFor(n, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
+      if (found(i)) {
+        int seen = first.load();
+        while (i < seen && !first.compare_exchange_weak(seen, i)) {
+        }
+        return;
+      }
+  });
+  return first.load();
 }
 
 }  // namespace meshwire::core

@@ -181,17 +181,28 @@ TEST(RefinedTracing, SurfacePointSeedsArePassedExactly) {
   EXPECT_EQ(traced.trace.vertexPath.front(), a.nearestCorner(mesh));
 }
 
+// The irregular (sheared) crease block and its default fields, as the block tests use it.
+CreaseBlockOptions irregularBlockOptions() {
+  CreaseBlockOptions options;
+  options.irregular = true;
+  return options;
+}
+struct IrregularBlock {
+  SampleMesh sample = generateCreaseBlock(irregularBlockOptions());
+  Mesh mesh{sample.geometry};
+  MeshFields fields{mesh};
+  const FieldSet& set = fields.update();
+};
+
 // Sharp creases on the irregular (sheared) block: the refined curve stays on the crease
 // (mean <= 0.05 L, max <= 0.25 L, resampled at L / 10). Known gap: at the 90-degree corners of
 // the end loops a triangle with two crease sides is as cheap inside as on its sides, so the
 // curve cuts the corner by about 0.26 L; the loops' max is reported, not asserted.
 TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
-  CreaseBlockOptions options;
-  options.irregular = true;
-  const SampleMesh sample = generateCreaseBlock(options);
-  const Mesh mesh(sample.geometry);
-  MeshFields fields(mesh);
-  const FieldSet& set = fields.update();
+  const IrregularBlock block;
+  const SampleMesh& sample = block.sample;
+  const Mesh& mesh = block.mesh;
+  const FieldSet& set = block.set;
   const double L = mesh.meanEdgeLength();
   int checked = 0;
   for (size_t f = 0; f < sample.features.size(); ++f) {
@@ -233,12 +244,10 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
 // exactly; the refined loop's cut region matches it up to where the loop cuts the 90-degree
 // corners (at most a quarter edge, so well under 1% of the cap's area).
 TEST(RefinedTracing, CutAlongTheRefinedLoopGivesTheEndCap) {
-  CreaseBlockOptions options;
-  options.irregular = true;
-  const SampleMesh sample = generateCreaseBlock(options);
-  const Mesh mesh(sample.geometry);
-  MeshFields fields(mesh);
-  const FieldSet& set = fields.update();
+  const IrregularBlock block;
+  const SampleMesh& sample = block.sample;
+  const Mesh& mesh = block.mesh;
+  const FieldSet& set = block.set;
   int checked = 0;
   for (size_t f = 0; f < sample.features.size(); ++f) {
     if (sample.featureNames[f].rfind("sharp-end", 0) != 0) continue;
