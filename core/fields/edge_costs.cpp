@@ -2,13 +2,12 @@
 // `length` is VTK's geodesic weight, `default` is MeshWire's measured design (see README).
 #include "core/fields/edge_costs.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <utility>
-
-#include <Eigen/Eigenvalues>
 
 #include "core/fields/approximate_curvature.h"
 #include "core/fields/curvature_blur.h"
@@ -16,6 +15,7 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
+#include "core/mesh/phase_timer.h"
 
 namespace meshwire::core {
 namespace {
@@ -185,8 +185,10 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   std::vector<Eigen::Vector3f> across;
   const bool scaled = mode == CostMode::Scaled || mode == CostMode::ScaledRobust ||
                       mode == CostMode::Aniso || mode == CostMode::MultiScale;
+  PhaseTimer phases;
   if (isEdgeFamily(mode)) {
     const int passes = scaled ? smoothingPasses(estimateNoise(mesh, faceNormals)) : 0;
+    phases.mark("costs: noise estimate");
     HugePageVector<Vec3> own, raw;
     std::span<const Vec3> normals = faceNormals;
     if (passes > 0 || mode == CostMode::Aniso) {
@@ -212,6 +214,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
       HugePageVector<Vec3>().swap(raw);
     }
     if (mode != CostMode::MultiScale || passes == 0) weight = edgeDihedralTerm(mesh, normals);
+    phases.mark("costs: dihedral term");
     if (passes > 0)
       scaledBac =
           blurCurvature(mesh, approximateCurvature(mesh, CurvatureKind::Normal, normals), {});
@@ -223,6 +226,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
     if (scale <= 0.0f)
       for (float x : weight) scale = std::max(scale, x);
     inverseEdgeTerm = scale > 0.0f ? 1.0 / scale : 0.0;
+    phases.mark("costs: scale");
   } else {
     assignLarge(weight, mesh.directedEdgeCount(), 0.0f);
   }
@@ -265,6 +269,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
     maxCost.offer(chunkMax);
   });
   out.maxCost = mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
+  phases.mark("costs: weights");
   if (mode == CostMode::Paper) {
     const float maxValue = out.maxCost;
     parallelFor(n, [&](int begin, int end) {

@@ -11,6 +11,7 @@
 #include "core/fields/edge_costs.h"
 #include "core/fields/snap_guide.h"
 #include "core/mesh/errors.h"
+#include "core/mesh/phase_timer.h"
 
 namespace meshwire::core {
 
@@ -91,12 +92,16 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
   const CostMode costMode = resolveCostMode(options_.cost.mode);
   const bool costNeedsNormals =
       costWillRun && costMode != CostMode::Paper && costMode != CostMode::Length;
+  PhaseTimer phases;
   HugePageVector<Vec3> normals;
   if (curvatureNeedsNormals) normals = faceNormalArray(mesh_);
+  phases.mark("fields: face normals");
   if (!curvatureValid_) {  // never with an imposed ac: that one stays valid
     fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
     if (!costNeedsNormals) HugePageVector<Vec3>().swap(normals);
+    phases.mark("fields: curvature");
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
+    phases.mark("fields: snap guide");
     ++curvatureRuns_;
     curvatureValid_ = true;
     if (!bacImposed_) blurValid_ = false;
@@ -105,6 +110,7 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
   if (!wantBlur) return fields_;
   if (!blurValid_) {
     fields_.bac = blurCurvature(mesh_, fields_.ac, options_.blur);
+    phases.mark("fields: blur");
     ++blurRuns_;
     blurValid_ = true;
     costValid_ = false;
@@ -119,6 +125,7 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
   }
   if (colorOn && !colorValid_) {
     fields_.colorEdge = colorEdgeField(mesh_, colors_);
+    phases.mark("fields: colour");
     ++colorRuns_;
     colorValid_ = true;
     costValid_ = false;
@@ -129,6 +136,7 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
                computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
                options_.cost);
     HugePageVector<Vec3>().swap(normals);
+    phases.mark("fields: costs");
     ++costRuns_;
     costValid_ = true;
   }
