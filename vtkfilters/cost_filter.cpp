@@ -38,6 +38,8 @@ void vtkMeshWireCostFilter::PrintSelf(ostream& os, vtkIndent indent) {
      << core::toString(static_cast<core::CostMode>(CostMode)) << ")\n";
   os << indent << "LengthWeight: " << LengthWeight << "\n";
   os << indent << "UseModeLengthWeight: " << (UseModeLengthWeight ? "On" : "Off") << "\n";
+  os << indent << "ColorWeight: " << ColorWeight << "\n";
+  os << indent << "GenerateEdges: " << (GenerateEdges ? "On" : "Off") << "\n";
 }
 
 void vtkMeshWireCostFilter::ApplyOptions(core::FieldOptions& options) const {
@@ -48,12 +50,29 @@ void vtkMeshWireCostFilter::ApplyOptions(core::FieldOptions& options) const {
   options.cost.mode = static_cast<core::CostMode>(CostMode);
   options.cost.lengthWeight =
       UseModeLengthWeight ? std::nullopt : std::optional<double>(LengthWeight);
+  options.cost.colorWeight = ColorWeight;
 }
 
 void vtkMeshWireCostFilter::Execute(MeshState& state, const core::FieldOptions& options,
                                     vtkPolyData* input, vtkPolyData* output,
                                     vtkInformationVector* outputVector) {
+  // The colour term reads the input's "RGB" where the cache has no colours of its own yet
+  // (a state built from this filter's input; the mesh source's cache has the scan's).
+  if (options.cost.colorWeight > 0.0 && !state.fields().hasVertexColors())
+    if (auto* rgb = vtkUnsignedCharArray::SafeDownCast(input->GetPointData()->GetArray("RGB"));
+        rgb && rgb->GetNumberOfComponents() == 3 &&
+        rgb->GetNumberOfTuples() == input->GetNumberOfPoints()) {
+      std::vector<std::array<uint8_t, 3>> colors(static_cast<size_t>(rgb->GetNumberOfTuples()));
+      for (vtkIdType i = 0; i < rgb->GetNumberOfTuples(); ++i)
+        for (int c = 0; c < 3; ++c) colors[static_cast<size_t>(i)][c] = rgb->GetValue(3 * i + c);
+      state.setVertexColors(std::move(colors));
+    }
   const core::FieldSet& fields = state.update(options, core::FieldStage::Costs);
+  if (!GenerateEdges) {
+    output->GetPointData()->AddArray(makeByteArray("FeatureMask", fields.featureMask));
+    vtkPolyData::GetData(outputVector, 1)->Initialize();
+    return;
+  }
   const core::Mesh& mesh = state.mesh();
   // Build the edge output completely before touching any output, so a failure leaves none.
   auto edges = vtkSmartPointer<vtkPolyData>::New();

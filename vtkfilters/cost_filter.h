@@ -23,8 +23,9 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   vtkGetMacro(Wg, double);
   vtkSetMacro(Threshold, double);
   vtkGetMacro(Threshold, double);
-  // A core::CostMode: 0 default, 1 paper, 2 length.
-  vtkSetClampMacro(CostMode, int, 0, 2);
+  // A core::CostMode: 0 default, 1 paper, 2 length, 3 edge-bac, 4 robust, 5 scaled,
+  // 6 scaled-robust, 7 aniso, 8 multiscale (the CLI's --cost names, in that order).
+  vtkSetClampMacro(CostMode, int, 0, static_cast<int>(meshwire::core::CostMode::MultiScale));
   vtkGetMacro(CostMode, int);
   void SetCostMode(meshwire::core::CostMode mode) { SetCostMode(static_cast<int>(mode)); }
   // The edge-length term lambda; used only when UseModeLengthWeight is off.
@@ -34,6 +35,16 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   vtkSetMacro(UseModeLengthWeight, bool);
   vtkGetMacro(UseModeLengthWeight, bool);
   vtkBooleanMacro(UseModeLengthWeight, bool);
+
+  // Attraction to painted lines (--color-weight; needs the "RGB" colours of the mesh source
+  // upstream), 0 = off.
+  vtkSetClampMacro(ColorWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ColorWeight, double);
+  // On (default): port 1 holds the edges with their costs. Off: port 1 stays empty, for a
+  // display that needs only port 0 (the edges of a 2.4M-vertex scan take about 200 MB).
+  vtkSetMacro(GenerateEdges, bool);
+  vtkGetMacro(GenerateEdges, bool);
+  vtkBooleanMacro(GenerateEdges, bool);
 
   // The edge lines of port 1.
   vtkPolyData* GetEdgeOutput();
@@ -52,4 +63,6 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   int CostMode = 0;
   double LengthWeight = 0.0;
   bool UseModeLengthWeight = true;
+  double ColorWeight = 0.0;
+  bool GenerateEdges = true;
 };

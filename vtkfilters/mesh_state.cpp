@@ -8,6 +8,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include "core/mesh/errors.h"
+
 namespace meshwire::vtk {
 
 GeometryKey geometryKey(vtkPolyData* data) {
@@ -24,11 +26,20 @@ GeometryKey geometryKey(vtkPolyData* data) {
 }
 
 MeshState::MeshState(core::Mesh mesh, GeometryKey key)
-    : mesh_(std::move(mesh)), key_(key), fields_(mesh_) {}
+    : mesh_(std::make_shared<const core::Mesh>(std::move(mesh))),
+      key_(key),
+      fields_(std::make_shared<core::MeshFields>(*mesh_)) {}
+
+MeshState::MeshState(std::shared_ptr<const core::Mesh> mesh,
+                     std::shared_ptr<core::MeshFields> fields, GeometryKey key)
+    : mesh_(std::move(mesh)), key_(key), fields_(std::move(fields)) {
+  if (!mesh_ || !fields_ || &fields_->mesh() != mesh_.get())
+    throw core::InvalidArgument("MeshState: the fields must be those of the mesh");
+}
 
 const core::FieldSet& MeshState::update(const core::FieldOptions& options, core::FieldStage stage) {
-  fields_.setOptions(options);
-  return fields_.update(stage, progress_);
+  fields_->setOptions(options);
+  return fields_->update(stage, progress_);
 }
 
 }  // namespace meshwire::vtk

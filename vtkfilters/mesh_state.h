@@ -37,11 +37,17 @@ GeometryKey geometryKey(vtkPolyData* data);
 // without the later ones (the curvature filter needs no costs). Not thread-safe.
 class MeshState {
  public:
+  // A state of its own: the mesh built from a filter's input.
   MeshState(core::Mesh mesh, GeometryKey key);
+  // A state over a mesh and a field cache someone else keeps (the GUI session's, through
+  // vtkMeshWireMeshSource): the chain reads and extends that one cache, never a copy.
+  MeshState(std::shared_ptr<const core::Mesh> mesh, std::shared_ptr<core::MeshFields> fields,
+            GeometryKey key);
   MeshState(const MeshState&) = delete;
   MeshState& operator=(const MeshState&) = delete;
 
-  const core::Mesh& mesh() const { return mesh_; }
+  const core::Mesh& mesh() const { return *mesh_; }
+  const core::MeshFields& fields() const { return *fields_; }
   const GeometryKey& key() const { return key_; }
 
   // Progress in [0, 1] between stages; returning false throws core::Cancelled.
@@ -51,17 +57,22 @@ class MeshState {
   const core::FieldSet& update(const core::FieldOptions& options, core::FieldStage stage);
   // A user's array in place of a stage (core::MeshFields::imposeField); empty: computed again.
   void imposeField(core::FieldStage stage, std::vector<float> values) {
-    fields_.imposeField(stage, std::move(values));
+    fields_->imposeField(stage, std::move(values));
   }
 
-  int curvatureRuns() const { return fields_.curvatureRuns(); }
-  int blurRuns() const { return fields_.blurRuns(); }
-  int costRuns() const { return fields_.costRuns(); }
+  // The scan's colours for the colour term (core::MeshFields::setVertexColors).
+  void setVertexColors(std::vector<std::array<uint8_t, 3>> colors) {
+    fields_->setVertexColors(std::move(colors));
+  }
+
+  int curvatureRuns() const { return fields_->curvatureRuns(); }
+  int blurRuns() const { return fields_->blurRuns(); }
+  int costRuns() const { return fields_->costRuns(); }
 
  private:
-  core::Mesh mesh_;
+  std::shared_ptr<const core::Mesh> mesh_;
   GeometryKey key_;
-  core::MeshFields fields_;
+  std::shared_ptr<core::MeshFields> fields_;
   core::ProgressCallback progress_;
 };
 

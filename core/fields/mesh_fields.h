@@ -53,6 +53,7 @@ class MeshFields {
   void setOptions(const FieldOptions& options);
   // Per-vertex colours for the colour term (CostOptions::colorWeight); empty = none.
   void setVertexColors(std::vector<std::array<uint8_t, 3>> colors);
+  bool hasVertexColors() const { return !colors_.empty(); }
   const FieldOptions& options() const { return options_; }
   // A caller's own per-vertex values in place of a computed stage (a VTK filter's selected
   // input array, e.g. vtkCurvatures' mean curvature): FieldStage::Curvature replaces ac (the
@@ -67,6 +68,8 @@ class MeshFields {
   const FieldSet& update(const ProgressCallback& progress = {}) {
     return update(FieldStage::Costs, progress);
   }
+  // The fields as last brought up to date (stages not yet computed are empty).
+  const FieldSet& fields() const { return fields_; }
   const Mesh& mesh() const { return mesh_; }
 
   // How often each stage ran (tests check that a weight change does not redo curvature).

@@ -120,8 +120,8 @@ AppController::AppController(MainWindow* window)
     if (!path.isEmpty()) exportRegion(path);
   });
   connect(features_, &FeaturesPanel::exportMeasurementsRequested, this, [this](int feature) {
-    const QString path = QFileDialog::getSaveFileName(window_, tr("Export measurements"),
-                                                      QString(), tr("CSV (*.csv)"));
+    const QString path = QFileDialog::getSaveFileName(window_, tr("Export measurements"), QString(),
+                                                      tr("CSV (*.csv)"));
     if (!path.isEmpty()) exportMeasurements(path, feature);
   });
   connect(window_, &MainWindow::meshLoaded, this, [this](vtkPolyData*) { computeFields(); });
@@ -176,9 +176,16 @@ void AppController::updateUndoActions() {
 
 vtkSmartPointer<vtkPolyData> AppController::readMeshFile(const QString& path) {
   core::LoadedMesh mesh = vtk::readMesh(path.toStdString());
-  auto data = vtk::toPolyData(mesh);
   cancelFields();
   document_.setMesh(std::move(mesh));
+  const MeshSession& session = document_.session();
+  chain_.setMesh(session.sharedMesh(), session.sharedFields());
+  chain_.configure(document_.fieldOptions());
+  // The window draws one polydata per mesh: the chain's geometry (the core's own arrays,
+  // shown before any field exists), to which the field stages' arrays are added when ready.
+  // One object for the mesh's lifetime keeps the picker's cell locator valid.
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->ShallowCopy(chain_.meshOutput());
   return data;
 }
 
@@ -292,11 +299,14 @@ void AppController::onFieldsFinished(bool ok, const QString& error) {
 void AppController::addFieldArrays() {
   vtkPolyData* data = window_->polyData();
   if (data == nullptr || !document_.fieldsReady()) return;
-  const core::FieldSet& f = document_.fields();
-  if (static_cast<vtkIdType>(f.ac.size()) != data->GetNumberOfPoints()) return;
-  data->GetPointData()->AddArray(vtk::makeFloatArray("AC", f.ac).Get());
-  data->GetPointData()->AddArray(vtk::makeFloatArray("BAC", f.bac).Get());
-  data->GetPointData()->AddArray(vtk::makeByteArray("FeatureMask", f.featureMask).Get());
+  // The chain reads the fields the worker computed for these options: nothing is computed
+  // again here, the stages only wrap their values as arrays.
+  chain_.configure(document_.fieldOptions());
+  vtkPolyData* fields = chain_.fieldOutput();
+  if (fields->GetNumberOfPoints() != data->GetNumberOfPoints()) return;
+  for (const char* name : {"AC", "BAC", "FeatureMask"})
+    if (vtkDataArray* array = fields->GetPointData()->GetArray(name))
+      data->GetPointData()->AddArray(array);
   data->Modified();
   const QString current = window_->colorArray();
   window_->refreshColorMenu();

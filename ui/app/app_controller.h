@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "ui/document/document.h"
+#include "vtkfilters/field_chain.h"
 
 class QAction;
 class QThread;
@@ -99,6 +100,9 @@ class AppController : public QObject {
   MainWindow* window_;
   QPointer<VtkViewWidget> view_;  // gone first when the window destroys its children
   Document document_;
+  // The display pipeline (mesh source -> curvature -> blur -> costs) over the session's one
+  // field cache; the window draws its arrays.
+  vtk::FieldChain chain_;
   std::unique_ptr<FeatureScene> scene_;
   vtkSmartPointer<WireInteractorStyle> style_;
   PipelinePanel* pipeline_ = nullptr;

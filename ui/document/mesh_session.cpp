@@ -39,8 +39,8 @@ void MeshSession::setMesh(core::LoadedMesh mesh) {
   fieldSet_ = nullptr;
   fieldsReady_ = false;
   meshHash_ = fileHash(mesh.path);
-  mesh_ = std::make_unique<core::LoadedMesh>(std::move(mesh));
-  meshFields_ = std::make_unique<core::MeshFields>(mesh_->mesh, fieldOptions_);
+  mesh_ = std::make_shared<core::LoadedMesh>(std::move(mesh));
+  meshFields_ = std::make_shared<core::MeshFields>(mesh_->mesh, fieldOptions_);
   // The colour term (--color-weight) reads the scan's vertex colours, as trace does.
   if (!mesh_->vertexColors.empty()) meshFields_->setVertexColors(mesh_->vertexColors);
 }

@@ -42,14 +42,18 @@ class MeshSession {
   bool fieldsReady() const { return fieldsReady_; }
   const core::FieldSet& fields() const { return *fieldSet_; }
   const core::MeshFields* meshFields() const { return meshFields_.get(); }
+  // The mesh and its one field cache, for the display's filter chain (vtkMeshWireMeshSource):
+  // it reads the fields computed here instead of computing or copying its own.
+  std::shared_ptr<const core::LoadedMesh> sharedMesh() const { return mesh_; }
+  std::shared_ptr<core::MeshFields> sharedFields() const { return meshFields_; }
   // Built at first use, once per mesh.
   const core::TriangleClosestPoint& surface() const;
 
  private:
-  std::unique_ptr<core::LoadedMesh> mesh_;
+  std::shared_ptr<core::LoadedMesh> mesh_;
   std::string meshHash_;
   core::FieldOptions fieldOptions_;
-  std::unique_ptr<core::MeshFields> meshFields_;
+  std::shared_ptr<core::MeshFields> meshFields_;
   const core::FieldSet* fieldSet_ = nullptr;
   bool fieldsReady_ = false;
   mutable std::unique_ptr<core::TriangleClosestPoint> surface_;
