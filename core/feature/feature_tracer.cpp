@@ -70,7 +70,12 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
     if (moved) out.snappedFrom = vertices;
   }
   TraceOptions options;
-  options.method = request_.method;
+  // A seed point goes with its seed where snapping left the seed at the point's corner; a
+  // seed the hill-climb moved is at a vertex (and snapped on from there below).
+  if (points)
+    for (size_t i = 0; i < input.size(); ++i)
+      options.points.push_back(input[i] == vertices[i] ? std::optional((*points)[i])
+                                                       : std::nullopt);
   options.closed = request_.closed;
   if (request_.windowRadius > 0) options.window = request_.windowRadius;
   if (request_.cursorMode)
@@ -87,48 +92,46 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
   }
   out.traceMs = msSince(start);
   if (!out.trace.found) return out;
-  refineAndSmooth(out, input, vertices, points, request_.snap && !request_.cursorMode);
+  refineAndSmooth(out, out.trace.feature);
   return out;
 }
 
 TracedFeature FeatureTracer::curveOf(const FeaturePath& feature) {
   TracedFeature out = tracedFeatureOf(mesh_, feature);
   if (!out.trace.found || feature.seeds.size() < 2) return out;
-  // The seeds as the CLI's trace would have been given them: with snapping on they were
-  // snapped when placed, and refinement moves them on to the feature line as trace does.
-  std::vector<VertexId> seeds;
-  for (const Seed& seed : feature.seeds) seeds.push_back(seed.vertex);
-  refineAndSmooth(out, seeds, seeds, nullptr,
-                  request_.snap && feature.method != WrapMethod::Livelane);
+  refineAndSmooth(out, feature);
   return out;
 }
 
-void FeatureTracer::refineAndSmooth(TracedFeature& out, const std::vector<VertexId>& input,
-                                    const std::vector<VertexId>& vertices,
-                                    const std::vector<SurfacePoint>* points, bool snapSeeds) {
+void FeatureTracer::refineAndSmooth(TracedFeature& out, const FeaturePath& feature) {
   if (request_.refine.mode == RefineMode::Feature) {
     const auto refineStart = std::chrono::steady_clock::now();
     if (!density_)
       density_ = makeCostDensity(mesh_, fields_, request_.cost, request_.interpolation);
-    // Seeds at the segment joints; a seed given as a surface point (and not moved by
-    // snapping) is joined exactly.
+    // segments[i] runs from seed i to seed i + 1 (closed: the last one back to seed 0), so
+    // each seed is a segment joint; its exact point is joined there.
     std::vector<std::vector<VertexId>> segments;
-    for (const auto& segment : out.trace.segments)
+    for (const auto& segment : feature.segments)
       if (!segment.empty()) segments.push_back(segment);
+    const size_t joints = segments.size() + (feature.closed ? 0 : 1);
+    const bool seedsAreJoints =
+        segments.size() == feature.segments.size() && feature.seeds.size() == joints;
+    const bool snapSeeds = request_.snap && feature.method != WrapMethod::Livelane;
     std::vector<SurfacePoint> seeds;
-    for (const auto& segment : segments)
-      seeds.push_back(SurfacePoint::atVertex(mesh_, segment.front()));
-    if (!out.trace.closed && !segments.empty())
-      seeds.push_back(SurfacePoint::atVertex(mesh_, segments.back().back()));
-    if (points && seeds.size() == points->size()) {
-      for (size_t i = 0; i < seeds.size(); ++i)
-        if (input[i] == vertices[i]) seeds[i] = (*points)[i];
+    for (size_t i = 0; i < joints && !segments.empty(); ++i) {
+      if (!seedsAreJoints) {
+        // Not a well-formed feature (never from the editor): its segment ends, at vertices.
+        seeds.push_back(SurfacePoint::atVertex(
+            mesh_, i < segments.size() ? segments[i].front() : segments.back().back()));
+        continue;
+      }
+      const Seed& seed = feature.seeds[i];
+      // Snapping moves each user seed on from the vertex the hill-climb reached to the
+      // least-rho point of that vertex's fan: onto the feature line between the vertices.
+      seeds.push_back(snapSeeds && seed.kind == SeedKind::User
+                          ? snapToDensityMinimum(mesh_, *density_, seed.vertex)
+                          : seedPoint(mesh_, seed));
     }
-    // Snapping moves each user seed on from the vertex the hill-climb reached to the least-rho
-    // point of that vertex's fan: onto the feature line between the vertices.
-    if (snapSeeds && seeds.size() == input.size())
-      for (size_t i = 0; i < seeds.size(); ++i)
-        seeds[i] = snapToDensityMinimum(mesh_, *density_, input[i]);
     if (!segments.empty())
       out.refined =
           refineFeature(mesh_, *density_, segments, seeds, out.trace.closed, request_.refine);

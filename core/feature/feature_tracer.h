@@ -58,20 +58,23 @@ class FeatureTracer {
   // bad ids.
   TracedFeature trace(const std::vector<VertexId>& vertices);
   // Seeds anywhere on the surface: the graph search runs between the nearest corners of their
-  // triangles, and refinement (when on) joins the exact points. Not for cursor mode.
+  // triangles (the editor keeps each point with its seed, Seed::point), and refinement (when
+  // on) joins the exact points. With snapping on, the paper's hill-climb moves the corner and
+  // the sub-vertex snap (snapToDensityMinimum) then moves the seed onto the feature line.
+  // Not for cursor mode.
   TracedFeature trace(const std::vector<SurfacePoint>& seeds);
-  // An edited feature (the GUI's: seeds placed, dragged, closed) through the same refine and
-  // smooth steps as trace(): the curve the CLI's trace gives for those seeds and routes.
+  // An edited feature (the GUI's: seeds placed, dragged, closed, with their points) through
+  // the same refine and smooth steps as trace(): the curve the CLI's trace gives for those
+  // seeds and routes.
   TracedFeature curveOf(const FeaturePath& feature);
   const FeatureRequest& request() const { return request_; }
 
  private:
-  // Refinement and smoothing of a traced feature; `input` are the seed (or cursor) vertices
-  // after snapping, `vertices` as given, `points` the exact seed points when given;
-  // `snapSeeds` moves user seeds on to the least-rho point of their fan (snapping, not a walk).
-  void refineAndSmooth(TracedFeature& out, const std::vector<VertexId>& input,
-                       const std::vector<VertexId>& vertices,
-                       const std::vector<SurfacePoint>* points, bool snapSeeds);
+  // Refinement and smoothing of a feature (the one step trace() and curveOf() share): the
+  // refined curve joins each seed's exact point (Seed::point, else its vertex); with snapping
+  // on, every user seed of a scissors or livewire feature moves on to the least-rho point of
+  // its vertex's fan instead (snapping, not a walk; livelane's seeds are its cursor walk).
+  void refineAndSmooth(TracedFeature& out, const FeaturePath& feature);
   const TriangleClosestPoint& surface();
   TracedFeature traceWith(const std::vector<VertexId>& vertices,
                           const std::vector<SurfacePoint>* points);

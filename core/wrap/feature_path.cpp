@@ -26,6 +26,24 @@ WrapMethod parseWrapMethod(const std::string& name) {
   throw InvalidArgument("unknown method '" + name + "' (scissors, livewire, livelane)");
 }
 
+bool Seed::operator==(const Seed& other) const {
+  if (vertex != other.vertex || kind != other.kind || point.has_value() != other.point.has_value())
+    return false;
+  return !point || (point->triangle == other.point->triangle &&
+                    point->barycentric == other.point->barycentric &&
+                    point->position == other.point->position);
+}
+
+bool seedPointFits(const Mesh& mesh, VertexId vertex, const SurfacePoint& point) {
+  if (point.triangle < 0 || point.triangle >= mesh.triangleCount()) return false;
+  const Triangle& t = mesh.triangle(point.triangle);
+  return t[0] == vertex || t[1] == vertex || t[2] == vertex;
+}
+
+SurfacePoint seedPoint(const Mesh& mesh, const Seed& seed) {
+  return seed.point ? *seed.point : SurfacePoint::atVertex(mesh, seed.vertex);
+}
+
 std::vector<VertexId> FeaturePath::path() const {
   std::vector<VertexId> out;
   if (seeds.empty()) return out;

@@ -3,11 +3,13 @@
 // to and from it only at their edges; name, colour and visibility are the GUI's own.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/mesh/surface_point.h"
 
 namespace meshwire::core {
 
@@ -16,11 +18,22 @@ std::string toString(WrapMethod method);              // "scissors", "livewire",
 WrapMethod parseWrapMethod(const std::string& name);  // throws InvalidArgument
 
 enum class SeedKind { User, Automatic };
+// `vertex` is where the graph search starts and ends (the nearest corner of a picked
+// triangle); `point`, when set, is the exact surface point the user put the seed on (a click,
+// `--seed-points`), on a triangle with `vertex` as a corner, and the refined curve passes
+// through it exactly (ARCHITECTURE.md, Picking). Automatic (livelane) seeds have no point.
 struct Seed {
   VertexId vertex = -1;
   SeedKind kind = SeedKind::User;
-  bool operator==(const Seed&) const = default;
+  std::optional<SurfacePoint> point;
+  bool operator==(const Seed& other) const;
 };
+
+// True when `point` lies on a triangle of the mesh that has `vertex` as a corner: the seed
+// point the refinement can join to a graph path ending at `vertex`.
+bool seedPointFits(const Mesh& mesh, VertexId vertex, const SurfacePoint& point);
+// The seed's exact point, or the vertex itself (SurfacePoint::atVertex) without one.
+SurfacePoint seedPoint(const Mesh& mesh, const Seed& seed);
 
 // Seeds s_0..s_k; segments[i] is the path s_i -> s_{i+1} (both ends included); a closed feature
 // has one more segment s_k -> s_0. `finished` is false while the feature is being traced.

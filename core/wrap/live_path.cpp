@@ -30,6 +30,8 @@ std::string describe(NoPathReason reason) {
       return "the vertex is not inside a committed segment";
     case NoPathReason::BadIndex:
       return "seed index out of range";
+    case NoPathReason::PointOffSeed:
+      return "the seed point's triangle does not touch the seed vertex";
   }
   return "";
 }
@@ -72,11 +74,17 @@ void LivePath::rootLiveTree() {
   if (options_.method == WrapMethod::Livelane) liveTree_.growAll();
 }
 
-bool LivePath::start(VertexId seed) {
+bool LivePath::pointFits(VertexId vertex, const std::optional<SurfacePoint>& point) {
+  if (point && !seedPointFits(mesh_, vertex, *point)) return fail(NoPathReason::PointOffSeed);
+  return true;
+}
+
+bool LivePath::start(VertexId seed, std::optional<SurfacePoint> point) {
   if (!validVertex(seed)) return fail(NoPathReason::InvalidVertex);
+  if (!pointFits(seed, point)) return false;
   FeaturePath feature;
   feature.method = options_.method;
-  feature.seeds.assign(1, Seed{seed, SeedKind::User});
+  feature.seeds.assign(1, Seed{seed, SeedKind::User, std::move(point)});
   load(std::move(feature));
   return true;
 }
@@ -208,8 +216,11 @@ void LivePath::removeSpikesBefore(int index) {
     if (from == to && next != 0) {
       // Out and straight back to the same vertex: both segments go, and the two seeds there
       // become one (the user's, if either is).
-      if (seeds[next].kind == SeedKind::User)
-        seeds[static_cast<size_t>(index - 1)].kind = SeedKind::User;
+      if (seeds[next].kind == SeedKind::User) {
+        Seed& kept = seeds[static_cast<size_t>(index - 1)];
+        kept.kind = SeedKind::User;
+        if (!kept.point) kept.point = seeds[next].point;
+      }
       segments.erase(segments.begin() + index - 1, segments.begin() + index + 1);
       seeds.erase(seeds.begin() + index, seeds.begin() + index + 2);
       // The seed where the spike started may now make one with the segment before it.
@@ -244,11 +255,11 @@ void LivePath::routeAroundSeed(VertexId seed, int except) {
   }
 }
 
-void LivePath::commitSegment(VertexId to, SeedKind kind) {
+void LivePath::commitSegment(VertexId to, SeedKind kind, std::optional<SurfacePoint> point) {
   const VertexId from = feature_.seeds.back().vertex;
   const int index = static_cast<int>(feature_.segments.size());
   feature_.segments.push_back(hovered_ == to ? live_ : liveTree_.pathTo(to));
-  feature_.seeds.push_back(Seed{to, kind});
+  feature_.seeds.push_back(Seed{to, kind, std::move(point)});
   const size_t before = feature_.seeds.size();
   // A spike at the automatic seed it leaves removes that seed (the two segments become one);
   // otherwise the new segment keeps the tree path unless it runs over the feature itself.
@@ -318,11 +329,12 @@ std::optional<std::vector<VertexId>> LivePath::hoverLane(VertexId cursor) {
   return noPath(NoPathReason::OutsideLane);
 }
 
-bool LivePath::commit() {
+bool LivePath::commit(std::optional<SurfacePoint> point) {
   if (!active())
     return fail(feature_.seeds.empty() ? NoPathReason::NoSeed : NoPathReason::Finished);
   if (hovered_ < 0 || live_.size() < 2) return fail(NoPathReason::NothingToCommit);
-  commitSegment(hovered_, SeedKind::User);
+  if (!pointFits(hovered_, point)) return false;
+  commitSegment(hovered_, SeedKind::User, std::move(point));
   reason_ = NoPathReason::None;
   return true;
 }
@@ -363,9 +375,15 @@ bool LivePath::closeLoop() {
   return true;
 }
 
-void LivePath::finish() {
+void LivePath::finish(std::optional<SurfacePoint> point) {
   if (!active()) return;
-  if (hovered_ >= 0 && live_.size() >= 2) commitSegment(hovered_, SeedKind::User);
+  if (hovered_ >= 0 && live_.size() >= 2) {
+    commitSegment(hovered_, SeedKind::User,
+                  point && seedPointFits(mesh_, hovered_, *point) ? point : std::nullopt);
+  } else if (Seed& last = feature_.seeds.back();
+             point && !last.point && seedPointFits(mesh_, last.vertex, *point)) {
+    last.point = std::move(point);  // the cursor sits on the current seed
+  }
   // The end (the cursor, or the current seed it sits on) is the user's.
   feature_.seeds.back().kind = SeedKind::User;
   feature_.finished = true;
@@ -374,18 +392,22 @@ void LivePath::finish() {
   reason_ = NoPathReason::None;
 }
 
-bool LivePath::moveSeed(int index, VertexId vertex) {
-  return moveSeedRouting(index, vertex, false);
+bool LivePath::moveSeed(int index, VertexId vertex, std::optional<SurfacePoint> point) {
+  return moveSeedRouting(index, vertex, point, false);
 }
 
-bool LivePath::dragSeed(int index, VertexId vertex) { return moveSeedRouting(index, vertex, true); }
+bool LivePath::dragSeed(int index, VertexId vertex, std::optional<SurfacePoint> point) {
+  return moveSeedRouting(index, vertex, point, true);
+}
 
-bool LivePath::moveSeedRouting(int index, VertexId vertex, bool fromFixedEnds) {
+bool LivePath::moveSeedRouting(int index, VertexId vertex, const std::optional<SurfacePoint>& point,
+                               bool fromFixedEnds) {
   const int n = static_cast<int>(feature_.seeds.size());
   if (index < 0 || index >= n) return fail(NoPathReason::BadIndex);
   if (!validVertex(vertex)) return fail(NoPathReason::InvalidVertex);
+  if (!pointFits(vertex, point)) return false;
   const FeaturePath before = feature_;
-  feature_.seeds[static_cast<size_t>(index)] = Seed{vertex, SeedKind::User};
+  feature_.seeds[static_cast<size_t>(index)] = Seed{vertex, SeedKind::User, point};
   // Segment i runs from seed i to seed (i + 1) mod n; only those touching `index` change.
   auto touching = [&](int i) { return i == index || (i + 1) % n == index; };
   std::vector<int> pending;
@@ -468,10 +490,11 @@ bool LivePath::deleteSeed(int index) {
   return true;
 }
 
-std::optional<int> LivePath::insertSeed(VertexId onPath) {
+std::optional<int> LivePath::insertSeed(VertexId onPath, std::optional<SurfacePoint> point) {
   auto& seeds = feature_.seeds;
   auto& segments = feature_.segments;
   const int n = static_cast<int>(seeds.size());
+  if (point && !seedPointFits(mesh_, onPath, *point)) return noPath(NoPathReason::PointOffSeed);
   for (const Seed& s : seeds)
     if (s.vertex == onPath) return noPath(NoPathReason::NotOnPath);
   for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
@@ -483,7 +506,7 @@ std::optional<int> LivePath::insertSeed(VertexId onPath) {
       segments[static_cast<size_t>(i)] = std::move(head);
       segments.insert(segments.begin() + i + 1, std::move(tail));
       // Segment i ends at seed i + 1 (the closing one at seed 0): the new seed goes there.
-      seeds.insert(seeds.begin() + std::min(i + 1, n), Seed{onPath, SeedKind::User});
+      seeds.insert(seeds.begin() + std::min(i + 1, n), Seed{onPath, SeedKind::User, point});
       reason_ = NoPathReason::None;
       return i + 1;
     }
@@ -565,6 +588,17 @@ TraceResult traceFeature(const Mesh& mesh, std::span<const float> weights,
     if (v < 0 || v >= mesh.vertexCount())
       throw InvalidArgument("vertex id " + std::to_string(v) + " out of range [0, " +
                             std::to_string(mesh.vertexCount()) + ")");
+  if (!options.points.empty() && options.points.size() != ids.size())
+    throw InvalidArgument("trace: " + std::to_string(options.points.size()) + " seed points for " +
+                          std::to_string(ids.size()) + " seeds");
+  auto pointOf = [&](size_t i) -> std::optional<SurfacePoint> {
+    if (options.points.empty() || !options.points[i]) return std::nullopt;
+    if (!seedPointFits(mesh, ids[i], *options.points[i]))
+      throw InvalidArgument("seed point " + std::to_string(i) + ": triangle " +
+                            std::to_string(options.points[i]->triangle) +
+                            " does not touch vertex " + std::to_string(ids[i]));
+    return options.points[i];
+  };
   LivePathOptions lpOptions;
   lpOptions.method = options.method;
   lpOptions.window = options.window;
@@ -578,13 +612,13 @@ TraceResult traceFeature(const Mesh& mesh, std::span<const float> weights,
     result.noPathReason = describe(reason);
     return result;
   };
-  live.start(ids.front());
+  live.start(ids.front(), pointOf(0));
   for (size_t i = 1; i < ids.size(); ++i) {
     if (!live.hover(ids[i])) return failWith(live.reason());
     // Livewire/scissors: every seed is committed (a repeated seed adds nothing).
-    if (!lane && live.livePath().size() >= 2) live.commit();
+    if (!lane && live.livePath().size() >= 2) live.commit(pointOf(i));
   }
-  live.finish();
+  live.finish(lane ? pointOf(ids.size() - 1) : std::nullopt);
   if (options.closed && !live.closeLoop()) return failWith(live.reason());
 
   return traceResultOf(mesh, live.feature());

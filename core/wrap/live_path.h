@@ -28,6 +28,7 @@ enum class NoPathReason {
   TooFewSeeds,         // closeLoop with a single seed
   NotOnPath,           // insertSeed on a vertex of no segment, or on a seed
   BadIndex,            // seed index out of range
+  PointOffSeed,        // a seed point whose triangle does not have the seed vertex as a corner
 };
 std::string describe(NoPathReason reason);
 
@@ -57,8 +58,12 @@ class LivePath {
   // their values call setWeights() or rebindWeights() (the live tree grows from them).
   LivePath(const Mesh& mesh, std::span<const float> weights, LivePathOptions options = {});
 
+  // Every call that places a user seed (start, commit, finish, moveSeed, dragSeed, insertSeed)
+  // takes its exact surface point too, optionally (Seed::point): a triangle with the seed
+  // vertex as a corner (seedPointFits), else the call fails with PointOffSeed. Routing uses
+  // the vertex only; the point is kept with the seed through every later edit.
   // Clears everything and puts the first (user) seed. Returns false on a bad id.
-  bool start(VertexId seed);
+  bool start(VertexId seed, std::optional<SurfacePoint> point = std::nullopt);
   // Makes `feature` the edited one (its method becomes the editor's). An unfinished feature
   // resumes live tracing from its last seed. Costs a copy, not a tree: the trees are reused.
   void load(FeaturePath feature);
@@ -78,7 +83,7 @@ class LivePath {
   // Fixes the live path as a segment; the hovered vertex becomes the next user seed. The
   // committed segment avoids the feature's own vertices where it can (see above), so it may
   // differ from the live path where that touched the feature.
-  bool commit();
+  bool commit(std::optional<SurfacePoint> point = std::nullopt);
   // Removes the last seed and the segment leading to it (reopens a closed loop first). The
   // previous seed becomes current and live tracing resumes. False when only the first is left.
   bool undoLastSeed();
@@ -87,22 +92,23 @@ class LivePath {
   // and ends live tracing. Needs two seeds.
   bool closeLoop();
   // Ends live tracing, committing the live path first if there is one (Enter in the GUI);
-  // the end vertex is a user seed (an automatic seed there becomes one).
-  void finish();
+  // the end vertex is a user seed (an automatic seed there becomes one). `point` is the end's
+  // exact point: the committed seed's, or the current seed's when it has none and it fits.
+  void finish(std::optional<SurfacePoint> point = std::nullopt);
   // Edits: only the one or two segments touching the seed are re-routed (and the closing one).
   // Nothing changes if a re-route fails (e.g. different component).
-  bool moveSeed(int index, VertexId vertex);
+  bool moveSeed(int index, VertexId vertex, std::optional<SurfacePoint> point = std::nullopt);
   // moveSeed for every mouse move of a drag: the segment leaving the moved seed is routed
   // from its fixed far end and reversed (the weights are symmetric), so both segments grow
   // the two fixed neighbours' kept trees instead of a fresh tree per move, and the routes are
   // the plain shortest ones (no simple-path re-route: that is a fresh search). Where shortest
   // paths tie, or the two segments meet before the seed, the result differs from moveSeed's:
   // the drag's release calls moveSeed.
-  bool dragSeed(int index, VertexId vertex);
+  bool dragSeed(int index, VertexId vertex, std::optional<SurfacePoint> point = std::nullopt);
   bool deleteSeed(int index);
   // Makes an interior vertex of a segment a user seed, splitting that segment in two without
   // re-routing (a suffix of a shortest path is a shortest path). Returns the new seed index.
-  std::optional<int> insertSeed(VertexId onPath);
+  std::optional<int> insertSeed(VertexId onPath, std::optional<SurfacePoint> point = std::nullopt);
   // Routes every segment again between the same seeds on the current weights (Re-route);
   // false (feature unchanged) when a segment has no path.
   bool reroute();
@@ -144,7 +150,10 @@ class LivePath {
   // further (its settled prefix is final), so that segment costs a path walk. The second tree
   // is allocated at first need (one-shot traces rarely route twice).
   ShortestPathTree& treeFrom(VertexId a);
-  bool moveSeedRouting(int index, VertexId vertex, bool fromFixedEnds);
+  bool moveSeedRouting(int index, VertexId vertex, const std::optional<SurfacePoint>& point,
+                       bool fromFixedEnds);
+  // False (reason PointOffSeed) when `point` is set and does not fit `vertex`.
+  bool pointFits(VertexId vertex, const std::optional<SurfacePoint>& point);
   void forgetKeptTrees();
   // Path a -> b with the tree of a: inside `window` if b is reached there, else unrestricted.
   std::optional<Path> route(VertexId a, VertexId b, const std::optional<SphereWindow>& window);
@@ -166,7 +175,7 @@ class LivePath {
   void routeAroundSeed(VertexId seed, int except);
   // Appends the live tree's path to `to` (off the feature's own vertices where possible) as a
   // segment ending in a seed of `kind`, then removes a spike it made.
-  void commitSegment(VertexId to, SeedKind kind);
+  void commitSegment(VertexId to, SeedKind kind, std::optional<SurfacePoint> point = std::nullopt);
   std::optional<Path> hoverLane(VertexId cursor);
   bool fail(NoPathReason reason);
   std::nullopt_t noPath(NoPathReason reason) {
@@ -201,6 +210,10 @@ struct TraceOptions {
   // the first seed, the last ends the feature); if `cursor` is empty, `seeds` is used.
   std::vector<VertexId> seeds;
   std::vector<VertexId> cursor;
+  // The exact surface points of the ids above (empty, or one per id, nullopt for a vertex
+  // seed): each one goes with the user seed placed at its id (livelane: the first and the
+  // last cursor only). A repeated seed, which adds nothing, drops its point.
+  std::vector<std::optional<SurfacePoint>> points;
   bool closed = false;
   std::optional<double> window;  // livelane wd, absolute
   double windowEdges = 8.0;      // livelane wd in L when `window` is unset

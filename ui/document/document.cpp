@@ -73,6 +73,14 @@ const Document::Hover& Document::hover(VertexId picked) {
   return h;
 }
 
+const Document::Hover& Document::hover(const core::SurfacePoint& picked) {
+  bool changed = false;
+  const Hover& h = seeding_.hover(picked, &changed);
+  if (changed) notify(Change::Features);
+  notify(Change::Live);
+  return h;
+}
+
 void Document::clearHover() {
   seeding_.clearHover();
   notify(Change::Live);
@@ -103,14 +111,16 @@ void Document::cancelFeature() {
   finishEdit(before, seeding_.cancelFeature());
 }
 
-bool Document::moveSeed(int feature, int seed, VertexId vertex) {
+bool Document::moveSeed(int feature, int seed, VertexId vertex,
+                        std::optional<core::SurfacePoint> point) {
   const uint64_t before = revision();
-  return finishEdit(before, seeding_.moveSeed(feature, seed, vertex));
+  return finishEdit(before, seeding_.moveSeed(feature, seed, vertex, std::move(point)));
 }
 
-std::optional<int> Document::insertSeed(int feature, VertexId onPath) {
+std::optional<int> Document::insertSeed(int feature, VertexId onPath,
+                                        std::optional<core::SurfacePoint> point) {
   const uint64_t before = revision();
-  const auto at = seeding_.insertSeed(feature, onPath);
+  const auto at = seeding_.insertSeed(feature, onPath, std::move(point));
   finishEdit(before, at.has_value());
   return at;
 }
@@ -138,9 +148,9 @@ bool Document::beginSeedDrag(int feature, int seed) {
   return finishEdit(before, seeding_.beginDrag(feature, seed));
 }
 
-bool Document::dragSeedTo(VertexId vertex) {
+bool Document::dragSeedTo(VertexId vertex, std::optional<core::SurfacePoint> point) {
   const uint64_t before = revision();
-  return finishEdit(before, seeding_.dragTo(vertex));
+  return finishEdit(before, seeding_.dragTo(vertex, std::move(point)));
 }
 
 void Document::endSeedDrag(bool cancel) {

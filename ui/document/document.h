@@ -65,6 +65,9 @@ class Document {
   double windowRadius() const { return seeding_.windowRadius(); }
   core::SnapResult snap(VertexId picked) const { return seeding_.snap(picked); }
   const Hover& hover(VertexId picked);
+  // A picked surface point (the view's pick): a click then puts the seed on this point, and
+  // the committed curve passes through it exactly (SeedingController::hover).
+  const Hover& hover(const core::SurfacePoint& picked);
   const Hover& lastHover() const { return seeding_.lastHover(); }
   void clearHover();
   // Left click: starts a feature at the cursor, or commits the live path (the cursor becomes a
@@ -74,8 +77,11 @@ class Document {
   bool finishFeature();  // Enter
   bool closeFeature();   // C: closes the active feature
   void cancelFeature();  // Esc
-  bool moveSeed(int feature, int seed, VertexId vertex);
-  std::optional<int> insertSeed(int feature, VertexId onPath);
+  // `point`: the seed's exact surface point (a triangle with `vertex` as a corner), if any.
+  bool moveSeed(int feature, int seed, VertexId vertex,
+                std::optional<core::SurfacePoint> point = std::nullopt);
+  std::optional<int> insertSeed(int feature, VertexId onPath,
+                                std::optional<core::SurfacePoint> point = std::nullopt);
   bool deleteSeed(int feature, int seed);
   // Routes a feature (or every finished one) again between its seeds on the current
   // weights: after a weight change, committed features keep their paths until asked.
@@ -83,7 +89,7 @@ class Document {
   bool rerouteAll();
   // A seed drag re-routes on every mouse move; the gesture is one undo step.
   bool beginSeedDrag(int feature, int seed);
-  bool dragSeedTo(VertexId vertex);
+  bool dragSeedTo(VertexId vertex, std::optional<core::SurfacePoint> point = std::nullopt);
   void endSeedDrag(bool cancel = false);
 
   // ---- feature list (FeatureList) ----

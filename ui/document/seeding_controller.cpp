@@ -81,6 +81,18 @@ void SeedingController::store(int index, bool quietly) {
 }
 
 const Hover& SeedingController::hover(VertexId picked, bool* featuresChanged) {
+  return hoverWith(picked, std::nullopt, featuresChanged);
+}
+
+const Hover& SeedingController::hover(const core::SurfacePoint& picked, bool* featuresChanged) {
+  if (!session_.hasMesh() || picked.triangle < 0 ||
+      picked.triangle >= session_.mesh().triangleCount())
+    return hoverWith(-1, std::nullopt, featuresChanged);
+  return hoverWith(picked.nearestCorner(session_.mesh()), picked, featuresChanged);
+}
+
+const Hover& SeedingController::hoverWith(VertexId picked, std::optional<core::SurfacePoint> point,
+                                          bool* featuresChanged) {
   if (featuresChanged) *featuresChanged = false;
   hover_ = {};
   hover_.picked = picked;
@@ -89,9 +101,11 @@ const Hover& SeedingController::hover(VertexId picked, bool* featuresChanged) {
     hover_.cursor = -1;
     return hover_;
   }
+  if (point && core::seedPointFits(session_.mesh(), picked, *point)) hover_.pickedPoint = point;
   const core::SnapResult snapped = snap(picked);
   hover_.cursor = snapped.end;
   hover_.trajectory = snapped.trajectory;
+  if (hover_.cursor == picked) hover_.cursorPoint = hover_.pickedPoint;
   const std::optional<int> active = features_.active();
   if (!active) return hover_;
   core::LivePath* editor = editorFor(*active);
@@ -121,7 +135,7 @@ bool SeedingController::placeSeed() {
     feature.name = features_.nextName();
     feature.color = featurePaletteColor(features_.size());
     feature.method = tools_.method;
-    feature.seeds.push_back(core::Seed{cursor, core::SeedKind::User});
+    feature.seeds.push_back(core::Seed{cursor, core::SeedKind::User, hover_.cursorPoint});
     const int index = features_.add(std::move(feature), true);
     editorFor(index);
     return true;
@@ -129,10 +143,10 @@ bool SeedingController::placeSeed() {
   core::LivePath* editor = editorFor(*active);
   if (editor == nullptr || !editor->active()) return fail("the active feature cannot be extended");
   if (editor->livePath().empty() || editor->livePath().back() != cursor) {
-    hover(hover_.picked);
+    rehover();
     editor = editorFor(*active);
   }
-  if (!editor->commit()) return fail(editor->reasonText());
+  if (!editor->commit(hover_.cursorPoint)) return fail(editor->reasonText());
   store(*active);
   hover_.livePath.clear();
   return true;
@@ -163,10 +177,12 @@ bool SeedingController::finishFeature() {
   // Enter ends the feature at the cursor: the live path to it is committed first.
   if (hover_.livePath.size() >= 2 &&
       (editor->livePath().empty() || editor->livePath().back() != hover_.cursor)) {
-    hover(hover_.picked);
+    rehover();
     editor = editorFor(index);
   }
-  editor->finish();
+  // The end's exact point only when the cursor is the end (a live path to it, or on it).
+  const bool atCursor = !editor->livePath().empty() && editor->livePath().back() == hover_.cursor;
+  editor->finish(atCursor ? hover_.cursorPoint : std::nullopt);
   hover_.livePath.clear();
   if (editor->seeds().size() < 2) {
     features_.erase(index);
@@ -187,10 +203,10 @@ bool SeedingController::closeFeature() {
   // C at the cursor commits the live path to it first, unless it is the first seed.
   if (hover_.livePath.size() >= 2 && hover_.cursor != editor->seeds().front().vertex) {
     if (editor->livePath().empty() || editor->livePath().back() != hover_.cursor) {
-      hover(hover_.picked);
+      rehover();
       editor = editorFor(index);
     }
-    if (editor->commit()) store(index);
+    if (editor->commit(hover_.cursorPoint)) store(index);
   }
   hover_.livePath.clear();
   if (editor->seeds().size() < 2) return fail("closing a loop needs at least two seeds");
@@ -209,21 +225,26 @@ bool SeedingController::cancelFeature() {
   return true;
 }
 
-bool SeedingController::moveSeed(int feature, int seed, VertexId vertex) {
+bool SeedingController::moveSeed(int feature, int seed, VertexId vertex,
+                                 std::optional<core::SurfacePoint> point) {
   if (!features_.valid(feature)) return fail("no such feature");
   const Feature& f = features_.at(feature);
   if (seed < 0 || seed >= static_cast<int>(f.seeds.size())) return fail("no such seed");
   if (!session_.hasMesh() || vertex < 0 || vertex >= session_.mesh().vertexCount())
     return fail("vertex out of range");
-  if (f.seeds[static_cast<size_t>(seed)].vertex == vertex) return true;
+  const core::Seed& old = f.seeds[static_cast<size_t>(seed)];
+  if (old == core::Seed{vertex, old.kind, point}) return true;  // not moved
+  if (point && !core::seedPointFits(session_.mesh(), vertex, *point))
+    return fail("the seed point is not on a triangle of the seed vertex");
   core::LivePath* editor = editorFor(feature);
   if (editor == nullptr) return fail("the fields are still being computed");
-  if (!editor->moveSeed(seed, vertex)) return fail("no path to the moved seed");
+  if (!editor->moveSeed(seed, vertex, point)) return fail("no path to the moved seed");
   store(feature);
   return true;
 }
 
-std::optional<int> SeedingController::insertSeed(int feature, VertexId onPath) {
+std::optional<int> SeedingController::insertSeed(int feature, VertexId onPath,
+                                                 std::optional<core::SurfacePoint> point) {
   if (!features_.valid(feature)) {
     fail("no such feature");
     return std::nullopt;
@@ -233,7 +254,7 @@ std::optional<int> SeedingController::insertSeed(int feature, VertexId onPath) {
     fail("the fields are still being computed");
     return std::nullopt;
   }
-  const auto at = editor->insertSeed(onPath);
+  const auto at = editor->insertSeed(onPath, point);
   if (!at) {
     fail(editor->reasonText());
     return std::nullopt;
@@ -300,14 +321,16 @@ bool SeedingController::beginDrag(int feature, int seed) {
   return true;
 }
 
-bool SeedingController::dragTo(VertexId vertex) {
+bool SeedingController::dragTo(VertexId vertex, std::optional<core::SurfacePoint> point) {
   if (!drag_) return fail("no seed is being dragged");
   const auto [feature, seed] = *drag_;
   if (!session_.hasMesh() || vertex < 0 || vertex >= session_.mesh().vertexCount())
     return fail("vertex out of range");
-  if (features_.at(feature).seeds[static_cast<size_t>(seed)].vertex == vertex) return true;
+  if (point && !core::seedPointFits(session_.mesh(), vertex, *point)) point.reset();
+  const core::Seed& old = features_.at(feature).seeds[static_cast<size_t>(seed)];
+  if (old == core::Seed{vertex, old.kind, point}) return true;
   core::LivePath* editor = editorFor(feature);
-  if (!editor->dragSeed(seed, vertex)) return fail("no path to the moved seed");
+  if (!editor->dragSeed(seed, vertex, point)) return fail("no path to the moved seed");
   store(feature, true);
   return true;
 }
@@ -326,8 +349,9 @@ void SeedingController::endDrag(bool cancel) {
   core::LivePath* editor = editorFor(feature);
   if (editor == nullptr || seed >= static_cast<int>(editor->seeds().size())) return;
   const core::FeaturePath dragged = editor->feature();
-  const core::VertexId at = dragged.seeds[static_cast<size_t>(seed)].vertex;
-  if (editor->moveSeed(seed, at) && !(editor->feature() == dragged)) store(feature, true);
+  const core::Seed& at = dragged.seeds[static_cast<size_t>(seed)];
+  if (editor->moveSeed(seed, at.vertex, at.point) && !(editor->feature() == dragged))
+    store(feature, true);
 }
 
 const core::ShortestPathTree* SeedingController::fullTree(VertexId root) {

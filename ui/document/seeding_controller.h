@@ -38,7 +38,14 @@ struct ToolSettings {
 
 struct Hover {
   VertexId picked = -1;
-  VertexId cursor = -1;              // after snapping
+  // The picked surface point (triangle + barycentric), when the pick gave one; `picked` is then
+  // its nearest corner, where the graph search runs from and to.
+  std::optional<core::SurfacePoint> pickedPoint;
+  VertexId cursor = -1;  // after snapping
+  // pickedPoint while snapping left the cursor at its corner: the exact point a click puts the
+  // seed on (the committed curve passes through it). A snapped seed (the hill-climb moved it)
+  // is at its vertex, and the refined curve moves it on to the feature line (sub-vertex snap).
+  std::optional<core::SurfacePoint> cursorPoint;
   std::vector<VertexId> trajectory;  // snapping trajectory, picked first
   std::vector<VertexId> livePath;    // active seed -> cursor, empty if none
   int autoSeedsAdded = 0;            // livelane seeds committed by this hover
@@ -60,9 +67,13 @@ class SeedingController {
 
   // The snapped cursor of a picked vertex (the vertex itself when snapping is off).
   core::SnapResult snap(VertexId picked) const;
-  // Snaps, then updates the live path of the active feature. `featuresChanged` is set when
-  // livelane committed automatic seeds.
+  // Snaps, then updates the live path of the active feature (it ends at the cursor vertex:
+  // the cheap part; the point joins the curve when a seed is placed). `featuresChanged` is set
+  // when livelane committed automatic seeds.
   const Hover& hover(VertexId picked, bool* featuresChanged = nullptr);
+  // The hover of a picked surface point: picked is its nearest corner (SurfacePoint::
+  // nearestCorner, as `trace --seed-points` takes it); a point off the mesh is a miss.
+  const Hover& hover(const core::SurfacePoint& picked, bool* featuresChanged = nullptr);
   const Hover& lastHover() const { return hover_; }
   void clearHover() { hover_ = {}; }
   // Keeps the cursor, drops the live path (after an edit that ends live tracing).
@@ -74,8 +85,11 @@ class SeedingController {
   bool finishFeature();
   bool closeFeature();
   bool cancelFeature();
-  bool moveSeed(int feature, int seed, VertexId vertex);
-  std::optional<int> insertSeed(int feature, VertexId onPath);
+  // `point`: the seed's exact surface point (a triangle with the vertex as a corner), if any.
+  bool moveSeed(int feature, int seed, VertexId vertex,
+                std::optional<core::SurfacePoint> point = std::nullopt);
+  std::optional<int> insertSeed(int feature, VertexId onPath,
+                                std::optional<core::SurfacePoint> point = std::nullopt);
   bool deleteSeed(int feature, int seed);
   bool rerouteFeature(int feature);
   // Re-routes every finished feature; false (with lastError naming them) for those that
@@ -84,7 +98,7 @@ class SeedingController {
   // A seed drag: beginDrag records one undo snapshot, dragTo re-routes live on every mouse
   // move, endDrag closes the gesture (cancel: back to where it began).
   bool beginDrag(int feature, int seed);
-  bool dragTo(VertexId vertex);
+  bool dragTo(VertexId vertex, std::optional<core::SurfacePoint> point = std::nullopt);
   void endDrag(bool cancel = false);
   std::optional<std::pair<int, int>> dragging() const { return drag_; }
 
@@ -96,6 +110,10 @@ class SeedingController {
 
  private:
   bool fail(const std::string& message);
+  const Hover& hoverWith(VertexId picked, std::optional<core::SurfacePoint> point,
+                         bool* featuresChanged);
+  // The last hover again (the editor's live path went stale), with its surface point.
+  void rehover() { hoverWith(hover_.picked, hover_.pickedPoint, nullptr); }
   // The editor with feature `index` loaded (reloaded only if the list changed meanwhile).
   core::LivePath* editorFor(int index);
   // Copies the editor's feature into the list (with an undo snapshot unless `quietly`).

@@ -1,3 +1,5 @@
+// WireInteractorStyle: mouse and keys onto Document calls (paper Sec. 4's tool); a pick is a
+// surface point (triangle + barycentric) and its nearest vertex (ARCHITECTURE.md, Picking).
 #include "ui/interaction/wire_interactor_style.h"
 
 #include <vtkCallbackCommand.h>
@@ -50,11 +52,41 @@ std::string WireInteractorStyle::bindingsHtml() {
          "</table>";
 }
 
-std::optional<VertexId> WireInteractorStyle::pickVertex(int x, int y) {
+std::optional<WireInteractorStyle::Picked> WireInteractorStyle::pickSurface(int x, int y) {
   if (picker_ == nullptr || CurrentRenderer == nullptr) return std::nullopt;
   const auto hit = picker_->pick(x, y, CurrentRenderer);
   if (!hit || hit->vertexId < 0) return std::nullopt;
-  return static_cast<VertexId>(hit->vertexId);
+  Picked picked;
+  picked.vertex = static_cast<VertexId>(hit->vertexId);
+  if (document_ == nullptr || !document_->hasMesh()) return picked;
+  // The shown mesh's cells are the core mesh's triangles (vtk::toPolyData keeps their order);
+  // the weights go to the triangle's corners by id, so a reordered cell still maps right, and
+  // a cell that is not that triangle gives no point (the pick's nearest vertex still does).
+  const core::Mesh& mesh = document_->mesh();
+  if (hit->cellId < 0 || hit->cellId >= mesh.triangleCount()) return picked;
+  const core::Triangle& corners = mesh.triangle(static_cast<int>(hit->cellId));
+  Eigen::Vector3d weights = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    int matched = -1;
+    for (int j = 0; j < 3; ++j)
+      if (hit->trianglePoints[static_cast<size_t>(j)] == corners[static_cast<size_t>(k)])
+        matched = j;
+    if (matched < 0) return picked;
+    weights[k] = hit->barycentric[static_cast<size_t>(matched)];
+  }
+  try {
+    picked.point = core::SurfacePoint::inTriangle(mesh, static_cast<int>(hit->cellId), weights);
+    picked.vertex = picked.point->nearestCorner(mesh);  // as `trace --seed-points` takes it
+  } catch (const std::exception&) {
+    picked.point.reset();
+  }
+  return picked;
+}
+
+std::optional<VertexId> WireInteractorStyle::pickVertex(int x, int y) {
+  const auto picked = pickSurface(x, y);
+  if (!picked) return std::nullopt;
+  return picked->vertex;
 }
 
 void WireInteractorStyle::render() {
@@ -65,10 +97,12 @@ VertexId WireInteractorStyle::hoverAt(int x, int y) {
   if (document_ == nullptr || !document_->hasMesh()) return -1;
   const auto start = std::chrono::steady_clock::now();
   FindPokedRenderer(x, y);
-  const std::optional<VertexId> picked = pickVertex(x, y);
+  const std::optional<Picked> picked = pickSurface(x, y);
   try {
-    if (picked) {
-      document_->hover(*picked);
+    if (picked && picked->point) {
+      document_->hover(*picked->point);
+    } else if (picked) {
+      document_->hover(picked->vertex);
     } else {
       document_->clearHover();
     }
@@ -80,7 +114,7 @@ VertexId WireInteractorStyle::hoverAt(int x, int y) {
   hoverTimes_.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   InvokeEvent(HoverEvent, nullptr);
-  return picked.value_or(-1);
+  return picked ? picked->vertex : -1;
 }
 
 void WireInteractorStyle::OnMouseMove() {
@@ -111,8 +145,9 @@ void WireInteractorStyle::OnMouseMove() {
   if (dragging_) {
     // The dragged seed follows the (snapped) cursor and its segments re-route at once.
     try {
-      const VertexId target = document_->lastHover().cursor;
-      if (target >= 0) document_->dragSeedTo(target);  // the scene redraws on the change
+      const Document::Hover& hover = document_->lastHover();
+      if (hover.cursor >= 0)  // the scene redraws on the change
+        document_->dragSeedTo(hover.cursor, hover.cursorPoint);
     } catch (const std::exception& e) {
       message_ = e.what();
       InvokeEvent(ActionFailedEvent, const_cast<char*>(message_.c_str()));
@@ -189,8 +224,8 @@ void WireInteractorStyle::OnLeftButtonUp() {
     if (dragging_ && grabbedSeed_) {
       dragging_ = false;
       hoverAt(pos[0], pos[1]);
-      const VertexId target = document_->lastHover().cursor;
-      const bool moved = target < 0 || document_->dragSeedTo(target);
+      const Document::Hover& hover = document_->lastHover();
+      const bool moved = hover.cursor < 0 || document_->dragSeedTo(hover.cursor, hover.cursorPoint);
       document_->endSeedDrag();
       report(moved, SeedMovedEvent);
       grabbedSeed_.reset();
@@ -211,7 +246,8 @@ void WireInteractorStyle::OnLeftButtonUp() {
       for (VertexId v : {hover.picked, hover.cursor}) {
         if (v < 0 || document_->seedAt(v)) continue;
         if (const auto f = document_->featureOnPath(v)) {
-          report(document_->insertSeed(*f, v).has_value(), SeedInsertedEvent);
+          const auto point = v == hover.cursor ? hover.cursorPoint : hover.pickedPoint;
+          report(document_->insertSeed(*f, v, point).has_value(), SeedInsertedEvent);
           render();
           return;
         }

@@ -70,6 +70,13 @@ class WireInteractorStyle : public vtkInteractorStyleTrackballCamera {
   ~WireInteractorStyle() override = default;
 
  private:
+  // The pick at (x, y): the surface point (triangle + barycentric on the core mesh) when the
+  // picked cell is that triangle, and its nearest corner; empty on a miss.
+  struct Picked {
+    VertexId vertex = -1;
+    std::optional<core::SurfacePoint> point;
+  };
+  std::optional<Picked> pickSurface(int x, int y);
   std::optional<VertexId> pickVertex(int x, int y);
   void report(bool ok, unsigned long event);
   void render();

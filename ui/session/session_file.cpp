@@ -1,3 +1,5 @@
+// Session files: the document as JSON and back, ids in FILE order (seeds with their exact
+// surface points), resolved and checked against the mesh on load; the recovery file path.
 #include "ui/session/session_file.h"
 
 #include <cstdlib>
@@ -69,8 +71,16 @@ json sessionToJson(const Document& document) {
   };
   for (const Feature& feature : document.features()) {
     json seeds = json::array();
-    for (const core::Seed& s : feature.seeds)
-      seeds.push_back({{"vertex", fileId(s.vertex)}, {"kind", seedKind(s.kind)}});
+    for (const core::Seed& s : feature.seeds) {
+      json seed = {{"vertex", fileId(s.vertex)}, {"kind", seedKind(s.kind)}};
+      // The exact point: MeshWire's triangle id (the --seed-points F) and its three weights.
+      if (s.point)
+        seed["point"] = {
+            {"triangle", s.point->triangle},
+            {"barycentric",
+             {s.point->barycentric[0], s.point->barycentric[1], s.point->barycentric[2]}}};
+      seeds.push_back(std::move(seed));
+    }
     json segments = json::array();
     for (const auto& segment : feature.segments) {
       json ids = json::array();
@@ -161,6 +171,18 @@ Session sessionFromJson(const json& j) {
         seed.vertex = s.at("vertex").get<int>();
         seed.kind = s.value("kind", "user") == "automatic" ? core::SeedKind::Automatic
                                                            : core::SeedKind::User;
+        if (s.contains("point")) {
+          // Kept unresolved (position unset) until resolveSession has the mesh.
+          const json& p = s.at("point");
+          const auto b = p.at("barycentric").get<std::vector<double>>();
+          if (b.size() != 3)
+            throw core::InvalidArgument("feature '" + feature.name +
+                                        "': a seed point's barycentric needs 3 numbers");
+          core::SurfacePoint point;
+          point.triangle = p.at("triangle").get<int>();
+          point.barycentric = Eigen::Vector3d(b[0], b[1], b[2]);
+          seed.point = point;
+        }
         feature.seeds.push_back(seed);
       }
       for (const json& seg : f.at("segments"))
@@ -189,7 +211,22 @@ void resolveSession(Session& session, const core::LoadedMesh& mesh) {
     return *v;
   };
   for (Feature& feature : session.features) {
-    for (core::Seed& s : feature.seeds) s.vertex = toVertex(s.vertex);
+    for (size_t k = 0; k < feature.seeds.size(); ++k) {
+      core::Seed& s = feature.seeds[k];
+      s.vertex = toVertex(s.vertex);
+      if (!s.point) continue;
+      const std::string which = "feature '" + feature.name + "', seed " + std::to_string(k) + ": ";
+      try {
+        s.point =
+            core::SurfacePoint::inTriangle(mesh.mesh, s.point->triangle, s.point->barycentric);
+      } catch (const core::InvalidArgument& e) {
+        throw core::InvalidArgument(which + e.what() + " (" + mesh.path + ")");
+      }
+      if (!core::seedPointFits(mesh.mesh, s.vertex, *s.point))
+        throw core::InvalidArgument(which + "its point's triangle " +
+                                    std::to_string(s.point->triangle) +
+                                    " does not touch its vertex (" + mesh.path + ")");
+    }
     for (auto& segment : feature.segments) {
       for (VertexId& v : segment) v = toVertex(v);
       for (size_t i = 1; i < segment.size(); ++i)

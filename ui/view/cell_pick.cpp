@@ -9,6 +9,7 @@
 #include <vtkRenderer.h>
 #include <vtkStaticCellLocator.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace meshwire::ui {
@@ -104,6 +105,22 @@ std::optional<PickResult> SurfacePicker::pick(int displayX, int displayY, vtkRen
   }
   if (result.vertexId < 0) {
     return std::nullopt;
+  }
+  if (npts == 3) {
+    double pcoords[3];
+    picker_->GetPCoords(pcoords);
+    std::array<double, 3> w{1.0 - pcoords[0] - pcoords[1], pcoords[0], pcoords[1]};
+    double sum = 0.0;
+    for (double& x : w) {
+      x = std::clamp(x, 0.0, 1.0);  // a hit on an edge may round just outside
+      sum += x;
+    }
+    if (sum > 0.0) {
+      for (int k = 0; k < 3; ++k) {
+        result.trianglePoints[static_cast<size_t>(k)] = ids[k];
+        result.barycentric[static_cast<size_t>(k)] = w[static_cast<size_t>(k)] / sum;
+      }
+    }
   }
   return result;
 }

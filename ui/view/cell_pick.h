@@ -1,5 +1,6 @@
 // Picking the mesh under the cursor: a vtkCellPicker accelerated by a vtkStaticCellLocator built
-// once per mesh; the picked cell's nearest vertex is the cursor vertex the paper snaps (Sec. 3.4).
+// once per mesh; the picked surface point (cell + barycentric) and the cell's nearest vertex,
+// which the paper snaps (Sec. 3.4).
 #pragma once
 
 #include <vtkSmartPointer.h>
@@ -21,6 +22,11 @@ struct PickResult {
   std::array<double, 3> position{};  // world coordinates of the ray's hit on the surface
   vtkIdType vertexId = -1;           // the picked cell's vertex nearest to position
   std::array<double, 3> vertexPosition{};
+  // A triangle cell: its point ids in cell order and the hit's barycentric weights on them
+  // (1 - r - s, r, s from the picker's parametric coordinates, clamped to the triangle).
+  // Other cells: ids -1.
+  std::array<vtkIdType, 3> trianglePoints{-1, -1, -1};
+  std::array<double, 3> barycentric{};
 };
 
 class SurfacePicker {
