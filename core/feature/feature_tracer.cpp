@@ -70,6 +70,7 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
     if (moved) out.snappedFrom = vertices;
   }
   TraceOptions options;
+  options.method = request_.method;
   // A seed point goes with its seed where snapping left the seed at the point's corner; a
   // seed the hill-climb moved is at a vertex (and snapped on from there below).
   if (points)

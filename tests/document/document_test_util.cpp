@@ -43,6 +43,37 @@ bool traceInDocument(ui::Document& document, core::WrapMethod method, bool snap,
   return closed ? document.closeFeature() : document.finishFeature();
 }
 
+bool traceInDocumentAt(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
+                       const std::vector<core::SurfacePoint>& points) {
+  ui::ToolSettings tools = document.toolSettings();
+  tools.method = method;
+  tools.snap = snap;
+  document.setToolSettings(tools);
+  const bool lane = method == core::WrapMethod::Livelane;
+  for (size_t i = 0; i < points.size(); ++i) {
+    document.hover(points[i]);
+    if ((!lane || i == 0) && !document.placeSeed()) return false;
+  }
+  return closed ? document.closeFeature() : document.finishFeature();
+}
+
+core::TracedFeature traceAsCliAt(const core::Mesh& mesh, core::WrapMethod method, bool snap,
+                                 bool closed, const std::vector<core::SurfacePoint>& points,
+                                 core::RefineMode refine) {
+  const core::FieldOptions options;
+  core::MeshFields fields(mesh, options);
+  const core::FieldSet& set = fields.update();
+  core::FeatureRequest request;
+  request.method = method;
+  request.closed = closed;
+  request.snap = snap;
+  request.windowRadius = 8.0 * mesh.meanEdgeLength();
+  request.refine.mode = refine;
+  request.cost = options.cost;
+  core::FeatureTracer tracer(mesh, set, request);
+  return tracer.trace(points);
+}
+
 core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, bool snap,
                                bool closed, const std::vector<core::VertexId>& vertices,
                                core::RefineMode refine) {

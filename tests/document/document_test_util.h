@@ -31,4 +31,13 @@ core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, 
                                bool closed, const std::vector<core::VertexId>& vertices,
                                core::RefineMode refine = core::RefineMode::None);
 
+// The same at surface points (the GUI's clicks on a triangle): each point is hovered as a pick
+// (its nearest corner, the point kept) and clicked as --trace-seeds clicks its vertices.
+bool traceInDocumentAt(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
+                       const std::vector<core::SurfacePoint>& points);
+// `meshwire-cli trace --seed-points` for those points (refinement on, as its default).
+core::TracedFeature traceAsCliAt(const core::Mesh& mesh, core::WrapMethod method, bool snap,
+                                 bool closed, const std::vector<core::SurfacePoint>& points,
+                                 core::RefineMode refine = core::RefineMode::Feature);
+
 }  // namespace meshwire::test
