@@ -45,6 +45,7 @@ struct Args {
   std::string screenshot;
   std::string dumpSession;
   std::vector<std::string> traceSeeds;
+  std::vector<std::string> traceSeedPoints;  // F:B1:B2,... as `trace --seed-points`
   std::string method;
   std::string colorBy = "BAC";
   std::string size = "1200x760";
@@ -80,6 +81,34 @@ std::vector<long long> parseIds(const std::string& text) {
   return ids;
 }
 
+// `F:B1:B2,F:B1:B2,...` as `meshwire-cli trace --seed-points` spells it: triangle F, weights
+// (1 - B1 - B2, B1, B2) on its corners. Throws std::runtime_error naming the bad token.
+std::vector<meshwire::core::SurfacePoint> parseSeedPoints(const meshwire::core::Mesh& mesh,
+                                                          const std::string& text) {
+  std::vector<meshwire::core::SurfacePoint> points;
+  std::stringstream in(text);
+  std::string token;
+  while (std::getline(in, token, ',')) {
+    std::stringstream parts(token);
+    std::string f, b1, b2, rest;
+    if (!std::getline(parts, f, ':') || !std::getline(parts, b1, ':') ||
+        !std::getline(parts, b2, ':') || std::getline(parts, rest, ':'))
+      throw std::runtime_error("--trace-seed-points: '" + token + "' is not F:B1:B2");
+    try {
+      size_t used = 0;
+      const long long t = std::stoll(f, &used);
+      if (used != f.size() || t < 0 || t >= mesh.triangleCount())
+        throw std::runtime_error("--trace-seed-points: triangle " + f + " is not in the mesh");
+      const double w1 = std::stod(b1), w2 = std::stod(b2);
+      points.push_back(meshwire::core::SurfacePoint::inTriangle(mesh, static_cast<int>(t),
+                                                                {1.0 - w1 - w2, w1, w2}));
+    } catch (const std::logic_error&) {  // stoll / stod, and core's InvalidArgument
+      throw std::runtime_error("--trace-seed-points: '" + token + "' is not F:B1:B2 on the mesh");
+    }
+  }
+  return points;
+}
+
 int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   Args args;
@@ -99,6 +128,10 @@ int run(int argc, char** argv) {
                  "Place seeds at these file vertex ids as clicks would (tests and demos); one "
                  "feature per option; the last stays in progress unless --finish-trace or "
                  "--close-trace");
+  cli.add_option("--trace-seed-points", args.traceSeedPoints,
+                 "Click at these surface points F:B1:B2 (triangle F, barycentric (1-B1-B2, B1, "
+                 "B2)) as `meshwire-cli trace --seed-points`; after the --trace-seeds features, "
+                 "one feature per option, finished or closed as they are");
   cli.add_flag("--finish-trace", args.finishTrace, "Finish the --trace-seeds features (Enter)");
   cli.add_flag("--close-trace", args.closeTrace, "Close the --trace-seeds features into loops (C)");
   cli.add_option("--method", args.method, "scissors, livewire or livelane");
@@ -238,26 +271,40 @@ int run(int argc, char** argv) {
     window.view()->renderer()->GetActiveCamera()->Zoom(args.zoom);
     window.view()->requestRender();
   }
-  if (!args.traceSeeds.empty() && controller.document().fieldsReady()) {
+  const size_t tracedFeatures = args.traceSeeds.size() + args.traceSeedPoints.size();
+  if (tracedFeatures > 0 && controller.document().fieldsReady()) {
     auto& doc = controller.document();
     try {
       // Scissors and livewire: every id is a click. Livelane: the ids are the cursor walk,
       // as `trace --method livelane --cursor`: the first is clicked, the rest are hovered,
       // and the last one ends the feature (Enter or C below).
+      // Surface points are clicks on a triangle: the seed sits on the point itself.
       const bool lane = doc.toolSettings().method == meshwire::core::WrapMethod::Livelane;
-      for (size_t f = 0; f < args.traceSeeds.size(); ++f) {
-        const std::vector<long long> ids = parseIds(args.traceSeeds[f]);
-        for (size_t i = 0; i < ids.size(); ++i) {
-          const auto v = doc.loadedMesh().toVertex(ids[i]);
-          if (!v)
-            throw std::runtime_error("--trace-seeds: vertex " + std::to_string(ids[i]) +
-                                     " out of range");
-          doc.hover(*v);
+      for (size_t f = 0; f < tracedFeatures; ++f) {
+        const bool byPoints = f >= args.traceSeeds.size();
+        const char* option = byPoints ? "--trace-seed-points: " : "--trace-seeds: ";
+        std::vector<meshwire::core::SurfacePoint> points;
+        std::vector<long long> ids;
+        if (byPoints)
+          points = parseSeedPoints(doc.mesh(), args.traceSeedPoints[f - args.traceSeeds.size()]);
+        else
+          ids = parseIds(args.traceSeeds[f]);
+        const size_t count = byPoints ? points.size() : ids.size();
+        for (size_t i = 0; i < count; ++i) {
+          if (byPoints) {
+            doc.hover(points[i]);
+          } else {
+            const auto v = doc.loadedMesh().toVertex(ids[i]);
+            if (!v)
+              throw std::runtime_error("--trace-seeds: vertex " + std::to_string(ids[i]) +
+                                       " out of range");
+            doc.hover(*v);
+          }
           if ((!lane || i == 0) && !doc.placeSeed())
-            throw std::runtime_error("--trace-seeds: " + doc.lastError());
+            throw std::runtime_error(option + doc.lastError());
           QApplication::processEvents();
         }
-        const bool last = f + 1 == args.traceSeeds.size();
+        const bool last = f + 1 == tracedFeatures;
         if (args.closeTrace) {
           if (!doc.closeFeature()) throw std::runtime_error("--close-trace: " + doc.lastError());
         } else if (args.finishTrace || !last) {
