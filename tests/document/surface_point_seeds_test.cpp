@@ -2,7 +2,16 @@
 // clicked at points inside triangles equals `meshwire-cli trace --seed-points` point for point,
 // its curve passes through every user seed point, and edits, undo/redo and sessions keep them.
 #include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/mesh/errors.h"
@@ -247,6 +256,46 @@ TEST_F(SurfacePointEdits, MoveDragAndInsertTakeTheNewPoint) {
   const core::FeaturePath kept = feature().core();
   EXPECT_FALSE(document_.moveSeed(0, 0, onPath, points_[3]));
   EXPECT_EQ(feature().core(), kept);
+}
+
+// The VTP export (ALGORITHMS.md section 7): on the refined polyline (Kind 2) each user seed is
+// a point with IsSeed 1 whose FaceId and Barycentric are the seed point's own.
+TEST_F(SurfacePointEdits, ExportCarriesTheSeedPointsOnTheRefinedPolyline) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "meshwire_surface_point_seeds.vtp").string();
+  document_.exportVtp(path);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* read = reader->GetOutput();
+  std::filesystem::remove(path);
+  auto* kind = vtkIntArray::SafeDownCast(read->GetCellData()->GetArray("Kind"));
+  auto* isSeed = vtkIntArray::SafeDownCast(read->GetPointData()->GetArray("IsSeed"));
+  auto* faceId = vtkIdTypeArray::SafeDownCast(read->GetPointData()->GetArray("FaceId"));
+  auto* bary = vtkDoubleArray::SafeDownCast(read->GetPointData()->GetArray("Barycentric"));
+  ASSERT_TRUE(kind && isSeed && faceId && bary);
+  std::vector<vtkIdType> seedPoints;
+  for (vtkIdType c = 0; c < read->GetNumberOfCells(); ++c) {
+    if (kind->GetValue(c) != 2) continue;
+    vtkIdType n = 0;
+    const vtkIdType* pts = nullptr;
+    read->GetCellPoints(c, n, pts);
+    for (vtkIdType i = 0; i < n; ++i)
+      if (isSeed->GetValue(pts[i]) == 1) seedPoints.push_back(pts[i]);
+  }
+  ASSERT_EQ(seedPoints.size(), feature().seeds.size());
+  for (size_t s = 0; s < seedPoints.size(); ++s) {
+    const core::SurfacePoint& p = *feature().seeds[s].point;
+    EXPECT_EQ(faceId->GetValue(seedPoints[s]), p.triangle) << "seed " << s;
+    double b[3];
+    bary->GetTuple(seedPoints[s], b);
+    EXPECT_LE((Eigen::Vector3d(b[0], b[1], b[2]) - p.barycentric).norm(), 1e-12) << "seed " << s;
+    double x[3];
+    read->GetPoint(seedPoints[s], x);
+    EXPECT_LE((core::Vec3(x[0], x[1], x[2]) - p.position).norm(),
+              1e-9 * molar_.mesh.meanEdgeLength())
+        << "seed " << s;
+  }
 }
 
 TEST_F(SurfacePointEdits, SessionRoundTripKeepsTheSeedPoints) {

@@ -226,6 +226,65 @@ class AppControllerTest : public QObject {
              qPrintable(QString("worst %1 L, mean %2 L").arg(worst / L).arg(mean / L)));
   }
 
+  // A click inside a triangle puts the seed on the picked point itself (ARCHITECTURE.md,
+  // Picking): the pick's triangle and position reach the feature, and the committed curve
+  // passes through the point.
+  void clickPlacesTheSeedAtThePickedPoint() {
+    setTools([](ui::ToolSettings& t) {
+      t.snap = false;
+      t.method = core::WrapMethod::Livewire;
+    });
+    const core::Mesh& mesh = doc().mesh();
+    const double L = mesh.meanEdgeLength();
+    std::vector<std::array<double, 3>> picked;
+    for (VertexId v : onFissure("central", {0.2, 0.7})) {
+      // The centroid of a triangle at v, where the view shows it.
+      const int t = core::lowestTriangleOfVertex(mesh, v);
+      const core::Triangle& c = mesh.triangle(t);
+      const core::Vec3 centroid = (mesh.point(c[0]) + mesh.point(c[1]) + mesh.point(c[2])) / 3.0;
+      vtkRenderer* renderer = view()->renderer();
+      renderer->SetWorldPoint(centroid.x(), centroid.y(), centroid.z(), 1.0);
+      renderer->WorldToDisplay();
+      double d[3];
+      renderer->GetDisplayPoint(d);
+      const double ratio = view()->devicePixelRatioF();
+      const double deviceHeight = std::lround(view()->height() * ratio);
+      const QPointF pos(std::round(d[0]) / ratio, (deviceHeight - 1.0 - std::round(d[1])) / ratio);
+      const QPoint display = view()->toVtkDisplay(pos);
+      const auto hit = window_->picker()->pick(display.x(), display.y(), view()->renderer());
+      QVERIFY(hit.has_value());
+      send(QEvent::MouseMove, pos, Qt::NoButton);
+      const ui::Document::Hover& hover = doc().lastHover();
+      QVERIFY(hover.pickedPoint.has_value());
+      QCOMPARE(static_cast<vtkIdType>(hover.pickedPoint->triangle), hit->cellId);
+      const core::Vec3 at(hit->position[0], hit->position[1], hit->position[2]);
+      QVERIFY2((hover.pickedPoint->position - at).norm() < 1e-6 * L,
+               qPrintable(QString::number((hover.pickedPoint->position - at).norm() / L)));
+      // Off the vertices: the nearest vertex is not where the seed goes.
+      QVERIFY(!hover.pickedPoint->vertex(mesh, 0.01).has_value());
+      QCOMPARE(hover.picked, hover.pickedPoint->nearestCorner(mesh));
+      send(QEvent::MouseButtonPress, pos, Qt::LeftButton);
+      send(QEvent::MouseButtonRelease, pos, Qt::LeftButton);
+      picked.push_back(hit->position);
+    }
+    key(Qt::Key_Return);
+    QCOMPARE(doc().features().size(), size_t{1});
+    const ui::Feature& feature = doc().features()[0];
+    QCOMPARE(feature.seeds.size(), size_t{2});
+    const core::TracedFeature* curve = doc().featureCurve(0);
+    QVERIFY(curve && curve->refined);
+    for (size_t i = 0; i < 2; ++i) {
+      QVERIFY(feature.seeds[i].point.has_value());
+      const core::Vec3 at(picked[i][0], picked[i][1], picked[i][2]);
+      QVERIFY((feature.seeds[i].point->position - at).norm() < 1e-6 * L);
+      // The refined curve starts and ends exactly on the seed points.
+      const core::Vec3 end =
+          i == 0 ? curve->refined->points.front().position : curve->refined->points.back().position;
+      QVERIFY2((end - feature.seeds[i].point->position).norm() <= 1e-9 * L,
+               qPrintable(QString::number((end - feature.seeds[i].point->position).norm() / L)));
+    }
+  }
+
   void livelaneLoopExportsAndRegion() {
     setTools([](ui::ToolSettings& t) { t.method = core::WrapMethod::Livelane; });
     const auto clicks = onFissure("lips", {0.0, 0.25, 0.5, 0.75});

@@ -287,17 +287,18 @@ void FeatureScene::updateFeatures(const Document& document) {
     vtkNew<vtkUnsignedCharArray> colors;
     colors->SetName("SeedColor");
     colors->SetNumberOfComponents(3);
-    // On the refined curve a snapped seed sits on the feature line, off its vertex.
+    // On the refined curve a snapped seed sits on the feature line, off its vertex; without
+    // one (a feature of one seed, --refine none) a clicked seed shows at its picked point.
     const bool seedsOnCurve = refined && refined->seedPositions.size() >= feature.seeds.size();
+    auto onSurface = [&](const core::SurfacePoint& q) {
+      return core::Vec3(q.position + up * mesh.faceNormals()[static_cast<size_t>(q.triangle)]);
+    };
     for (size_t k = 0; k < feature.seeds.size(); ++k) {
       const core::Seed& s = feature.seeds[k];
       const core::Vec3 p =
-          seedsOnCurve
-              ? refined->points[static_cast<size_t>(refined->seedPositions[k])].position +
-                    up * mesh.faceNormals()[static_cast<size_t>(
-                             refined->points[static_cast<size_t>(refined->seedPositions[k])]
-                                 .triangle)]
-              : lifted(mesh, s.vertex, up);
+          seedsOnCurve ? onSurface(refined->points[static_cast<size_t>(refined->seedPositions[k])])
+          : s.point    ? onSurface(*s.point)
+                       : lifted(mesh, s.vertex, up);
       points->InsertNextPoint(p.x(), p.y(), p.z());
       const double* c = s.kind == core::SeedKind::Automatic ? kAutoSeed : kUserSeed;
       colors->InsertNextTuple3(c[0] * 255, c[1] * 255, c[2] * 255);

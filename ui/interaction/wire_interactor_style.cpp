@@ -179,17 +179,19 @@ void WireInteractorStyle::OnLeftButtonDown() {
   pressY_ = pos[1];
   grabbedSeed_.reset();
   FindPokedRenderer(pos[0], pos[1]);
-  if (const auto picked = pickVertex(pos[0], pos[1])) {
-    // Grab the seed nearest to the picked vertex within about one edge.
+  if (const auto picked = pickSurface(pos[0], pos[1])) {
+    // Grab the seed nearest to the picked point within about one edge (a seed at its own
+    // surface point is measured there).
     const core::Mesh& mesh = document_->mesh();
-    const core::Vec3& p = mesh.point(*picked);
+    const core::Vec3 p = picked->point ? picked->point->position : mesh.point(picked->vertex);
     double best = 1.5 * mesh.meanEdgeLength();
     const auto& features = document_->features();
     for (int f = 0; f < static_cast<int>(features.size()); ++f) {
       if (!features[static_cast<size_t>(f)].visible) continue;
       const auto& seeds = features[static_cast<size_t>(f)].seeds;
       for (int s = 0; s < static_cast<int>(seeds.size()); ++s) {
-        const double d = (mesh.point(seeds[static_cast<size_t>(s)].vertex) - p).norm();
+        const core::Seed& seed = seeds[static_cast<size_t>(s)];
+        const double d = ((seed.point ? seed.point->position : mesh.point(seed.vertex)) - p).norm();
         if (d <= best) {
           best = d;
           grabbedSeed_ = std::pair{f, s};
