@@ -16,6 +16,11 @@ if(TARGET meshwire)
   add_dependencies(meshwire_tests_ui meshwire)
   target_compile_definitions(meshwire_tests_ui PRIVATE MESHWIRE_GUI_EXE="$<TARGET_FILE:meshwire>")
 endif()
+# The scripted seed-points test compares `meshwire` with `meshwire-cli`.
+if(TARGET meshwire-cli)
+  add_dependencies(meshwire_tests_ui meshwire-cli)
+  target_compile_definitions(meshwire_tests_ui PRIVATE MESHWIRE_CLI_EXE="$<TARGET_FILE:meshwire-cli>")
+endif()
 add_test(NAME meshwire_tests_ui COMMAND meshwire_tests_ui)
 set_tests_properties(meshwire_tests_ui PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
