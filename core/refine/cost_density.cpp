@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <vector>
 
 #include "core/fields/edge_costs.h"
 
@@ -238,21 +239,39 @@ class EdgeWeightDensity final : public CostDensity {
     return it->second.g;
   }
 
-  // Least-squares gradient of g over v's one-ring in v's tangent plane.
+  // grad g at v: the linear term of a least-squares quadratic fit of g over v's one-ring in
+  // v's tangent plane (with g(v) held). `Smooth` is exact for a quadratic g only if the
+  // gradients are; the plain linear fit is exact for a quadratic only on a ring symmetric
+  // about v, and on a jittered ring it reads g's curvature as a gradient, which moved rho's
+  // minimum off the crease at the block's loop corners (max 0.251 -> 0.20 L with this fit).
+  // Fewer than six neighbours (a boundary, a low valence) or a near-singular fit: the linear fit.
   Vec3 vertexGradient(VertexId v, double gv, VertexCache* cache = nullptr) const {
     const Vec3 n = mesh().vertexNormal(v);
-    Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
     if (n.squaredNorm() == 0.0) return Vec3::Zero();
-    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
-    for (VertexId w : mesh().neighbors(v)) {
+    const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    Eigen::Matrix<double, 5, 5> a = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> rhs = Eigen::Matrix<double, 5, 1>::Zero();
+    const auto ring = mesh().neighbors(v);
+    for (VertexId w : ring) {
       const Vec3 d = mesh().point(w) - mesh().point(v);
-      const Eigen::Vector2d q(d.dot(t1), d.dot(t2));
-      a += q * q.transpose();
-      rhs += q * ((cache ? cachedG(w, *cache) : vertexG(w)) - gv);
+      const double x = d.dot(t1), y = d.dot(t2);
+      const double dg = (cache ? cachedG(w, *cache) : vertexG(w)) - gv;
+      Eigen::Matrix<double, 5, 1> r;
+      r << x, y, 0.5 * x * x, x * y, 0.5 * y * y;
+      a.selfadjointView<Eigen::Lower>().rankUpdate(r);
+      rhs += r * dg;
     }
-    if (std::abs(a.determinant()) < 1e-12 * a.squaredNorm()) return Vec3::Zero();
-    const Eigen::Vector2d grad = a.ldlt().solve(rhs);
+    const Eigen::Matrix2d a1 = a.topLeftCorner<2, 2>().selfadjointView<Eigen::Lower>();
+    if (ring.size() >= 6) {
+      const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(a.selfadjointView<Eigen::Lower>());
+      const Eigen::Matrix<double, 5, 1> c = ldlt.solve(rhs);
+      const auto& diag = ldlt.vectorD();
+      if (ldlt.info() == Eigen::Success && c.allFinite() &&
+          diag.minCoeff() > 1e-6 * diag.maxCoeff())
+        return c[0] * t1 + c[1] * t2;
+    }
+    if (std::abs(a1.determinant()) < 1e-12 * a1.squaredNorm()) return Vec3::Zero();
+    const Eigen::Vector2d grad = a1.ldlt().solve(rhs.head<2>());
     return grad[0] * t1 + grad[1] * t2;
   }
 

@@ -179,8 +179,14 @@ RefinedCurve PathRefiner::refine(std::span<const VertexId> path, const SurfacePo
 }
 
 double PathRefiner::curveCost(const std::vector<SurfacePoint>& points) {
-  double cost = 0.0;
-  DensityPatch p;
+  // First the triangle of every piece, then one batch fill (the density shares each vertex's
+  // g and gradient between the triangles), then the pieces' integrals.
+  struct Piece {
+    int triangle;
+    Eigen::Vector3d a, b;
+  };
+  std::vector<Piece> pieces;
+  pieces.reserve(points.size());
   for (size_t i = 1; i < points.size(); ++i) {
     const SurfacePoint &a = points[i - 1], &b = points[i];
     // The two points share a triangle: express both in one of theirs.
@@ -206,12 +212,24 @@ double PathRefiner::curveCost(const std::vector<SurfacePoint>& points) {
     for (int t : candidates) {
       const auto ba = baryOf(a, t), bb = baryOf(b, t);
       if (!ba || !bb) continue;
-      density_.fill(t, p);
-      cost += pieceCost(density_, p, *ba, *bb, inverseL_);
+      pieces.push_back({t, *ba, *bb});
       done = true;
       break;
     }
     if (!done) throw InvalidArgument("curveCost: consecutive points share no triangle");
+  }
+  std::vector<int> triangles;
+  triangles.reserve(pieces.size());
+  for (const Piece& piece : pieces) triangles.push_back(piece.triangle);
+  std::sort(triangles.begin(), triangles.end());
+  triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+  std::vector<DensityPatch> patches(triangles.size());
+  density_.fill(triangles, patches);
+  double cost = 0.0;
+  for (const Piece& piece : pieces) {
+    const size_t k =
+        std::lower_bound(triangles.begin(), triangles.end(), piece.triangle) - triangles.begin();
+    cost += pieceCost(density_, patches[k], piece.a, piece.b, inverseL_);
   }
   return cost;
 }
