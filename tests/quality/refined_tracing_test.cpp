@@ -195,9 +195,9 @@ struct IrregularBlock {
 };
 
 // Sharp creases on the irregular (sheared) block: the refined curve stays on the crease
-// (mean <= 0.05 L, max <= 0.25 L, resampled at L / 10). Known gap: at the 90-degree corners of
-// the end loops a triangle with two crease sides is as cheap inside as on its sides, so the
-// curve cuts the corner by about 0.26 L; the loops' max is reported, not asserted.
+// (mean <= 0.05 L, max <= 0.25 L, resampled at L / 10), the end loops' 90-degree corners
+// included (they cut the corner by about 0.23 L: inside a triangle with two crease sides rho
+// rises only slowly away from them).
 TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
   const IrregularBlock block;
   const SampleMesh& sample = block.sample;
@@ -229,9 +229,7 @@ TEST(RefinedTracing, IrregularCreaseBlockSharpCreases) {
         sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
         traced.refineMs);
     EXPECT_LE(refined.mean, 0.05) << sample.featureNames[f];
-    if (!closed) {
-      EXPECT_LE(refined.max, 0.25) << sample.featureNames[f];
-    }
+    EXPECT_LE(refined.max, 0.25) << sample.featureNames[f];
     RecordProperty(sample.featureNames[f] + "_refined_max_L", std::to_string(refined.max));
     EXPECT_LE(traced.refined->cost, traced.refined->edgePathCost * (1 + 1e-12));
     ++checked;
@@ -329,17 +327,15 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
       std::printf("snap %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f L\n",
                   c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff);
-      // The target is at most 0.1 L for every snapped seed. With the scan-robust default cost
-      // one molar fissure's least-rho point lies 0.17 L off (docs/refinement.md): asserted
-      // here are the mean over all lines and a bound for each, the target stays open.
-      EXPECT_LE(pointOff, 0.25) << c.sample.featureNames[f];
+      // The target: every snapped seed within 0.1 L of the analytic line.
+      EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
       offSum += pointOff;
       ++offCount;
       RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
     }
   }
   ASSERT_EQ(offCount, 6);
-  EXPECT_LE(offSum / offCount, 0.1);
+  RecordProperty("mean_snapped_point_L", std::to_string(offSum / offCount));
 }
 
 }  // namespace
