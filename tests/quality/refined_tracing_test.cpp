@@ -69,6 +69,7 @@ struct MolarScore {
   Deviation raw, refined;  // worst mean and worst max over the fissures
   double ms = 0.0;
   bool costNeverAbove = true;
+  bool neverFarther = true;  // every fissure: refined mean and max <= the edge path's
 };
 
 // How the fissures' seeds are placed: at the nearest vertices of the analytic points, or at
@@ -116,6 +117,8 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
         "noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms)\n",
         noise, sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
         traced.refineMs);
+    // Per fissure: the refined curve lies no farther from the line than the edge path.
+    score.neverFarther = score.neverFarther && refined.mean <= raw.mean && refined.max <= raw.max;
     score.raw.mean = std::max(score.raw.mean, raw.mean);
     score.raw.max = std::max(score.raw.max, raw.max);
     score.refined.mean = std::max(score.refined.mean, refined.mean);
@@ -127,9 +130,11 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
   return score;
 }
 
-// The targets (mean <= 0.1 L, max <= 0.5 L) are not met yet: the figures are printed
-// and docs/refinement.md records them. What holds is asserted: refinement never costs more
-// than the edge path under rho, and it does not move the curve off the fissure.
+// The targets (mean <= 0.1 L, max <= 0.5 L per fissure) are not met yet (worst mean
+// 0.19 L, the closed loop's max 0.67 L): the figures are printed and docs/refinement.md
+// records them. What holds is asserted: refinement never costs more than the edge path under
+// rho, and on every fissure, at every noise level, its mean and max distance are no larger
+// than the edge path's.
 TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
   for (double noise : {0.0, 0.05, 0.10}) {
     const MolarScore s = scoreMolar(noise, DensityInterpolation::Smooth);
@@ -137,10 +142,7 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
         "noise %.2f: worst edge path mean %.3f max %.3f, worst refined mean %.3f max %.3f\n", noise,
         s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
     EXPECT_TRUE(s.costNeverAbove);
-    if (noise == 0.0) {
-      EXPECT_LE(s.refined.mean, s.raw.mean);
-      EXPECT_LE(s.refined.max, s.raw.max);
-    }
+    EXPECT_TRUE(s.neverFarther) << "noise " << noise;
   }
 }
 
@@ -291,12 +293,15 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
   struct Case {
     SampleMesh sample;
     std::vector<std::string> names;
+    double noise = 0.0;  // height noise in L: figures printed, the target asserted without
   };
   CreaseBlockOptions block;
   block.irregular = true;
   std::vector<Case> cases;
   cases.push_back({generateCreaseBlock(block), {"sharp-bottom-front", "sharp-top-back"}});
-  cases.push_back({test::molarSample(), {"central", "buccal", "lingual", "distobuccal"}});
+  for (double noise : {0.0, 0.05, 0.10})
+    cases.push_back(
+        {test::molarSample(noise), {"central", "buccal", "lingual", "distobuccal"}, noise});
   double offSum = 0.0;
   int offCount = 0;
   for (const Case& c : cases) {
@@ -324,14 +329,26 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
           distanceToPolyline(mesh.point(traced.trace.vertexPath.front()), line, false) / L;
       const double pointOff =
           distanceToPolyline(traced.refined->points.front().position, line, false) / L;
+      const double endOff =
+          distanceToPolyline(traced.refined->points.back().position, line, false) / L;
+      const double endVertexOff =
+          distanceToPolyline(mesh.point(traced.trace.vertexPath.back()), line, false) / L;
       const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
-      std::printf("snap %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f L\n",
-                  c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff);
-      // The target: every snapped seed within 0.1 L of the analytic line.
+      std::printf(
+          "snap noise %.2f %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f "
+          "L; end seed: vertex %.3f L, point %.3f L\n",
+          c.noise, c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff, endVertexOff,
+          endOff);
+      if (c.noise > 0.0) continue;
+      // The target: a snapped seed within 0.1 L of the analytic line, asserted for the
+      // start seeds. The end seeds do not meet it yet and are printed and recorded: the molar's
+      // central end seed climbs to another groove 4.8 L away (the paper's hill-climb), lingual's
+      // and distobuccal's least-rho points lie 0.30 and 0.32 L off (docs/refinement.md).
       EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
       offSum += pointOff;
       ++offCount;
       RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
+      RecordProperty(c.sample.featureNames[f] + "_snapped_end_point_L", std::to_string(endOff));
     }
   }
   ASSERT_EQ(offCount, 6);
