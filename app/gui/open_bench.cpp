@@ -9,6 +9,7 @@
 
 #include "core/wrap/feature_path.h"
 #include "ui/app/app_controller.h"
+#include "ui/view/cell_pick.h"
 #include "ui/view/vtk_view_widget.h"
 #include "ui/window/main_window.h"
 
@@ -35,6 +36,9 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
     return out;
   }
   out["fields_ready_ms"] = since();
+  // A user's first hover picks the surface: the locator (built on its own thread) counts.
+  controller.window()->picker()->waitUntilReady();
+  out["locator_ready_ms"] = since();
   ui::Document& doc = controller.document();
   // Livewire: the hover's path runs from the seed to the cursor whatever the distance (a
   // livelane path stops at its window).

@@ -111,6 +111,36 @@ class SurfacePickerTest : public QObject {
     QCOMPARE(picker.locatorBuilds(), 2);
   }
 
+  void backgroundBuildPicksTheSameOnceReady() {
+    // The locator built on its own thread (the GUI's open) gives the picks of one built at
+    // once; while it runs, picks find nothing rather than block.
+    const int cx = view_->renderWindow()->GetSize()[0] / 2;
+    const int cy = view_->renderWindow()->GetSize()[1] / 2;
+    SurfacePicker direct;
+    direct.setMesh(mesh_, actor_);
+    SurfacePicker background;
+    background.setMesh(mesh_, actor_, /*background=*/true);
+    const auto early = background.pick(cx, cy, view_->renderer());
+    QVERIFY(!early.has_value() || background.ready());
+    background.waitUntilReady();
+    QVERIFY(background.ready());
+    QCOMPARE(background.locatorBuilds(), 1);
+    for (int i = -20; i <= 20; i += 4) {
+      const auto a = direct.pick(cx + i, cy - i, view_->renderer());
+      const auto b = background.pick(cx + i, cy - i, view_->renderer());
+      QCOMPARE(a.has_value(), b.has_value());
+      if (a) {
+        QCOMPARE(b->cellId, a->cellId);
+        QCOMPARE(b->vertexId, a->vertexId);
+      }
+    }
+    QCOMPARE(background.locatorBuilds(), 1);
+    // Setting the same mesh again (in the background) does not rebuild it.
+    background.setMesh(mesh_, actor_, true);
+    background.waitUntilReady();
+    QVERIFY(background.pick(cx, cy, view_->renderer()).has_value());
+  }
+
   void otherActorsDoNotHideTheMesh() {
     // A second sphere in front of the mesh (a cursor marker, say) is not pickable through
     // the pick list: the mesh under it is still found.

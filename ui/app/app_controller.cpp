@@ -26,6 +26,7 @@
 #include "ui/panels/pipeline_panel.h"
 #include "ui/panels/tools_panel.h"
 #include "ui/session/session_file.h"
+#include "ui/view/cell_pick.h"
 #include "ui/view/vtk_view_widget.h"
 #include "ui/window/main_window.h"
 #include "vtkfilters/polydata_convert.h"
@@ -191,7 +192,10 @@ vtkSmartPointer<vtkPolyData> AppController::readMeshFile(const QString& path) {
 
 bool AppController::openMesh(const QString& path, bool synchronous) {
   if (!window_->openFile(path)) return false;
-  if (synchronous) waitForFields();
+  if (synchronous) {
+    waitForFields();
+    window_->picker()->waitUntilReady();
+  }
   return true;
 }
 

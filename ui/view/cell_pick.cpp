@@ -37,9 +37,14 @@ SurfacePicker::SurfacePicker()
   picker_->AddLocator(locator_);
 }
 
-SurfacePicker::~SurfacePicker() = default;
+SurfacePicker::~SurfacePicker() { waitUntilReady(); }
 
-void SurfacePicker::setMesh(vtkPolyData* mesh, vtkProp3D* actor) {
+void SurfacePicker::waitUntilReady() {
+  if (builder_.joinable()) builder_.join();
+}
+
+void SurfacePicker::setMesh(vtkPolyData* mesh, vtkProp3D* actor, bool background) {
+  waitUntilReady();  // a build still running reads the previous mesh
   mesh_ = mesh;
   actor_ = actor;
   picker_->InitializePickList();
@@ -49,34 +54,54 @@ void SurfacePicker::setMesh(vtkPolyData* mesh, vtkProp3D* actor) {
   } else {
     picker_->PickFromListOff();
   }
-  rebuildIfStale();
+  if (!background || mesh == nullptr || mesh->GetNumberOfCells() == 0 || !stale()) {
+    rebuildIfStale();
+    return;
+  }
+  // What the build would compute lazily and the renderer reads too (the bounds, the cell map)
+  // is computed here first, so the two threads only read the geometry.
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  mesh->BuildCells();
+  building_ = true;
+  builder_ = std::thread([this, keep = vtkSmartPointer<vtkPolyData>(mesh)] {
+    build(keep);
+    building_ = false;
+  });
 }
 
 vtkPolyData* SurfacePicker::mesh() const { return mesh_; }
 vtkCellPicker* SurfacePicker::picker() const { return picker_; }
 
-void SurfacePicker::rebuildIfStale() {
-  if (mesh_ == nullptr || mesh_->GetNumberOfCells() == 0) {
-    return;
-  }
+bool SurfacePicker::stale() const {
   const vtkMTimeType pointsTime =
       mesh_->GetPoints() != nullptr ? mesh_->GetPoints()->GetMTime() : 0;
-  const vtkMTimeType cells = cellsTime(mesh_);
-  if (builtMesh_ == mesh_.Get() && pointsTime == builtPointsTime_ && cells == builtCellsTime_) {
+  return !(builtMesh_ == mesh_.Get() && pointsTime == builtPointsTime_ &&
+           cellsTime(mesh_) == builtCellsTime_);
+}
+
+void SurfacePicker::rebuildIfStale() {
+  if (mesh_ == nullptr || mesh_->GetNumberOfCells() == 0 || !stale()) {
     return;
   }
-  locator_->SetDataSet(mesh_);
+  build(mesh_);
+}
+
+void SurfacePicker::build(vtkPolyData* mesh) {
+  locator_->SetDataSet(mesh);
   locator_->BuildLocator();
-  builtMesh_ = mesh_.Get();
-  builtPointsTime_ = pointsTime;
-  builtCellsTime_ = cells;
+  builtMesh_ = mesh;
+  builtPointsTime_ = mesh->GetPoints() != nullptr ? mesh->GetPoints()->GetMTime() : 0;
+  builtCellsTime_ = cellsTime(mesh);
   ++builds_;
 }
 
 std::optional<PickResult> SurfacePicker::pick(int displayX, int displayY, vtkRenderer* renderer) {
-  if (mesh_ == nullptr || renderer == nullptr || mesh_->GetNumberOfCells() == 0) {
+  if (mesh_ == nullptr || renderer == nullptr || mesh_->GetNumberOfCells() == 0 ||
+      building_.load()) {
     return std::nullopt;
   }
+  waitUntilReady();  // the build is done: collect its thread
   rebuildIfStale();
   if (picker_->Pick(displayX, displayY, 0.0, renderer) == 0) {
     return std::nullopt;

@@ -7,7 +7,9 @@
 #include <vtkType.h>
 
 #include <array>
+#include <atomic>
 #include <optional>
+#include <thread>
 
 class vtkCellPicker;
 class vtkPolyData;
@@ -38,9 +40,16 @@ class SurfacePicker {
 
   // The mesh to pick and, optionally, the actor showing it (then only that actor is picked,
   // so markers and lines drawn over the mesh never hide it). The locator is rebuilt only when
-  // the mesh, its points or its cells changed since the last build.
-  void setMesh(vtkPolyData* mesh, vtkProp3D* actor = nullptr);
+  // the mesh, its points or its cells changed since the last build. `background`: the build
+  // runs on a thread of its own (a scan's takes a few hundred ms) while the mesh is shown;
+  // pick() finds nothing until it is done. The mesh's geometry must not change meanwhile
+  // (its point arrays may: the fields are added to them).
+  void setMesh(vtkPolyData* mesh, vtkProp3D* actor = nullptr, bool background = false);
   vtkPolyData* mesh() const;
+  // False while a background build runs.
+  bool ready() const { return !building_.load(); }
+  // Blocks until a background build is done (scripted runs and tests pick at once).
+  void waitUntilReady();
 
   // Display coordinates are VTK's: device pixels, origin bottom-left. Empty when the ray misses
   // the mesh.
@@ -52,7 +61,9 @@ class SurfacePicker {
   vtkCellPicker* picker() const;
 
  private:
+  bool stale() const;  // mesh_ set and non-empty
   void rebuildIfStale();
+  void build(vtkPolyData* mesh);
 
   vtkSmartPointer<vtkCellPicker> picker_;
   vtkSmartPointer<vtkStaticCellLocator> locator_;
@@ -62,6 +73,8 @@ class SurfacePicker {
   vtkMTimeType builtCellsTime_ = 0;
   vtkPolyData* builtMesh_ = nullptr;
   int builds_ = 0;
+  std::thread builder_;
+  std::atomic<bool> building_{false};
 };
 
 }  // namespace meshwire::ui

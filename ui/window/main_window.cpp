@@ -213,7 +213,7 @@ void MainWindow::loadPolyData(vtkPolyData* mesh, const QString& colorArray) {
   mesh_ = mesh;
   mapper_->SetInputData(mesh);
   actor_->SetVisibility(mesh != nullptr);
-  picker_->setMesh(mesh, actor_);
+  picker_->setMesh(mesh, actor_, /*background=*/true);
   rebuildColorMenu();
   setColorArray(colorArray);
   if (mesh != nullptr) {
