@@ -232,21 +232,32 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   }
   const std::vector<float>& vertexTerm = scaledBac.empty() ? bac : scaledBac;
 
-  // One pass per vertex: eq. 5 (for MAX_COST) and, except for `paper`, W.
+  // One pass per vertex: W, and for `paper` eq. 5 with MAX_COST. Only `paper` reads eq. 5
+  // here: skipping it elsewhere (the strongest neighbour's search and a cosine per edge) took
+  // a third of the weights pass of the default mode.
+  const bool paper = mode == CostMode::Paper;
   SharedMax maxCost;
   parallelFor(n, [&](int begin, int end) {
     float chunkMax = -std::numeric_limits<float>::infinity();
     for (VertexId u = begin; u < end; ++u) {
       const Vec3& pu = mesh.point(u);
-      const Vec3 a = strongestDirection(mesh, bac, u);
-      const double aNorm = a.norm();
+      if (paper) {
+        const Vec3 a = strongestDirection(mesh, bac, u);
+        const double aNorm = a.norm();
+        for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+          const VertexId v = mesh.edgeTarget(e);
+          const Vec3 b = mesh.point(v) - pu;
+          const float cost = eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a,
+                                 aNorm, b, b.norm());
+          chunkMax = std::max(chunkMax, cost);
+          weight[e] = cost;
+        }
+        continue;
+      }
       for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
         const VertexId v = mesh.edgeTarget(e);
         const Vec3 b = mesh.point(v) - pu;
         const double bNorm = b.norm();
-        const float cost =
-            eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a, aNorm, b, bNorm);
-        chunkMax = std::max(chunkMax, cost);
         const double length = bNorm / L;
         const double paint =
             color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
@@ -261,14 +272,12 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
             w *= 1.0 + kCrossing * 0.5 * (vertexTerm[u] * cu * cu + vertexTerm[v] * cv * cv);
           }
           weight[e] = static_cast<float>(w + lambda * length);
-        } else {
-          weight[e] = cost;
         }
       }
     }
-    maxCost.offer(chunkMax);
+    if (paper) maxCost.offer(chunkMax);
   });
-  out.maxCost = mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
+  out.maxCost = paper && mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
   phases.mark("costs: weights");
   if (mode == CostMode::Paper) {
     const float maxValue = out.maxCost;

@@ -15,7 +15,9 @@ namespace meshwire::core {
 struct EdgeCosts {
   std::vector<uint8_t> featureMask;  // fz per vertex
   std::vector<float> weight;         // W per directed edge, for the chosen mode
-  float maxCost = 0.0f;              // MAX_COST: the largest eq. 5 cost over all edges
+  // MAX_COST, the largest eq. 5 cost over all edges, in `paper` mode (its weights and its
+  // refinement density read it); 0 in the other modes, which never evaluate eq. 5 per edge.
+  float maxCost = 0.0f;
 };
 
 // fd(u, v) for the directed edge e = u -> v (o = u's neighbour of largest BAC, lowest id).
@@ -24,11 +26,11 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // The neighbour of u with the largest BAC, lowest id on ties; -1 for an isolated vertex.
 VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, VertexId u);
 
-// The weights, the feature mask and MAX_COST. Eq. 5 itself is not stored (24 bytes a vertex
-// on a scan): edgeCost() and edgeCostArray() evaluate it where it is read. The default mode's
-// dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one pass.
-// `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode only).
-// `colorField` is the per-vertex colour edge field (colorEdgeField) when options.colorWeight
+// The weights, the feature mask and (`paper` only) MAX_COST. Eq. 5 itself is not stored (24 bytes a
+// vertex on a scan): edgeCost() and edgeCostArray() evaluate it where it is read. The default
+// mode's dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one
+// pass. `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode
+// only). `colorField` is the per-vertex colour edge field (colorEdgeField) when options.colorWeight
 // is on; it adds colorWeight times its endpoints' mean to an edge's strength (symmetric).
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                            const CostOptions& options, std::span<const Vec3> faceNormals = {},

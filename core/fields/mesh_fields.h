@@ -25,7 +25,9 @@ struct FieldSet : Eq5Weights {       // the eq. 5 weights the fields were comput
   // weights below; a caller may fill it to impose its own costs (snapping then reads it).
   std::vector<float> cost;
   std::vector<float> weight;  // wrapping weight W per directed edge (the chosen --cost)
-  float maxCost = 0.0f;       // the largest eq. 5 cost over all edges
+  // MAX_COST, the largest eq. 5 cost over all edges, in `paper` mode (its weights and its
+  // refinement density read it); 0 in the other modes, which never evaluate eq. 5 per edge.
+  float maxCost = 0.0f;
   // Snapping potential F(v) = wz fz(v) + wg fg(v) (ALGORITHMS.md section 4).
   float potential(VertexId v) const;
 };
