@@ -88,15 +88,28 @@ void ShortestPathTree::grow(VertexId target) {
   }
 }
 
-// A quarter to one mean weight worked equally well on the bunny at every size (measured);
-// half of the mean of a strided sample of the weights costs microseconds once per array.
+// Delta-stepping re-scans a vertex when an edge lighter than the width improves it inside
+// its bucket. The robust default costs make crease edges 1/16 of a typical edge, so half
+// the mean weight (the former width) let crease bands be re-scanned again and again (603k
+// bunny: 201k re-scans, 1.31M pushes). The 10th percentile of a strided sample keeps the
+// light edges few (8.6k re-scans, 1.06M pushes: Dijkstra's own count is 1.05M); a sixty-
+// fourth of the mean bounds the bucket count when most weights are tiny.
 float ShortestPathTree::bucketWidth() {
   if (weights_.data() == widthWeights_ && weights_.size() == widthWeightCount_) return width_;
   const size_t stride = std::max<size_t>(1, weights_.size() / 4096);
+  sample_.clear();
   double sum = 0.0;
-  size_t count = 0;
-  for (size_t e = 0; e < weights_.size(); e += stride, ++count) sum += weights_[e];
-  const double width = count > 0 ? 0.5 * sum / static_cast<double>(count) : 1.0;
+  for (size_t e = 0; e < weights_.size(); e += stride) {
+    sample_.push_back(weights_[e]);
+    sum += weights_[e];
+  }
+  double width = 1.0;
+  if (!sample_.empty()) {
+    const auto at =
+        sample_.begin() + static_cast<long>(0.1 * static_cast<double>(sample_.size() - 1));
+    std::nth_element(sample_.begin(), at, sample_.end());
+    width = std::max<double>(*at, sum / static_cast<double>(sample_.size()) / 64.0);
+  }
   width_ = width > 1e-30 && width < 1e30 ? static_cast<float>(width) : 1.0f;
   widthWeights_ = weights_.data();
   widthWeightCount_ = weights_.size();

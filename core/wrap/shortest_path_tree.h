@@ -116,6 +116,7 @@ class ShortestPathTree {
   const float* widthWeights_ = nullptr;
   size_t widthWeightCount_ = 0;
   float width_ = 1.0f;
+  std::vector<float> sample_;
   std::span<const float> weights_;
   std::optional<SphereWindow> window_;
   std::span<const uint8_t> blocked_;
