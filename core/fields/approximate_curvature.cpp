@@ -245,12 +245,18 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
       const auto faces = mesh.ringFaces(v);
       const int k = static_cast<int>(faces.size());
       if (!mesh.isNonManifoldVertex(v)) {
-        // Consecutive linked ring faces (v, a, b) and (v, b, c) share the edge v -> b.
+        // Consecutive linked ring faces (v, a, b) and (v, b, c) share the edge v -> b. The CSR
+        // edges follow the ring (mesh.h), so v -> b is nearly always edge i + 1: checking it
+        // first skips most of the edge searches.
+        const EdgeId first = mesh.edgeBegin(v);
+        const int valence = mesh.valence(v);
         for (int i = 0; i < k; ++i) {
           if (!mesh.ringFaceLinked(v, i)) continue;
           const Triangle& t = mesh.triangle(faces[i]);
           const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-          const EdgeId e = mesh.findEdge(v, t[(c + 2) % 3]);
+          const VertexId b = t[(c + 2) % 3];
+          EdgeId e = first + (i + 1) % valence;
+          if (mesh.edgeTarget(e) != b) e = mesh.findEdge(v, b);
           term[e] = static_cast<float>(
               faceTerm(normals[faces[i]], normals[faces[(i + 1) % k]], orientable));
         }

@@ -78,11 +78,19 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // the edges beside it (measured: README, "Choosing the default cost"). The blurred vertex
 // field keeps a quarter so smooth fissures, whose bending is spread over several edges,
 // still attract the path.
-double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,
-                     double paint) {
+namespace {
+// defaultWeight's body, inlined into the weights pass (a call per directed edge otherwise).
+inline double defaultWeightInline(double lengthInL, double edgeStrength, double bacU, double bacV,
+                                  double paint) {
   const double strength = 0.75 * edgeStrength + 0.25 * 0.5 * (bacU + bacV) + paint;
   const double s = strength + kStrengthFloor;
   return lengthInL / (s * s);
+}
+}  // namespace
+
+double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,
+                     double paint) {
+  return defaultWeightInline(lengthInL, edgeStrength, bacU, bacV, paint);
 }
 
 void storeCosts(FieldSet& fields, EdgeCosts costs, const CostOptions& options) {
@@ -265,7 +273,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
           weight[e] = static_cast<float>(length / ((1.0 + paint) * (1.0 + paint)));
         } else if (isEdgeFamily(mode)) {
           const double edgeTerm = std::min(1.0, weight[e] * inverseEdgeTerm);
-          double w = defaultWeight(length, edgeTerm, vertexTerm[u], vertexTerm[v], paint);
+          double w = defaultWeightInline(length, edgeTerm, vertexTerm[u], vertexTerm[v], paint);
           if (!across.empty() && bNorm > 0.0) {  // Aniso: symmetric, cos^2 at both ends
             const Eigen::Vector3f unit = (b / bNorm).cast<float>();
             const double cu = unit.dot(across[u]), cv = unit.dot(across[v]);
