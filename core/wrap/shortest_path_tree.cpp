@@ -92,8 +92,9 @@ void ShortestPathTree::grow(VertexId target) {
 // its bucket. The robust default costs make crease edges 1/16 of a typical edge, so half
 // the mean weight (the former width) let crease bands be re-scanned again and again (603k
 // bunny: 201k re-scans, 1.31M pushes). The 10th percentile of a strided sample keeps the
-// light edges few (8.6k re-scans, 1.06M pushes: Dijkstra's own count is 1.05M); a sixty-
-// fourth of the mean bounds the bucket count when most weights are tiny.
+// light edges few (8.6k re-scans, 1.06M pushes: Dijkstra's own count is 1.05M). A sixteenth
+// of the mean (about the same width on the bunny, whose 10th percentile is 1/18 of the mean)
+// bounds the bucket headers at 8 times the former count when most weights are tiny.
 float ShortestPathTree::bucketWidth() {
   if (weights_.data() == widthWeights_ && weights_.size() == widthWeightCount_) return width_;
   const size_t stride = std::max<size_t>(1, weights_.size() / 4096);
@@ -108,7 +109,7 @@ float ShortestPathTree::bucketWidth() {
     const auto at =
         sample_.begin() + static_cast<long>(0.1 * static_cast<double>(sample_.size() - 1));
     std::nth_element(sample_.begin(), at, sample_.end());
-    width = std::max<double>(*at, sum / static_cast<double>(sample_.size()) / 64.0);
+    width = std::max<double>(*at, sum / static_cast<double>(sample_.size()) / 16.0);
   }
   width_ = width > 1e-30 && width < 1e30 ? static_cast<float>(width) : 1.0f;
   widthWeights_ = weights_.data();
