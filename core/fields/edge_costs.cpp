@@ -78,11 +78,19 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // the edges beside it (measured: README, "Choosing the default cost"). The blurred vertex
 // field keeps a quarter so smooth fissures, whose bending is spread over several edges,
 // still attract the path.
-double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,
-                     double paint) {
+namespace {
+// defaultWeight's body, inlined into the weights pass (a call per directed edge otherwise).
+inline double defaultWeightInline(double lengthInL, double edgeStrength, double bacU, double bacV,
+                                  double paint) {
   const double strength = 0.75 * edgeStrength + 0.25 * 0.5 * (bacU + bacV) + paint;
   const double s = strength + kStrengthFloor;
   return lengthInL / (s * s);
+}
+}  // namespace
+
+double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,
+                     double paint) {
+  return defaultWeightInline(lengthInL, edgeStrength, bacU, bacV, paint);
 }
 
 void storeCosts(FieldSet& fields, EdgeCosts costs, const CostOptions& options) {
@@ -232,21 +240,32 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   }
   const std::vector<float>& vertexTerm = scaledBac.empty() ? bac : scaledBac;
 
-  // One pass per vertex: eq. 5 (for MAX_COST) and, except for `paper`, W.
+  // One pass per vertex: W, and for `paper` eq. 5 with MAX_COST. Only `paper` reads eq. 5
+  // here: skipping it elsewhere (the strongest neighbour's search and a cosine per edge) took
+  // a third of the weights pass of the default mode.
+  const bool paper = mode == CostMode::Paper;
   SharedMax maxCost;
   parallelFor(n, [&](int begin, int end) {
     float chunkMax = -std::numeric_limits<float>::infinity();
     for (VertexId u = begin; u < end; ++u) {
       const Vec3& pu = mesh.point(u);
-      const Vec3 a = strongestDirection(mesh, bac, u);
-      const double aNorm = a.norm();
+      if (paper) {
+        const Vec3 a = strongestDirection(mesh, bac, u);
+        const double aNorm = a.norm();
+        for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+          const VertexId v = mesh.edgeTarget(e);
+          const Vec3 b = mesh.point(v) - pu;
+          const float cost = eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a,
+                                 aNorm, b, b.norm());
+          chunkMax = std::max(chunkMax, cost);
+          weight[e] = cost;
+        }
+        continue;
+      }
       for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
         const VertexId v = mesh.edgeTarget(e);
         const Vec3 b = mesh.point(v) - pu;
         const double bNorm = b.norm();
-        const float cost =
-            eq5(options.wz, options.wd, options.wg, bac, out.featureMask, u, v, a, aNorm, b, bNorm);
-        chunkMax = std::max(chunkMax, cost);
         const double length = bNorm / L;
         const double paint =
             color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
@@ -254,21 +273,19 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
           weight[e] = static_cast<float>(length / ((1.0 + paint) * (1.0 + paint)));
         } else if (isEdgeFamily(mode)) {
           const double edgeTerm = std::min(1.0, weight[e] * inverseEdgeTerm);
-          double w = defaultWeight(length, edgeTerm, vertexTerm[u], vertexTerm[v], paint);
+          double w = defaultWeightInline(length, edgeTerm, vertexTerm[u], vertexTerm[v], paint);
           if (!across.empty() && bNorm > 0.0) {  // Aniso: symmetric, cos^2 at both ends
             const Eigen::Vector3f unit = (b / bNorm).cast<float>();
             const double cu = unit.dot(across[u]), cv = unit.dot(across[v]);
             w *= 1.0 + kCrossing * 0.5 * (vertexTerm[u] * cu * cu + vertexTerm[v] * cv * cv);
           }
           weight[e] = static_cast<float>(w + lambda * length);
-        } else {
-          weight[e] = cost;
         }
       }
     }
-    maxCost.offer(chunkMax);
+    if (paper) maxCost.offer(chunkMax);
   });
-  out.maxCost = mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
+  out.maxCost = paper && mesh.directedEdgeCount() > 0 ? maxCost.value() : 0.0f;
   phases.mark("costs: weights");
   if (mode == CostMode::Paper) {
     const float maxValue = out.maxCost;
