@@ -197,22 +197,36 @@ FileGeometry readWithVtk(const std::string& path, vtkSmartPointer<Reader> reader
 
 }  // namespace
 
-core::LoadedMesh readMesh(const std::string& path) {
-  if (core::io::isNativeFormat(path)) return core::io::readNativeMesh(path);
+namespace {
+
+// VTP or legacy VTK geometry through VTK's reader, after the pre-flight checks.
+FileGeometry readVtkGeometry(const std::string& path) {
   const uint64_t size = core::io::checkReadableFile(path);
   const std::string ext = core::io::lowerExtension(path);
-  FileGeometry geometry;
   if (ext == ".vtp") {
     core::io::validateVtp(path, size);
-    geometry = readWithVtk(path, vtkSmartPointer<vtkXMLPolyDataReader>::New());
-  } else if (ext == ".vtk") {
-    core::io::validateLegacyVtk(path, size);
-    geometry = readWithVtk(path, vtkSmartPointer<vtkPolyDataReader>::New());
-  } else {
-    throw core::InvalidMesh(path + ": unknown mesh format '" + ext +
-                            "' (expected .off, .obj, .stl, .ply, .vtp or .vtk)");
+    return readWithVtk(path, vtkSmartPointer<vtkXMLPolyDataReader>::New());
   }
-  return buildLoadedMesh(path, std::move(geometry));
+  if (ext == ".vtk") {
+    core::io::validateLegacyVtk(path, size);
+    return readWithVtk(path, vtkSmartPointer<vtkPolyDataReader>::New());
+  }
+  throw core::InvalidMesh(path + ": unknown mesh format '" + ext +
+                          "' (expected .off, .obj, .stl, .ply, .vtp or .vtk)");
+}
+
+}  // namespace
+
+core::LoadedMesh readMesh(const std::string& path) {
+  if (core::io::isNativeFormat(path)) return core::io::readNativeMesh(path);
+  return buildLoadedMesh(path, readVtkGeometry(path));
+}
+
+core::io::LoadedSummary readMeshSummary(const std::string& path) {
+  if (core::io::isNativeFormat(path)) return core::io::readNativeSummary(path);
+  FileGeometry geometry = readVtkGeometry(path);
+  geometry.colors = {};  // info prints no colour
+  return core::io::buildLoadedSummary(path, std::move(geometry));
 }
 
 }  // namespace meshwire::vtk

@@ -24,4 +24,8 @@ using core::io::FileGeometry;
 // triangles). All VTK objects are released before returning.
 core::LoadedMesh readMesh(const std::string& path);
 
+// What `info` prints of readMesh(path) (the same figures, errors and messages), without
+// building the full mesh (core::io::buildLoadedSummary).
+core::io::LoadedSummary readMeshSummary(const std::string& path);
+
 }  // namespace meshwire::vtk

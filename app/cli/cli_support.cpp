@@ -1,11 +1,11 @@
 // Field options, id mapping, loading and JSON helpers shared by the meshwire-cli commands.
 #include "cli_support.h"
 
-#include "core/mesh/errors.h"
-#include "vtkfilters/read_mesh.h"
-
 #include <algorithm>
 #include <numeric>
+
+#include "core/mesh/errors.h"
+#include "vtkfilters/read_mesh.h"
 
 namespace meshwire::cli {
 
@@ -15,7 +15,8 @@ void FieldArgs::addTo(CLI::App& command) {
   command.add_option("--blur", blur, "blur: normalized|paper|none")->capture_default_str();
   command.add_option("--blur-rings", blurRings, "rings of the blur neighbourhood")
       ->capture_default_str();
-  command.add_option("--sigma", sigma, "blur sigma (overrides Table 1; units of L when normalized)");
+  command.add_option("--sigma", sigma,
+                     "blur sigma (overrides Table 1; units of L when normalized)");
   command.add_option("--sigma-table", sigmaTable, "Table 1 sigmas for k<=7, <=16, <=36, >36")
       ->delimiter(',')
       ->expected(4)
@@ -35,7 +36,8 @@ void FieldArgs::addTo(CLI::App& command) {
                   "attraction to painted lines (vertex colours), 0 = off")
       ->capture_default_str();
   command.add_option("--length-weight", lengthWeight, "additive edge-length term lambda");
-  auto* window = command.add_option("--window", this->window, "livelane window radius (model units)");
+  auto* window =
+      command.add_option("--window", this->window, "livelane window radius (model units)");
   command.add_option("--window-edges", windowEdges, "livelane window radius in L (default 8)")
       ->excludes(window);
 }
@@ -55,7 +57,8 @@ core::FieldOptions FieldArgs::toOptions() const {
       std::any_of(sigmaTable.begin(), sigmaTable.end(), [](double s) { return !(s > 0); }))
     throw CliError(kUsage, "--sigma-table takes four positive numbers");
   std::copy(sigmaTable.begin(), sigmaTable.end(), options.blur.sigmaTable.begin());
-  if (weights.size() != 3 || std::any_of(weights.begin(), weights.end(), [](double w) { return w < 0; }))
+  if (weights.size() != 3 ||
+      std::any_of(weights.begin(), weights.end(), [](double w) { return w < 0; }))
     throw CliError(kUsage, "--weights takes three non-negative numbers WZ,WD,WG");
   if (lengthWeight && *lengthWeight < 0) throw CliError(kUsage, "--length-weight must be >= 0");
   if (window && !(*window > 0)) throw CliError(kUsage, "--window must be positive");
@@ -80,6 +83,16 @@ double FieldArgs::windowRadius(const core::Mesh& mesh) const {
 core::LoadedMesh loadMesh(const std::string& path) {
   try {
     return vtk::readMesh(path);
+  } catch (const std::bad_alloc&) {
+    throw CliError(kBadMesh, path + ": not enough memory to load the mesh");
+  } catch (const std::exception& e) {
+    throw CliError(kBadMesh, e.what());
+  }
+}
+
+core::io::LoadedSummary loadMeshSummary(const std::string& path) {
+  try {
+    return vtk::readMeshSummary(path);
   } catch (const std::bad_alloc&) {
     throw CliError(kBadMesh, path + ": not enough memory to load the mesh");
   } catch (const std::exception& e) {

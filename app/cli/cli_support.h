@@ -2,16 +2,16 @@
 // computing command takes, file-id parsing and JSON output (ARCHITECTURE.md, CLI contract).
 #pragma once
 
-#include "core/fields/field_options.h"
-#include "core/mesh/loaded_mesh.h"
-
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "core/fields/field_options.h"
+#include "core/io/load_mesh.h"
+#include "core/mesh/loaded_mesh.h"
 
 namespace meshwire::cli {
 
@@ -34,7 +34,8 @@ struct FieldArgs {
   int blurRings = 1;
   std::optional<double> sigma;
   std::vector<double> sigmaTable = {0.85, 1.7, 2.5, 3.5};
-  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd, core::Eq5Weights{}.wg};
+  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd,
+                                 core::Eq5Weights{}.wg};
   double threshold = 0.75;
   std::string cost = "default";
   std::optional<double> lengthWeight;
@@ -50,6 +51,8 @@ struct FieldArgs {
 
 // Loads a mesh with readMesh; any failure becomes exit code 3 with the reader's message.
 core::LoadedMesh loadMesh(const std::string& path);
+// What `info` prints of loadMesh(path), without the full mesh (the same exit codes, messages).
+core::io::LoadedSummary loadMeshSummary(const std::string& path);
 
 // File id -> mesh vertex, exit code 2 when out of range.
 core::VertexId toVertex(const core::LoadedMesh& mesh, long long fileId, const std::string& what);

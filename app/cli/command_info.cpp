@@ -1,24 +1,25 @@
-// `meshwire-cli info MESH`: topology and size of a mesh as loaded (after merging).
+// `meshwire-cli info MESH`: topology and size of a mesh as loaded (after merging), computed
+// without building what only the other commands need (core/mesh/mesh_summary.h).
 #include "cli_support.h"
 #include "core/mesh/large_array.h"
 
 namespace meshwire::cli {
 
-nlohmann::json infoJson(const core::LoadedMesh& loaded) {
-  const core::Mesh& mesh = loaded.mesh;
-  const auto& box = mesh.bbox();
+nlohmann::json infoJson(const core::io::LoadedSummary& loaded) {
+  const core::MeshSummary& mesh = loaded.mesh;
+  const auto& box = mesh.bbox;
   return {{"schema", 1},
-          {"vertices", mesh.vertexCount()},
-          {"triangles", mesh.triangleCount()},
-          {"edges", mesh.undirectedEdgeCount()},
-          {"boundary_edges", mesh.boundaryEdgeCount()},
-          {"non_manifold_edges", mesh.nonManifoldEdgeCount()},
-          {"components", mesh.componentCount()},
-          {"isolated_vertices", mesh.isolatedVertexCount()},
-          {"mean_edge_length", mesh.meanEdgeLength()},
+          {"vertices", mesh.vertices},
+          {"triangles", mesh.triangles},
+          {"edges", mesh.edges},
+          {"boundary_edges", mesh.boundaryEdges},
+          {"non_manifold_edges", mesh.nonManifoldEdges},
+          {"components", mesh.components},
+          {"isolated_vertices", mesh.isolatedVertices},
+          {"mean_edge_length", mesh.meanEdgeLength},
           {"bbox", {box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()}},
-          {"file_vertices", loaded.vertexOfFileId.size()},
-          {"flipped_faces", mesh.flippedFaceCount()}};
+          {"file_vertices", loaded.fileVertices},
+          {"flipped_faces", mesh.flippedFaces}};
 }
 
 void registerInfo(CLI::App& app, CommandRunner& runner) {
@@ -27,11 +28,11 @@ void registerInfo(CLI::App& app, CommandRunner& runner) {
   command->add_option("MESH", *path, "mesh file (OFF, OBJ, PLY, STL, VTP, VTK)")->required();
   command->callback([&runner, path] {
     runner = [path] {
-      // `info` keeps nothing but the mesh, so the loader's freed arrays are better reused than
-      // unmapped and faulted in anew (commands that go on to fields keep glibc's default,
+      // `info` keeps nothing but the figures, so the loader's freed arrays are better reused
+      // than unmapped and faulted in anew (commands that go on to fields keep glibc's default,
       // which returns them: their peak stays lower that way).
       core::keepFreedMemoryInProcess();
-      return infoJson(loadMesh(*path));
+      return infoJson(loadMeshSummary(*path));
     };
   });
 }

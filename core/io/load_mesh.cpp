@@ -15,6 +15,7 @@
 #include "core/io/weld.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
+#include "core/mesh/mesh_summary.h"
 #include "core/mesh/parallel_for.h"
 #include "core/mesh/phase_timer.h"
 #include "core/mesh/vertex_order.h"
@@ -49,20 +50,16 @@ std::vector<Triangle> remapTriangles(const std::vector<Triangle>& triangles,
   return out;
 }
 
-}  // namespace
-
-LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
-                           bool mergedIdsAreFileIds) {
+// The merge and the vertex order come from one sort. Vertices follow a Morton curve: graph
+// neighbours then share cache lines, which makes the wrapping searches about 1.5x faster on
+// scans (the file-id maps follow). Frees the file's points and triangles as it goes.
+MeshGeometry mergeFileGeometry(const std::string& path, FileGeometry& geometry,
+                               MergedOrder& order) {
   const size_t n = geometry.points.size();
   if (n > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
     throw InvalidMesh(path + ": too many vertices (" + std::to_string(n) + ")");
-  LoadedMesh loaded;
-  loaded.path = path;
-  // The merge and the vertex order come from one sort. Vertices follow a Morton curve: graph
-  // neighbours then share cache lines, which makes the wrapping searches about 1.5x faster on
-  // scans (the file-id maps follow).
   PhaseTimer timer;
-  MergedOrder order = mergeInMortonOrder(geometry.points);
+  order = mergeInMortonOrder(geometry.points);
   timer.mark("merge+morton");
   std::vector<Vec3>().swap(geometry.points);
   MeshGeometry merged;
@@ -75,6 +72,18 @@ LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
   timer.mark("remap");
   sortTrianglesBySmallestVertex(merged.triangles, static_cast<int>(merged.points.size()));
   timer.mark("sort triangles");
+  return merged;
+}
+
+}  // namespace
+
+LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
+                           bool mergedIdsAreFileIds) {
+  LoadedMesh loaded;
+  loaded.path = path;
+  MergedOrder order;
+  MeshGeometry merged = mergeFileGeometry(path, geometry, order);
+  PhaseTimer timer;
   if (!geometry.colors.empty()) {
     assignLarge(loaded.vertexColors, merged.points.size());
     parallelFor(static_cast<int>(merged.points.size()), [&](int b, int e) {
@@ -112,20 +121,55 @@ bool isNativeFormat(const std::string& path) {
   return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
-LoadedMesh readNativeMesh(const std::string& path) {
+LoadedSummary buildLoadedSummary(const std::string& path, FileGeometry geometry,
+                                 bool mergedIdsAreFileIds) {
+  MergedOrder order;
+  MeshGeometry merged = mergeFileGeometry(path, geometry, order);
+  LoadedSummary summary;
+  // The size of LoadedMesh::vertexOfFileId: a file id per file point, or per merged vertex.
+  summary.fileVertices = mergedIdsAreFileIds ? merged.points.size() : order.vertexOfPoint.size();
+  order = MergedOrder();
+  try {
+    summary.mesh = summarizeMesh(std::move(merged));
+  } catch (const InvalidMesh& e) {
+    throw InvalidMesh(path + ": " + e.what());
+  }
+  return summary;
+}
+
+namespace {
+
+// The file's geometry; `mergedIdsAreFileIds` tells buildLoadedMesh how file ids are counted.
+FileGeometry readNativeGeometry(const std::string& path, bool& mergedIdsAreFileIds) {
   checkReadableFile(path);
   const std::string ext = lowerExtension(path);
-  if (ext == ".off") return buildLoadedMesh(path, readOffFile(path));
-  if (ext == ".obj") return buildLoadedMesh(path, readObj(path));
+  mergedIdsAreFileIds = ext == ".stl";
+  if (ext == ".off") return readOffFile(path);
+  if (ext == ".obj") return readObj(path);
   if (ext == ".ply") {
     PhaseTimer timer;
     FileGeometry geometry = readPly(path);
     timer.mark("read ply");
-    return buildLoadedMesh(path, std::move(geometry));
+    return geometry;
   }
-  if (ext == ".stl") return buildLoadedMesh(path, readStl(path), true);
+  if (ext == ".stl") return readStl(path);
   throw InvalidMesh(path + ": unknown mesh format '" + ext +
                     "' (expected .off, .obj, .stl, .ply, .vtp or .vtk)");
+}
+
+}  // namespace
+
+LoadedMesh readNativeMesh(const std::string& path) {
+  bool mergedIdsAreFileIds = false;
+  FileGeometry geometry = readNativeGeometry(path, mergedIdsAreFileIds);
+  return buildLoadedMesh(path, std::move(geometry), mergedIdsAreFileIds);
+}
+
+LoadedSummary readNativeSummary(const std::string& path) {
+  bool mergedIdsAreFileIds = false;
+  FileGeometry geometry = readNativeGeometry(path, mergedIdsAreFileIds);
+  geometry.colors = {};  // info prints no colour
+  return buildLoadedSummary(path, std::move(geometry), mergedIdsAreFileIds);
 }
 
 }  // namespace meshwire::core::io

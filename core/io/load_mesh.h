@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/mesh/loaded_mesh.h"
+#include "core/mesh/mesh_summary.h"
 #include "core/mesh/mesh_types.h"
 
 namespace meshwire::core::io {
@@ -28,11 +29,24 @@ struct FileGeometry {
 LoadedMesh buildLoadedMesh(const std::string& path, FileGeometry geometry,
                            bool mergedIdsAreFileIds = false);
 
+// What `info` prints of a loaded mesh: the core mesh's figures and the number of file ids.
+struct LoadedSummary {
+  MeshSummary mesh;
+  size_t fileVertices = 0;  // LoadedMesh::vertexOfFileId.size()
+};
+
+// buildLoadedMesh's merge and checks, then summarizeMesh instead of the full Mesh (no colours,
+// no id maps): the same figures, errors and messages as reading them off buildLoadedMesh.
+LoadedSummary buildLoadedSummary(const std::string& path, FileGeometry geometry,
+                                 bool mergedIdsAreFileIds = false);
+
 // True for the extensions readNativeMesh reads (.off .obj .ply .stl, any case).
 bool isNativeFormat(const std::string& path);
 
 // Reads an OFF, OBJ, PLY or STL file into a core mesh (checks and parse in one pass; see each
 // format's header). Throws core::IoError or core::InvalidMesh naming the file and the element.
 LoadedMesh readNativeMesh(const std::string& path);
+// readNativeMesh's summary (buildLoadedSummary).
+LoadedSummary readNativeSummary(const std::string& path);
 
 }  // namespace meshwire::core::io

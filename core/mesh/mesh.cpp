@@ -65,20 +65,20 @@ Mesh::Mesh(MeshGeometry geometry)
 
 // Both checks look for the first bad element on every core; the message names the first one
 // in id order, as a serial scan would (parallelFindFirst).
-void Mesh::validate() const {
-  const int n = vertexCount();
-  const int m = triangleCount();
+void validateMeshArrays(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles) {
+  const int n = static_cast<int>(points.size());
+  const int m = static_cast<int>(triangles.size());
   if (const int v =
-          parallelFindFirst(n, [&](int i) { return pointProblem(points_[i]).has_value(); });
+          parallelFindFirst(n, [&](int i) { return pointProblem(points[i]).has_value(); });
       v < n)
-    throw InvalidMesh("vertex " + std::to_string(v) + " has " + *pointProblem(points_[v]));
+    throw InvalidMesh("vertex " + std::to_string(v) + " has " + *pointProblem(points[v]));
   auto bad = [&](const Triangle& t) {
     for (int v : t)
       if (v < 0 || v >= n) return true;
     return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
   };
-  if (const int f = parallelFindFirst(m, [&](int i) { return bad(triangles_[i]); }); f < m) {
-    const Triangle& t = triangles_[f];
+  if (const int f = parallelFindFirst(m, [&](int i) { return bad(triangles[i]); }); f < m) {
+    const Triangle& t = triangles[f];
     for (int v : t) {
       if (v < 0 || v >= n)
         throw InvalidMesh("triangle " + std::to_string(f) + " refers to vertex " +
@@ -88,6 +88,8 @@ void Mesh::validate() const {
     throw InvalidMesh("triangle " + std::to_string(f) + " repeats a vertex");
   }
 }
+
+void Mesh::validate() const { validateMeshArrays(points_, triangles_); }
 
 VertexId Mesh::edgeSource(EdgeId e) const {
   // The last vertex whose range starts at or before e (empty ranges start after it).

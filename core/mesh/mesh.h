@@ -141,4 +141,8 @@ class Mesh {
   int flippedFaces_ = 0;
 };
 
+// The checks of Mesh(MeshGeometry): throws InvalidMesh on the first non-finite or too large point
+// (in id order), then on the first triangle with an index out of range or a repeated index.
+void validateMeshArrays(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles);
+
 }  // namespace meshwire::core

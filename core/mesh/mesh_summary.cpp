@@ -1,0 +1,278 @@
+// `info`'s figures in one parallel pass over the vertex -> faces table (paper section 3: the
+// same one-ring walk as Mesh's, kept only as long as a vertex's edges are counted).
+#include "core/mesh/mesh_summary.h"
+
+#include <algorithm>
+#include <atomic>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include "core/mesh/bucket_sort.h"
+#include "core/mesh/large_array.h"
+#include "core/mesh/parallel_for.h"
+#include "core/mesh/phase_timer.h"
+
+namespace meshwire::core {
+namespace {
+
+constexpr int kChunkVertices = 1 << 14;
+
+// What one block of vertices contributes, summed in block order afterwards: the edge lengths
+// are kept in CSR edge order so their sum rounds as Mesh's serial loop does.
+struct ChunkFigures {
+  std::vector<double> lengths;  // edges u -> v with u < v, in ring order
+  int directedEdges = 0;
+  int boundaryEdges = 0;
+  int nonManifoldEdges = 0;
+};
+
+int cornerOf(const Triangle& t, int v) {
+  return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
+}
+
+// One thread's scratch for the ring walk. The walk is Mesh::buildRings's, minus what it stores
+// (ring faces, links, flags): the neighbours come out in the order Mesh's CSR lists them.
+class RingWalker {
+ public:
+  // Appends v's neighbours in Mesh's CSR order to `ring` (cleared first); aOf/bOf stay valid.
+  void walk(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
+    aOf_.resize(count);
+    bOf_.resize(count);
+    for (int i = 0; i < count; ++i) {
+      const Triangle& t = triangles[faces[i]];
+      const int c = cornerOf(t, v);
+      aOf_[i] = t[(c + 1) % 3];  // the face runs v -> a -> b
+      bOf_[i] = t[(c + 2) % 3];
+    }
+    small_ = count <= 16;
+    if (!small_) {
+      byA_.resize(count);
+      byB_.resize(count);
+      for (int i = 0; i < count; ++i) {
+        byA_[i] = {aOf_[i], i};
+        byB_[i] = {bOf_[i], i};
+      }
+      std::sort(byA_.begin(), byA_.end());
+      std::sort(byB_.begin(), byB_.end());
+    }
+    used_.assign(count, 0);
+    ring.clear();
+    starts_.clear();
+    // Open fan ends (no face precedes them) first, in face order, then whatever is left.
+    for (int i = 0; i < count; ++i) {
+      int first = -1;
+      if (matches(bOf_, byB_, aOf_[i], first) == 0) starts_.push_back(i);
+    }
+    for (int i = 0; i < count; ++i) starts_.push_back(i);
+    for (const int start : starts_) {
+      if (used_[start]) continue;
+      int i = start;
+      push(aOf_[i]);
+      while (true) {
+        used_[i] = 1;
+        push(bOf_[i]);
+        int first = -1;
+        const int next = matches(aOf_, byA_, bOf_[i], first) == 1 ? first : -1;
+        if (next < 0 || used_[next]) break;
+        i = next;
+      }
+    }
+  }
+
+  // Ring faces (v, a, b) with a == x and with b == x.
+  std::pair<int, int> facesOn(int x) const {
+    int asA = 0, asB = 0;
+    for (size_t i = 0; i < aOf_.size(); ++i) {
+      asA += aOf_[i] == x;
+      asB += bOf_[i] == x;
+    }
+    return {asA, asB};
+  }
+
+  std::vector<int> ring;
+
+ private:
+  // How many ring faces have `key` as their a (b); `first` is the smallest such index.
+  int matches(const std::vector<int>& keys, const std::vector<std::pair<int, int>>& sorted, int key,
+              int& first) const {
+    if (small_) {
+      int found = 0;
+      first = -1;
+      for (size_t i = 0; i < keys.size(); ++i)
+        if (keys[i] == key && found++ == 0) first = static_cast<int>(i);
+      return found;
+    }
+    const auto [lo, hi] =
+        std::equal_range(sorted.begin(), sorted.end(), std::make_pair(key, -1),
+                         [](const auto& x, const auto& y) { return x.first < y.first; });
+    first = lo != hi ? lo->second : -1;
+    return static_cast<int>(hi - lo);
+  }
+  void push(int x) {
+    if (std::find(ring.begin(), ring.end(), x) == ring.end()) ring.push_back(x);
+  }
+
+  std::vector<int> aOf_, bOf_, starts_;
+  std::vector<std::pair<int, int>> byA_, byB_;
+  std::vector<uint8_t> used_;
+  bool small_ = true;
+};
+
+}  // namespace
+
+MeshSummary summaryOf(const Mesh& mesh) {
+  MeshSummary s;
+  s.vertices = mesh.vertexCount();
+  s.triangles = mesh.triangleCount();
+  s.edges = mesh.undirectedEdgeCount();
+  s.boundaryEdges = mesh.boundaryEdgeCount();
+  s.nonManifoldEdges = mesh.nonManifoldEdgeCount();
+  s.components = mesh.componentCount();
+  s.isolatedVertices = mesh.isolatedVertexCount();
+  s.meanEdgeLength = mesh.meanEdgeLength();
+  s.bbox = mesh.bbox();
+  s.flippedFaces = mesh.flippedFaceCount();
+  return s;
+}
+
+MeshSummary summarizeMesh(MeshGeometry geometry) {
+  PhaseTimer timer;
+  validateMeshArrays(geometry.points, geometry.triangles);
+  timer.mark("validate");
+  const std::vector<Vec3>& points = geometry.points;
+  const std::vector<Triangle>& triangles = geometry.triangles;
+  const int n = static_cast<int>(points.size());
+  std::vector<int> vfFaces;
+  std::vector<int> vfOffsets = stableBucketSort(
+      static_cast<int>(triangles.size()), n,
+      [&](int f, auto&& emit) {
+        for (int v : triangles[f]) emit(v);
+      },
+      [&](size_t total) { assignLarge(vfFaces, total); },
+      [&](int f, int slot) { vfFaces[slot] = f; });
+  timer.mark("vertex faces");
+
+  // Components by Mesh::buildComponents's lock-free union-find, fed by the walk's edges.
+  std::vector<int> parentOf;
+  assignLarge(parentOf, static_cast<size_t>(n));
+  parallelFor(n, [&](int b, int e) { std::iota(parentOf.begin() + b, parentOf.begin() + e, b); });
+  auto parent = [&](int v) { return std::atomic_ref<int>(parentOf[v]); };
+  auto find = [&](int v) {
+    while (true) {
+      int p = parent(v).load(std::memory_order_relaxed);
+      if (p == v) return v;
+      const int g = parent(p).load(std::memory_order_relaxed);
+      if (g != p) parent(v).compare_exchange_weak(p, g, std::memory_order_relaxed);
+      v = g;
+    }
+  };
+  auto unite = [&](int u, int w) {
+    int x = find(u), y = find(w);
+    while (x != y) {
+      if (x > y) std::swap(x, y);
+      int expected = y;
+      if (parent(y).compare_exchange_strong(expected, x, std::memory_order_relaxed)) return;
+      x = find(x);
+      y = find(y);
+    }
+  };
+
+  // A manifold edge whose two faces run along it in the same direction means orientation
+  // would flip faces (and reorder rings): then only the full build gives the figures.
+  std::atomic<bool> inconsistent{false};
+  const int chunks = (n + kChunkVertices - 1) / kChunkVertices;
+  const int wave = 4 * workerCount();  // chunks in flight; their buffers are reused
+  std::vector<ChunkFigures> figures(static_cast<size_t>(wave));
+  double lengthSum = 0.0;
+  int directedEdges = 0;
+  MeshSummary s;
+  for (int w0 = 0; w0 < chunks && !inconsistent.load(); w0 += wave) {
+    const int w1 = std::min(chunks, w0 + wave);
+    parallelFor(
+        w1 - w0,
+        [&](int cb, int ce) {
+          RingWalker walker;
+          for (int c = cb; c < ce; ++c) {
+            ChunkFigures& out = figures[c];
+            out.lengths.clear();
+            out.directedEdges = out.boundaryEdges = out.nonManifoldEdges = 0;
+            const int vBegin = (w0 + c) * kChunkVertices;
+            const int vEnd = std::min(n, vBegin + kChunkVertices);
+            for (int v = vBegin; v < vEnd; ++v) {
+              const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
+              if (count == 0) continue;
+              walker.walk(v, triangles, vfFaces.data() + begin, count);
+              out.directedEdges += static_cast<int>(walker.ring.size());
+              for (const int x : walker.ring) {
+                if (x < v) continue;  // counted at x
+                const auto [asA, asB] = walker.facesOn(x);
+                const int faces = asA + asB;
+                if (faces == 1) ++out.boundaryEdges;
+                if (faces > 2) ++out.nonManifoldEdges;
+                if (faces == 2 && asA != 1) inconsistent.store(true, std::memory_order_relaxed);
+                out.lengths.push_back((points[v] - points[x]).norm());
+                unite(v, x);
+              }
+            }
+            if (inconsistent.load(std::memory_order_relaxed)) return;
+          }
+        },
+        1);
+    for (int c = 0; c < w1 - w0; ++c) {
+      for (const double length : figures[c].lengths) lengthSum += length;
+      directedEdges += figures[c].directedEdges;
+      s.boundaryEdges += figures[c].boundaryEdges;
+      s.nonManifoldEdges += figures[c].nonManifoldEdges;
+    }
+  }
+  timer.mark("summary rings");
+  if (inconsistent.load()) {
+    std::vector<int>().swap(vfFaces);
+    std::vector<int>().swap(vfOffsets);
+    std::vector<int>().swap(parentOf);
+    MeshSummary full = summaryOf(Mesh(std::move(geometry)));
+    full.fromFullMesh = true;
+    return full;
+  }
+
+  s.vertices = n;
+  s.triangles = static_cast<int>(triangles.size());
+  s.edges = directedEdges / 2;
+  s.meanEdgeLength = directedEdges > 0 ? lengthSum / (directedEdges / 2) : 0.0;
+  // A root is its set's smallest vertex (parentOf[root] == root once every union is done).
+  std::vector<std::pair<int, int>> counts(static_cast<size_t>(chunks));
+  parallelFor(
+      chunks,
+      [&](int cb, int ce) {
+        for (int c = cb; c < ce; ++c) {
+          int roots = 0, isolated = 0;
+          const int vEnd = std::min(n, (c + 1) * kChunkVertices);
+          for (int v = c * kChunkVertices; v < vEnd; ++v) {
+            if (vfOffsets[v + 1] == vfOffsets[v])
+              ++isolated;
+            else if (parentOf[v] == v)
+              ++roots;
+          }
+          counts[c] = {roots, isolated};
+        }
+      },
+      1);
+  for (const auto& [roots, isolated] : counts) {
+    s.components += roots;
+    s.isolatedVertices += isolated;
+  }
+  timer.mark("components");
+  // Serial, as Mesh's: min/max of -0 and +0 keep the first one met.
+  if (!points.empty()) {
+    s.bbox.min = s.bbox.max = points[0];
+    for (const Vec3& p : points) {
+      s.bbox.min = s.bbox.min.cwiseMin(p);
+      s.bbox.max = s.bbox.max.cwiseMax(p);
+    }
+  }
+  timer.mark("bbox");
+  return s;
+}
+
+}  // namespace meshwire::core
