@@ -182,49 +182,50 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
   // would flip faces (and reorder rings): then only the full build gives the figures.
   std::atomic<bool> inconsistent{false};
   const int chunks = (n + kChunkVertices - 1) / kChunkVertices;
-  const int wave = 4 * workerCount();  // chunks in flight; their buffers are reused
-  std::vector<ChunkFigures> figures(static_cast<size_t>(wave));
+  std::vector<ChunkFigures> figures(static_cast<size_t>(chunks));
+  // Blocks are handed out one at a time: a core that another process takes for a while
+  // delays its current block only, not a fixed half of the mesh.
+  std::atomic<int> nextChunk{0};
+  parallelFor(
+      workerCount(),
+      [&](int, int) {
+        RingWalker walker;
+        for (int c = nextChunk++; c < chunks && !inconsistent.load(std::memory_order_relaxed);
+             c = nextChunk++) {
+          ChunkFigures& out = figures[c];
+          const int vBegin = c * kChunkVertices, vEnd = std::min(n, vBegin + kChunkVertices);
+          // About half the ring of each vertex lies above it; one more for an open fan.
+          out.lengths.reserve(
+              static_cast<size_t>((vfOffsets[vEnd] - vfOffsets[vBegin]) / 2 + (vEnd - vBegin)));
+          for (int v = vBegin; v < vEnd; ++v) {
+            const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
+            if (count == 0) continue;
+            walker.walk(v, triangles, vfFaces.data() + begin, count);
+            out.directedEdges += static_cast<int>(walker.ring.size());
+            for (const int x : walker.ring) {
+              if (x < v) continue;  // counted at x
+              const auto [asA, asB] = walker.facesOn(x);
+              const int faces = asA + asB;
+              if (faces == 1) ++out.boundaryEdges;
+              if (faces > 2) ++out.nonManifoldEdges;
+              if (faces == 2 && asA != 1) inconsistent.store(true, std::memory_order_relaxed);
+              out.lengths.push_back((points[v] - points[x]).norm());
+              unite(v, x);
+            }
+          }
+        }
+      },
+      1);
+  // Summed in block order, each block in CSR order: the rounding of Mesh's serial loop.
   double lengthSum = 0.0;
   int directedEdges = 0;
   MeshSummary s;
-  for (int w0 = 0; w0 < chunks && !inconsistent.load(); w0 += wave) {
-    const int w1 = std::min(chunks, w0 + wave);
-    parallelFor(
-        w1 - w0,
-        [&](int cb, int ce) {
-          RingWalker walker;
-          for (int c = cb; c < ce; ++c) {
-            ChunkFigures& out = figures[c];
-            out.lengths.clear();
-            out.directedEdges = out.boundaryEdges = out.nonManifoldEdges = 0;
-            const int vBegin = (w0 + c) * kChunkVertices;
-            const int vEnd = std::min(n, vBegin + kChunkVertices);
-            for (int v = vBegin; v < vEnd; ++v) {
-              const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
-              if (count == 0) continue;
-              walker.walk(v, triangles, vfFaces.data() + begin, count);
-              out.directedEdges += static_cast<int>(walker.ring.size());
-              for (const int x : walker.ring) {
-                if (x < v) continue;  // counted at x
-                const auto [asA, asB] = walker.facesOn(x);
-                const int faces = asA + asB;
-                if (faces == 1) ++out.boundaryEdges;
-                if (faces > 2) ++out.nonManifoldEdges;
-                if (faces == 2 && asA != 1) inconsistent.store(true, std::memory_order_relaxed);
-                out.lengths.push_back((points[v] - points[x]).norm());
-                unite(v, x);
-              }
-            }
-            if (inconsistent.load(std::memory_order_relaxed)) return;
-          }
-        },
-        1);
-    for (int c = 0; c < w1 - w0; ++c) {
-      for (const double length : figures[c].lengths) lengthSum += length;
-      directedEdges += figures[c].directedEdges;
-      s.boundaryEdges += figures[c].boundaryEdges;
-      s.nonManifoldEdges += figures[c].nonManifoldEdges;
-    }
+  for (ChunkFigures& chunk : figures) {
+    for (const double length : chunk.lengths) lengthSum += length;
+    std::vector<double>().swap(chunk.lengths);
+    directedEdges += chunk.directedEdges;
+    s.boundaryEdges += chunk.boundaryEdges;
+    s.nonManifoldEdges += chunk.nonManifoldEdges;
   }
   timer.mark("summary rings");
   if (inconsistent.load()) {

@@ -10,6 +10,7 @@ import math
 import os
 import platform
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -97,6 +98,21 @@ def rows_for(r):
         add(f"`info` on {names.get(fmt, fmt)} (whole process)", row["info_process_ms"], anchor,
             row["anchor_ms"], ratio, f"<= {limit}x (issue 13)" if limit else "-",
             ratio <= limit if limit else None)
+    # The GUI's open to first hover (`meshwire FILE --bench-open`, run by scripts/bench on the
+    # PLY) against the same run's vtkPLYReader row.
+    g = r.get("gui_open")
+    if g:
+        ply = next((row for row in r.get("load_formats", []) if row["format"] == "ply"), None)
+        anchor_ms = ply["anchor_ms"] if ply else None
+        ratio = g["open_to_first_hover_ms"] / anchor_ms if anchor_ms else None
+        add("GUI open to first hover (binary PLY, first frame under Xvfb)",
+            g["open_to_first_hover_ms"], "vtkPLYReader alone", anchor_ms, ratio,
+            "<= 2x (issue 13)" if level == 3 else "-",
+            ratio <= 2.0 if level == 3 and ratio is not None else None)
+        gb = g["peak_rss_bytes_per_vertex"]
+        rows.append(("GUI open peak RSS", f"{g['peak_rss_bytes'] / 2**20:,.0f} MiB ({gb:.0f} B/vertex)",
+                     "-", "-", "-", "<= 400 B/vertex (issue 13)" if level == 3 else "-",
+                     verdict(gb <= 400) if level == 3 else "-"))
     f_mean = q["fields_vs_vtkCurvatures_mean"]
     add("fields", t["fields"], "vtkCurvatures mean", a["vtkCurvatures_mean"], f_mean,
         "<= 0.5x (issues 2, 6)", f_mean <= 0.5)
@@ -344,14 +360,41 @@ def write_markdown(results, meta, path, plot_name):
         f.write("\n".join(lines))
 
 
+def merge_gui_open(target, runs):
+    """Adds the GUI open runs (their JSON) to a bench result as "gui_open": medians and runs."""
+    with open(target) as f:
+        result = json.load(f)
+    samples = []
+    for p in runs:
+        with open(p) as f:
+            samples.append(json.load(f))
+    samples = [s for s in samples if "error" not in s]
+    if not samples:
+        return
+    gui = {"runs": samples}
+    for key in ("open_to_first_hover_ms", "first_frame_ms", "fields_ready_ms", "peak_rss_bytes",
+                "peak_rss_bytes_per_vertex"):
+        gui[key] = statistics.median(s[key] for s in samples)
+    result["gui_open"] = gui
+    with open(target, "w") as f:
+        json.dump(result, f, indent=2)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("inputs", nargs="+")
-    parser.add_argument("--results", required=True)
+    parser.add_argument("--results")
+    parser.add_argument("--merge-gui-open", metavar="RESULT",
+                        help="add the GUI open runs (the inputs) to RESULT and stop")
     parser.add_argument("--markdown")
     parser.add_argument("--plot")
     parser.add_argument("--total-seconds", type=int)
     args = parser.parse_args()
+    if args.merge_gui_open:
+        merge_gui_open(args.merge_gui_open, args.inputs)
+        return
+    if not args.results:
+        parser.error("--results is needed")
     results = []
     for p in args.inputs:
         with open(p) as f:

@@ -92,8 +92,10 @@ TEST(MeshSummary, FinBowtieAndLargeFanInOnePass) {
   for (const Triangle& t : fan.triangles)
     g.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   const Triangle first = g.triangles[0];
-  g.triangles.push_back({first[0], first[1], add(Vec3(0.3, 0.3, 1.0))});  // a fin: 3 faces
-  const int hub = add(Vec3(300, 0, 0));                                   // a bowtie at hub
+  // Two fins against face 0's first edge (a grid boundary edge): three faces on it.
+  g.triangles.push_back({first[1], first[0], add(Vec3(0.3, 0.3, 1.0))});
+  g.triangles.push_back({first[1], first[0], add(Vec3(0.3, 0.3, -1.0))});
+  const int hub = add(Vec3(300, 0, 0));  // a bowtie at hub
   const int a = add(Vec3(301, 0, 0)), b = add(Vec3(301, 1, 0));
   const int c = add(Vec3(299, 0, 0)), d = add(Vec3(299, 1, 0));
   g.triangles.push_back({hub, a, b});
