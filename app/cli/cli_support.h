@@ -2,16 +2,17 @@
 // computing command takes, file-id parsing and JSON output (ARCHITECTURE.md, CLI contract).
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <chrono>
-#include <nlohmann/json.hpp>
-#include <stdexcept>
-#include <string>
-#include <vector>
-
 #include "core/fields/field_options.h"
 #include "core/io/load_mesh.h"
 #include "core/mesh/loaded_mesh.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace meshwire::cli {
 
@@ -34,8 +35,7 @@ struct FieldArgs {
   int blurRings = 1;
   std::optional<double> sigma;
   std::vector<double> sigmaTable = {0.85, 1.7, 2.5, 3.5};
-  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd,
-                                 core::Eq5Weights{}.wg};
+  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd, core::Eq5Weights{}.wg};
   double threshold = 0.75;
   std::string cost = "default";
   std::optional<double> lengthWeight;
