@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/fields/field_options.h"
+#include "core/io/load_mesh.h"
 #include "core/mesh/loaded_mesh.h"
 
 #include <CLI/CLI.hpp>
@@ -50,6 +51,8 @@ struct FieldArgs {
 
 // Loads a mesh with readMesh; any failure becomes exit code 3 with the reader's message.
 core::LoadedMesh loadMesh(const std::string& path);
+// What `info` prints of loadMesh(path), without the full mesh (the same exit codes, messages).
+core::io::LoadedSummary loadMeshSummary(const std::string& path);
 
 // File id -> mesh vertex, exit code 2 when out of range.
 core::VertexId toVertex(const core::LoadedMesh& mesh, long long fileId, const std::string& what);
