@@ -1,14 +1,17 @@
 // meshwire-cli: the headless front end (ARCHITECTURE.md, CLI contract). One JSON object on
 // stdout on success, messages on stderr, the contract's exit codes on failure.
-#include "cli_support.h"
+#include <iostream>
 
+#include "app/huge_page_malloc.h"
+#include "cli_support.h"
 #include "core/mesh/errors.h"
 #include "meshwire/version.h"
 
-#include <iostream>
-
 int main(int argc, char** argv) {
   using namespace meshwire::cli;
+  // `bench` keeps glibc's default malloc: the VTK anchors it times in-process run as VTK's
+  // users run them; the commands it times as whole processes (info, trace) use huge pages.
+  if (!(argc > 1 && std::string(argv[1]) == "bench")) meshwire::app::useHugePageMalloc(argv);
   CLI::App app{"MeshWire: user-steered feature lines on triangle meshes (Yoo & Ha 2005)",
                "meshwire-cli"};
   app.set_version_flag("--version", std::string("meshwire-cli ") + MESHWIRE_VERSION);

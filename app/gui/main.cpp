@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/huge_page_malloc.h"
 #include "drag_bench.h"
 #include "hover_bench.h"
 #include "meshwire/version.h"
@@ -366,6 +367,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  meshwire::app::useHugePageMalloc(argv);
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

@@ -3,9 +3,11 @@
 #include "open_bench.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <QApplication>
 #include <algorithm>
+#include <fstream>
 
 #include "core/wrap/feature_path.h"
 #include "ui/app/app_controller.h"
@@ -14,6 +16,17 @@
 #include "ui/window/main_window.h"
 
 namespace meshwire::app {
+namespace {
+
+// Resident set now (not the peak), for where the open's memory goes.
+double residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0.0, resident = 0.0;
+  statm >> pages >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+}  // namespace
 
 nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
                             long long seedFileId, long long hoverFileId,
@@ -29,16 +42,21 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
     out["error"] = "cannot open the mesh";
     return out;
   }
+  out["opened_ms"] = since();
+  out["rss_after_open_bytes"] = residentBytes();
   controller.window()->view()->grabFrame();  // the first frame that shows the mesh
   out["first_frame_ms"] = since();
+  out["rss_after_first_frame_bytes"] = residentBytes();
   if (!controller.waitForFields(600000) || !controller.document().fieldsReady()) {
     out["error"] = "the fields were not computed";
     return out;
   }
   out["fields_ready_ms"] = since();
   // A user's first hover picks the surface: the locator (built on its own thread) counts.
+  out["rss_after_fields_bytes"] = residentBytes();
   controller.window()->picker()->waitUntilReady();
   out["locator_ready_ms"] = since();
+  out["rss_after_locator_bytes"] = residentBytes();
   ui::Document& doc = controller.document();
   // Livewire: the hover's path runs from the seed to the cursor whatever the distance (a
   // livelane path stops at its window).

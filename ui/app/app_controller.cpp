@@ -19,6 +19,7 @@
 #include <filesystem>
 
 #include "core/mesh/errors.h"
+#include "core/mesh/phase_timer.h"
 #include "ui/interaction/feature_scene.h"
 #include "ui/interaction/wire_interactor_style.h"
 #include "ui/log/log_sink.h"
@@ -176,9 +177,12 @@ void AppController::updateUndoActions() {
 }
 
 vtkSmartPointer<vtkPolyData> AppController::readMeshFile(const QString& path) {
+  core::PhaseTimer phases;
   core::LoadedMesh mesh = vtk::readMesh(path.toStdString());
+  phases.mark("gui: read mesh");
   cancelFields();
   document_.setMesh(std::move(mesh));
+  phases.mark("gui: document");
   const MeshSession& session = document_.session();
   chain_.setMesh(session.sharedMesh(), session.sharedFields());
   chain_.configure(document_.fieldOptions());
@@ -187,6 +191,7 @@ vtkSmartPointer<vtkPolyData> AppController::readMeshFile(const QString& path) {
   // One object for the mesh's lifetime keeps the picker's cell locator valid.
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->ShallowCopy(chain_.meshOutput());
+  phases.mark("gui: mesh source");
   return data;
 }
 
@@ -222,8 +227,8 @@ void AppController::computeFields(bool synchronous) {
     if (synchronous) waitForFields();
     return;
   }
-  pipeline_->setStatus(tr("Computing fields..."));
   if (synchronous) {
+    pipeline_->setStatus(tr("Computing fields..."));
     QString error;
     try {
       document_.updateFields();
@@ -234,7 +239,6 @@ void AppController::computeFields(bool synchronous) {
     return;
   }
   cancel_ = false;
-  pipeline_->setBusy(true);
   auto error = std::make_shared<QString>();
   auto cancelled = std::make_shared<bool>(false);
   PipelinePanel* panel = pipeline_;
@@ -271,6 +275,10 @@ void AppController::computeFields(bool synchronous) {
     }
   });
   thread->start();
+  // Only now the panel: showing its progress bar relays out the window, which may paint the
+  // view at once, and a scan's first frame takes seconds; the fields are computed meanwhile.
+  pipeline_->setStatus(tr("Computing fields..."));
+  pipeline_->setBusy(true);
 }
 
 bool AppController::waitForFields(int timeoutMs) {

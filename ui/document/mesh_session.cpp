@@ -38,7 +38,7 @@ void MeshSession::setMesh(core::LoadedMesh mesh) {
   surface_.reset();
   fieldSet_ = nullptr;
   fieldsReady_ = false;
-  meshHash_ = fileHash(mesh.path);
+  meshHash_ = std::async(std::launch::async, fileHash, mesh.path).share();
   mesh_ = std::make_shared<core::LoadedMesh>(std::move(mesh));
   meshFields_ = std::make_shared<core::MeshFields>(mesh_->mesh, fieldOptions_);
   // The colour term (--color-weight) reads the scan's vertex colours, as trace does.
@@ -63,6 +63,11 @@ bool MeshSession::publishFields() {
   if (!meshFields_ || fieldSet_ == nullptr) return false;
   fieldsReady_ = true;
   return true;
+}
+
+const std::string& MeshSession::meshHash() const {
+  static const std::string none;
+  return meshHash_.valid() ? meshHash_.get() : none;
 }
 
 const core::TriangleClosestPoint& MeshSession::surface() const {

@@ -2,6 +2,7 @@
 // on a worker thread, and the closest-point hierarchy the smoothing needs. Qt-free.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <string>
 
@@ -28,8 +29,9 @@ class MeshSession {
   const core::LoadedMesh& loadedMesh() const { return *mesh_; }
   const core::Mesh& mesh() const { return mesh_->mesh; }
   // The content hash recorded in sessions (FNV-1a 64 of the mesh file's bytes, hex); empty
-  // when the file cannot be read.
-  const std::string& meshHash() const { return meshHash_; }
+  // when the file cannot be read. Computed on a thread of its own from setMesh on (a scan's
+  // file takes a tenth of a second), waited for here.
+  const std::string& meshHash() const;
 
   void setFieldOptions(const core::FieldOptions& options);
   const core::FieldOptions& fieldOptions() const { return fieldOptions_; }
@@ -51,7 +53,7 @@ class MeshSession {
 
  private:
   std::shared_ptr<core::LoadedMesh> mesh_;
-  std::string meshHash_;
+  mutable std::shared_future<std::string> meshHash_;
   core::FieldOptions fieldOptions_;
   std::shared_ptr<core::MeshFields> meshFields_;
   const core::FieldSet* fieldSet_ = nullptr;

@@ -30,6 +30,7 @@
 #include <QUrl>
 #include <exception>
 
+#include "core/mesh/phase_timer.h"
 #include "ui/log/log_panel.h"
 #include "ui/log/log_sink.h"
 #include "ui/view/cell_pick.h"
@@ -210,12 +211,15 @@ bool MainWindow::openFile(const QString& path) {
 }
 
 void MainWindow::loadPolyData(vtkPolyData* mesh, const QString& colorArray) {
+  core::PhaseTimer phases;
   mesh_ = mesh;
   mapper_->SetInputData(mesh);
   actor_->SetVisibility(mesh != nullptr);
   picker_->setMesh(mesh, actor_, /*background=*/true);
+  phases.mark("gui: picker set-up");
   rebuildColorMenu();
   setColorArray(colorArray);
+  phases.mark("gui: colour menu");
   if (mesh != nullptr) {
     meshLabel_->setText(
         tr("%1 vertices, %2 cells").arg(mesh->GetNumberOfPoints()).arg(mesh->GetNumberOfCells()));
@@ -223,7 +227,9 @@ void MainWindow::loadPolyData(vtkPolyData* mesh, const QString& colorArray) {
     meshLabel_->clear();
   }
   view_->resetCamera();
+  phases.mark("gui: camera");
   emit meshLoaded(mesh);
+  phases.mark("gui: fields started");
 }
 
 QStringList MainWindow::colorableArrays() const {
