@@ -53,37 +53,13 @@ std::vector<long long> parseIds(const std::string& text, const std::string& opti
   return ids;
 }
 
-// "F:B1:B2,F:B1:B2,...": triangle F with weights (1 - B1 - B2, B1, B2) on its corners.
+// --seed-points as core parses it; a bad token is a usage error naming it.
 std::vector<core::SurfacePoint> parseSeedPoints(const core::Mesh& mesh, const std::string& text) {
-  std::vector<core::SurfacePoint> points;
-  std::stringstream stream(text);
-  std::string token;
-  while (std::getline(stream, token, ',')) {
-    std::stringstream parts(token);
-    std::string f, b1, b2, extra;
-    if (!std::getline(parts, f, ':') || !std::getline(parts, b1, ':') ||
-        !std::getline(parts, b2, ':') || std::getline(parts, extra, ':'))
-      throw CliError(kUsage, "--seed-points: '" + token + "' is not F:B1:B2");
-    try {
-      size_t used = 0;
-      const long long t = std::stoll(f, &used);
-      if (used != f.size()) throw std::invalid_argument(f);
-      size_t u1 = 0, u2 = 0;
-      const double w1 = std::stod(b1, &u1), w2 = std::stod(b2, &u2);
-      if (u1 != b1.size() || u2 != b2.size()) throw std::invalid_argument(token);
-      if (t < 0 || t >= mesh.triangleCount())
-        throw CliError(kUsage, "--seed-points: triangle " + f + " is not in the mesh");
-      points.push_back(
-          core::SurfacePoint::inTriangle(mesh, static_cast<int>(t), {1.0 - w1 - w2, w1, w2}));
-    } catch (const CliError&) {
-      throw;
-    } catch (const core::InvalidArgument& e) {
-      throw CliError(kUsage, std::string("--seed-points: ") + e.what());
-    } catch (const std::exception&) {
-      throw CliError(kUsage, "--seed-points: '" + token + "' is not F:B1:B2");
-    }
+  try {
+    return core::parseSurfacePoints(mesh, text);
+  } catch (const core::InvalidArgument& e) {
+    throw CliError(kUsage, std::string("--seed-points: ") + e.what());
   }
-  return points;
 }
 
 nlohmann::json refinedJson(const core::RefinedCurve& curve) {

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "app/huge_page_malloc.h"
+#include "core/mesh/errors.h"
 #include "drag_bench.h"
 #include "hover_bench.h"
 #include "meshwire/version.h"
@@ -82,32 +83,14 @@ std::vector<long long> parseIds(const std::string& text) {
   return ids;
 }
 
-// `F:B1:B2,F:B1:B2,...` as `meshwire-cli trace --seed-points` spells it: triangle F, weights
-// (1 - B1 - B2, B1, B2) on its corners. Throws std::runtime_error naming the bad token.
+// `--trace-seed-points` as `meshwire-cli trace --seed-points` reads it (core's one parser).
 std::vector<meshwire::core::SurfacePoint> parseSeedPoints(const meshwire::core::Mesh& mesh,
                                                           const std::string& text) {
-  std::vector<meshwire::core::SurfacePoint> points;
-  std::stringstream in(text);
-  std::string token;
-  while (std::getline(in, token, ',')) {
-    std::stringstream parts(token);
-    std::string f, b1, b2, rest;
-    if (!std::getline(parts, f, ':') || !std::getline(parts, b1, ':') ||
-        !std::getline(parts, b2, ':') || std::getline(parts, rest, ':'))
-      throw std::runtime_error("--trace-seed-points: '" + token + "' is not F:B1:B2");
-    try {
-      size_t used = 0;
-      const long long t = std::stoll(f, &used);
-      if (used != f.size() || t < 0 || t >= mesh.triangleCount())
-        throw std::runtime_error("--trace-seed-points: triangle " + f + " is not in the mesh");
-      const double w1 = std::stod(b1), w2 = std::stod(b2);
-      points.push_back(meshwire::core::SurfacePoint::inTriangle(mesh, static_cast<int>(t),
-                                                                {1.0 - w1 - w2, w1, w2}));
-    } catch (const std::logic_error&) {  // stoll / stod, and core's InvalidArgument
-      throw std::runtime_error("--trace-seed-points: '" + token + "' is not F:B1:B2 on the mesh");
-    }
+  try {
+    return meshwire::core::parseSurfacePoints(mesh, text);
+  } catch (const meshwire::core::InvalidArgument& e) {
+    throw std::runtime_error(std::string("--trace-seed-points: ") + e.what());
   }
-  return points;
 }
 
 int run(int argc, char** argv) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/mesh/bucket_sort.h"
+#include "core/mesh/concurrent_union_find.h"
 #include "core/mesh/coordinate_check.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
@@ -431,40 +432,14 @@ void Mesh::buildEdgeData() {
 // orientation pass and the tests expect), without its serial walk over every edge.
 void Mesh::buildComponents(const std::vector<uint8_t>& faceOrientable) {
   const int n = vertexCount();
-  assignLarge(component_, static_cast<size_t>(n));
-  parallelFor(n,
-              [&](int b, int e) { std::iota(component_.begin() + b, component_.begin() + e, b); });
-  auto parent = [&](int v) { return std::atomic_ref<int>(component_[v]); };
-  auto find = [&](int v) {
-    while (true) {
-      int p = parent(v).load(std::memory_order_relaxed);
-      if (p == v) return v;
-      const int g = parent(p).load(std::memory_order_relaxed);
-      // Path halving: v skips to its grandparent (a failed exchange only means less halving).
-      if (g != p) parent(v).compare_exchange_weak(p, g, std::memory_order_relaxed);
-      v = g;
-    }
-  };
+  ConcurrentUnionFind sets(component_);
+  sets.reset(n);
   parallelFor(n, [&](int b, int e) {
-    for (int u = b; u < e; ++u) {
-      for (int w : neighbors(u)) {
-        if (w < u) continue;
-        int x = find(u), y = find(w);
-        while (x != y) {
-          if (x > y) std::swap(x, y);
-          // Link root y below x; if y stopped being a root meanwhile, retry from the new roots.
-          int expected = y;
-          if (parent(y).compare_exchange_strong(expected, x, std::memory_order_relaxed)) break;
-          x = find(x);
-          y = find(y);
-        }
-      }
-    }
+    for (int u = b; u < e; ++u)
+      for (int w : neighbors(u))
+        if (w > u) sets.unite(u, w);
   });
-  // Roots resolved on every core (joins order the links before these reads), then numbered.
-  parallelFor(n, [&](int b, int e) {
-    for (int v = b; v < e; ++v) component_[v] = find(v);
-  });
+  sets.resolve();  // joins order the links before these reads
   std::vector<int> idOfRoot;
   assignLarge(idOfRoot, static_cast<size_t>(n));
   int next = 0;

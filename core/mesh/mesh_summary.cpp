@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/mesh/bucket_sort.h"
+#include "core/mesh/concurrent_union_find.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 #include "core/mesh/phase_timer.h"
@@ -153,30 +154,11 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
       [&](int f, int slot) { vfFaces[slot] = f; });
   timer.mark("vertex faces");
 
-  // Components by Mesh::buildComponents's lock-free union-find, fed by the walk's edges.
+  // Components by the mesh build's lock-free union-find, fed by the walk's edges.
   std::vector<int> parentOf;
-  assignLarge(parentOf, static_cast<size_t>(n));
-  parallelFor(n, [&](int b, int e) { std::iota(parentOf.begin() + b, parentOf.begin() + e, b); });
-  auto parent = [&](int v) { return std::atomic_ref<int>(parentOf[v]); };
-  auto find = [&](int v) {
-    while (true) {
-      int p = parent(v).load(std::memory_order_relaxed);
-      if (p == v) return v;
-      const int g = parent(p).load(std::memory_order_relaxed);
-      if (g != p) parent(v).compare_exchange_weak(p, g, std::memory_order_relaxed);
-      v = g;
-    }
-  };
-  auto unite = [&](int u, int w) {
-    int x = find(u), y = find(w);
-    while (x != y) {
-      if (x > y) std::swap(x, y);
-      int expected = y;
-      if (parent(y).compare_exchange_strong(expected, x, std::memory_order_relaxed)) return;
-      x = find(x);
-      y = find(y);
-    }
-  };
+  ConcurrentUnionFind sets(parentOf);
+  sets.reset(n);
+  auto unite = [&](int u, int w) { sets.unite(u, w); };
 
   // A manifold edge whose two faces run along it in the same direction means orientation
   // would flip faces (and reorder rings): then only the full build gives the figures.

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "core/mesh/errors.h"
@@ -83,6 +85,34 @@ VertexId SurfacePoint::nearestCorner(const Mesh& mesh) const {
         (mesh.point(tri[best]) - position).squaredNorm())
       best = k;
   return tri[best];
+}
+
+std::vector<SurfacePoint> parseSurfacePoints(const Mesh& mesh, const std::string& text) {
+  std::vector<SurfacePoint> points;
+  std::stringstream stream(text);
+  std::string token;
+  while (std::getline(stream, token, ',')) {
+    std::stringstream parts(token);
+    std::string f, b1, b2, extra;
+    if (!std::getline(parts, f, ':') || !std::getline(parts, b1, ':') ||
+        !std::getline(parts, b2, ':') || std::getline(parts, extra, ':'))
+      throw InvalidArgument("'" + token + "' is not F:B1:B2");
+    long long t = 0;
+    double w1 = 0.0, w2 = 0.0;
+    try {
+      size_t used = 0, u1 = 0, u2 = 0;
+      t = std::stoll(f, &used);
+      w1 = std::stod(b1, &u1);
+      w2 = std::stod(b2, &u2);
+      if (used != f.size() || u1 != b1.size() || u2 != b2.size()) throw std::invalid_argument(f);
+    } catch (const std::logic_error&) {  // stoll / stod: not a number, or out of range
+      throw InvalidArgument("'" + token + "' is not F:B1:B2");
+    }
+    if (t < 0 || t >= mesh.triangleCount())
+      throw InvalidArgument("triangle " + f + " is not in the mesh");
+    points.push_back(SurfacePoint::inTriangle(mesh, static_cast<int>(t), {1.0 - w1 - w2, w1, w2}));
+  }
+  return points;
 }
 
 }  // namespace meshwire::core

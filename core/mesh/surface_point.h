@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/mesh/mesh.h"
 
@@ -31,6 +33,11 @@ struct SurfacePoint {
   // The corner of the triangle nearest to the point (where the graph search starts or ends).
   VertexId nearestCorner(const Mesh& mesh) const;
 };
+
+// "F:B1:B2,F:B1:B2,..." (the CLI's --seed-points, the GUI's --trace-seed-points): triangle F
+// with weights (1 - B1 - B2, B1, B2) on its corners. Throws InvalidArgument naming the token
+// that is not of that form or not on the mesh.
+std::vector<SurfacePoint> parseSurfacePoints(const Mesh& mesh, const std::string& text);
 
 // Lowest-id triangle holding both a and b (an edge), or -1.
 int lowestTriangleOfEdge(const Mesh& mesh, VertexId a, VertexId b);

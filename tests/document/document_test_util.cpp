@@ -29,32 +29,35 @@ void openInDocument(ui::Document& document, core::LoadedMesh mesh) {
   document.fieldsUpdated();
 }
 
-bool traceInDocument(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
-                     const std::vector<core::VertexId>& vertices) {
+namespace {
+
+// The clicks of a scripted GUI session: a hover and a seed at each pick (livelane: the first
+// only, the rest is the cursor walk), then finish or close.
+template <typename Pick>
+bool clickThrough(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
+                  const std::vector<Pick>& picks) {
   ui::ToolSettings tools = document.toolSettings();
   tools.method = method;
   tools.snap = snap;
   document.setToolSettings(tools);
   const bool lane = method == core::WrapMethod::Livelane;
-  for (size_t i = 0; i < vertices.size(); ++i) {
-    document.hover(vertices[i]);
+  for (size_t i = 0; i < picks.size(); ++i) {
+    document.hover(picks[i]);
     if ((!lane || i == 0) && !document.placeSeed()) return false;
   }
   return closed ? document.closeFeature() : document.finishFeature();
 }
 
+}  // namespace
+
+bool traceInDocument(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
+                     const std::vector<core::VertexId>& vertices) {
+  return clickThrough(document, method, snap, closed, vertices);
+}
+
 bool traceInDocumentAt(ui::Document& document, core::WrapMethod method, bool snap, bool closed,
                        const std::vector<core::SurfacePoint>& points) {
-  ui::ToolSettings tools = document.toolSettings();
-  tools.method = method;
-  tools.snap = snap;
-  document.setToolSettings(tools);
-  const bool lane = method == core::WrapMethod::Livelane;
-  for (size_t i = 0; i < points.size(); ++i) {
-    document.hover(points[i]);
-    if ((!lane || i == 0) && !document.placeSeed()) return false;
-  }
-  return closed ? document.closeFeature() : document.finishFeature();
+  return clickThrough(document, method, snap, closed, points);
 }
 
 core::TracedFeature traceAsCliAt(const core::Mesh& mesh, core::WrapMethod method, bool snap,
