@@ -60,9 +60,14 @@ bool traceInDocumentAt(ui::Document& document, core::WrapMethod method, bool sna
   return clickThrough(document, method, snap, closed, points);
 }
 
-core::TracedFeature traceAsCliAt(const core::Mesh& mesh, core::WrapMethod method, bool snap,
-                                 bool closed, const std::vector<core::SurfacePoint>& points,
-                                 core::RefineMode refine) {
+namespace {
+
+// `meshwire-cli trace` with the default fields: seeds at vertices (livelane: the cursor walk)
+// or at surface points (--seed-points).
+template <typename Input>
+core::TracedFeature traceLikeCli(const core::Mesh& mesh, core::WrapMethod method, bool snap,
+                                 bool closed, const std::vector<Input>& input,
+                                 core::RefineMode refine, bool cursorMode) {
   const core::FieldOptions options;
   core::MeshFields fields(mesh, options);
   const core::FieldSet& set = fields.update();
@@ -71,28 +76,26 @@ core::TracedFeature traceAsCliAt(const core::Mesh& mesh, core::WrapMethod method
   request.closed = closed;
   request.snap = snap;
   request.windowRadius = 8.0 * mesh.meanEdgeLength();
-  request.refine.mode = refine;
+  request.cursorMode = cursorMode;
+  request.refine.mode = refine;  // as trace --refine does it
   request.cost = options.cost;
   core::FeatureTracer tracer(mesh, set, request);
-  return tracer.trace(points);
+  return tracer.trace(input);
+}
+
+}  // namespace
+
+core::TracedFeature traceAsCliAt(const core::Mesh& mesh, core::WrapMethod method, bool snap,
+                                 bool closed, const std::vector<core::SurfacePoint>& points,
+                                 core::RefineMode refine) {
+  return traceLikeCli(mesh, method, snap, closed, points, refine, false);
 }
 
 core::TracedFeature traceAsCli(const core::Mesh& mesh, core::WrapMethod method, bool snap,
                                bool closed, const std::vector<core::VertexId>& vertices,
                                core::RefineMode refine) {
-  const core::FieldOptions options;
-  core::MeshFields fields(mesh, options);
-  const core::FieldSet& set = fields.update();
-  core::FeatureRequest request;
-  request.method = method;
-  request.closed = closed;
-  request.snap = snap;
-  request.windowRadius = 8.0 * mesh.meanEdgeLength();
-  request.cursorMode = method == core::WrapMethod::Livelane;
-  request.refine.mode = refine;  // as trace --refine does it
-  request.cost = options.cost;
-  core::FeatureTracer tracer(mesh, set, request);
-  return tracer.trace(vertices);
+  return traceLikeCli(mesh, method, snap, closed, vertices, refine,
+                      method == core::WrapMethod::Livelane);
 }
 
 }  // namespace meshwire::test
