@@ -15,6 +15,7 @@
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 #include "core/mesh/phase_timer.h"
+#include "core/mesh/ring_fan_index.h"
 
 namespace meshwire::core {
 namespace {
@@ -29,11 +30,6 @@ void buildVertexFaces(int vertexCount, const std::vector<Triangle>& triangles,
         for (int v : triangles[f]) emit(v);
       },
       [&](size_t total) { assignLarge(faces, total); }, [&](int f, int slot) { faces[slot] = f; });
-}
-
-// Position of v in triangle t (0..2), or -1.
-int cornerOf(const Triangle& t, int v) {
-  return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
 }
 
 constexpr uint32_t kNoFace = ~uint32_t{0};
@@ -276,9 +272,9 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
   parallelFor(
       chunks,
       [&](int cb, int ce) {
-        std::vector<int> faces, aOf, bOf, order, starts;
-        std::vector<std::pair<int, int>> byA, byB;
+        std::vector<int> faces, order, starts;
         std::vector<uint8_t> used, linked;
+        RingFanIndex fan;
         for (int chunk = cb; chunk < ce; ++chunk) {
           const int vBegin = std::min(n, chunk * chunkSize), vEnd = std::min(n, vBegin + chunkSize);
           for (int v = vBegin; v < vEnd; ++v) {
@@ -287,41 +283,7 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
             // v's edges, in ring order, go to [edgeOffsets_[v], edgeOffsets_[v + 1]).
             VertexId* const ring = edgeTargets_.data() + edgeOffsets_[v];
             VertexId* ringEnd = ring;
-            aOf.resize(count);
-            bOf.resize(count);
-            byA.resize(count);
-            byB.resize(count);
-            for (int i = 0; i < count; ++i) {
-              const Triangle& t = triangles_[faces[i]];
-              const int c = cornerOf(t, v);
-              aOf[i] = t[(c + 1) % 3];
-              bOf[i] = t[(c + 2) % 3];
-              byA[i] = {aOf[i], i};
-              byB[i] = {bOf[i], i};
-            }
-            // Rings of scans hold about six faces: a linear scan beats sorting them.
-            const bool small = count <= 16;
-            if (!small) {
-              std::sort(byA.begin(), byA.end());
-              std::sort(byB.begin(), byB.end());
-            }
-            // How many ring faces have `key` as their a (b); `first` is the smallest such index.
-            auto matches = [&](const std::vector<int>& keys,
-                               const std::vector<std::pair<int, int>>& sorted, int key,
-                               int& first) -> int {
-              if (small) {
-                int found = 0;
-                first = -1;
-                for (int i = 0; i < count; ++i)
-                  if (keys[i] == key && found++ == 0) first = i;
-                return found;
-              }
-              const auto [lo, hi] =
-                  std::equal_range(sorted.begin(), sorted.end(), std::make_pair(key, -1),
-                                   [](const auto& x, const auto& y) { return x.first < y.first; });
-              first = lo != hi ? lo->second : -1;
-              return static_cast<int>(hi - lo);
-            };
+            fan.build(v, triangles_, faces.data(), count);
             bool nonManifold = false, boundary = false;
             used.assign(count, 0);
             order.clear();
@@ -334,7 +296,7 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
             starts.clear();
             for (int i = 0; i < count; ++i) {
               int first = -1;
-              const int found = matches(bOf, byB, aOf[i], first);
+              const int found = fan.withB(fan.a(i), first);
               if (found == 0) starts.push_back(i);
               if (found > 1) nonManifold = true;
             }
@@ -345,13 +307,13 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
               ++fans;
               int i = start;
               const size_t fanBegin = order.size();
-              pushNeighbour(aOf[i]);
+              pushNeighbour(fan.a(i));
               while (true) {
                 used[i] = 1;
                 order.push_back(i);
-                pushNeighbour(bOf[i]);
+                pushNeighbour(fan.b(i));
                 int first = -1;
-                const int found = matches(aOf, byA, bOf[i], first);
+                const int found = fan.withA(fan.b(i), first);
                 if (found > 1) nonManifold = true;
                 const int next = found == 1 ? first : -1;
                 if (next >= 0 && !used[next]) {
@@ -381,8 +343,7 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
             }
             // Faces on edge v -> x: the ring faces (v, a, b) with a == x or b == x.
             for (VertexId* x = ring; x != ringEnd; ++x) {
-              int faces = 0;
-              for (int i = 0; i < count; ++i) faces += aOf[i] == *x || bOf[i] == *x;
+              const int faces = fan.facesOn(*x);
               edgeFaceCounts_[x - edgeTargets_.data()] = static_cast<uint8_t>(std::min(faces, 255));
               if (v < *x) {
                 if (faces == 1) ++boundaryEdges[chunk];

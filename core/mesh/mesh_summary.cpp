@@ -13,6 +13,7 @@
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 #include "core/mesh/phase_timer.h"
+#include "core/mesh/ring_fan_index.h"
 
 namespace meshwire::core {
 namespace {
@@ -28,53 +29,31 @@ struct ChunkFigures {
   int nonManifoldEdges = 0;
 };
 
-int cornerOf(const Triangle& t, int v) {
-  return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
-}
-
 // One thread's scratch for the ring walk. The walk is Mesh::buildRings's, minus what it stores
 // (ring faces, links, flags): the neighbours come out in the order Mesh's CSR lists them.
 class RingWalker {
  public:
-  // Appends v's neighbours in Mesh's CSR order to `ring` (cleared first); aOf/bOf stay valid.
+  // Appends v's neighbours in Mesh's CSR order to `ring` (cleared first).
   void walk(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
-    aOf_.resize(count);
-    bOf_.resize(count);
-    for (int i = 0; i < count; ++i) {
-      const Triangle& t = triangles[faces[i]];
-      const int c = cornerOf(t, v);
-      aOf_[i] = t[(c + 1) % 3];  // the face runs v -> a -> b
-      bOf_[i] = t[(c + 2) % 3];
-    }
-    small_ = count <= 16;
-    if (!small_) {
-      byA_.resize(count);
-      byB_.resize(count);
-      for (int i = 0; i < count; ++i) {
-        byA_[i] = {aOf_[i], i};
-        byB_[i] = {bOf_[i], i};
-      }
-      std::sort(byA_.begin(), byA_.end());
-      std::sort(byB_.begin(), byB_.end());
-    }
+    fan_.build(v, triangles, faces, count);
     used_.assign(count, 0);
     ring.clear();
     starts_.clear();
     // Open fan ends (no face precedes them) first, in face order, then whatever is left.
     for (int i = 0; i < count; ++i) {
       int first = -1;
-      if (matches(bOf_, byB_, aOf_[i], first) == 0) starts_.push_back(i);
+      if (fan_.withB(fan_.a(i), first) == 0) starts_.push_back(i);
     }
     for (int i = 0; i < count; ++i) starts_.push_back(i);
     for (const int start : starts_) {
       if (used_[start]) continue;
       int i = start;
-      push(aOf_[i]);
+      push(fan_.a(i));
       while (true) {
         used_[i] = 1;
-        push(bOf_[i]);
+        push(fan_.b(i));
         int first = -1;
-        const int next = matches(aOf_, byA_, bOf_[i], first) == 1 ? first : -1;
+        const int next = fan_.withA(fan_.b(i), first) == 1 ? first : -1;
         if (next < 0 || used_[next]) break;
         i = next;
       }
@@ -84,9 +63,9 @@ class RingWalker {
   // Ring faces (v, a, b) with a == x and with b == x.
   std::pair<int, int> facesOn(int x) const {
     int asA = 0, asB = 0;
-    for (size_t i = 0; i < aOf_.size(); ++i) {
-      asA += aOf_[i] == x;
-      asB += bOf_[i] == x;
+    for (int i = 0; i < fan_.count(); ++i) {
+      asA += fan_.a(i) == x;
+      asB += fan_.b(i) == x;
     }
     return {asA, asB};
   }
@@ -94,30 +73,13 @@ class RingWalker {
   std::vector<int> ring;
 
  private:
-  // How many ring faces have `key` as their a (b); `first` is the smallest such index.
-  int matches(const std::vector<int>& keys, const std::vector<std::pair<int, int>>& sorted, int key,
-              int& first) const {
-    if (small_) {
-      int found = 0;
-      first = -1;
-      for (size_t i = 0; i < keys.size(); ++i)
-        if (keys[i] == key && found++ == 0) first = static_cast<int>(i);
-      return found;
-    }
-    const auto [lo, hi] =
-        std::equal_range(sorted.begin(), sorted.end(), std::make_pair(key, -1),
-                         [](const auto& x, const auto& y) { return x.first < y.first; });
-    first = lo != hi ? lo->second : -1;
-    return static_cast<int>(hi - lo);
-  }
   void push(int x) {
     if (std::find(ring.begin(), ring.end(), x) == ring.end()) ring.push_back(x);
   }
 
-  std::vector<int> aOf_, bOf_, starts_;
-  std::vector<std::pair<int, int>> byA_, byB_;
+  RingFanIndex fan_;
+  std::vector<int> starts_;
   std::vector<uint8_t> used_;
-  bool small_ = true;
 };
 
 }  // namespace

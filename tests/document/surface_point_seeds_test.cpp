@@ -185,8 +185,9 @@ class SurfacePointEdits : public ::testing::Test {
     ASSERT_TRUE(curve && curve->refined) << what;
     const double L = molar_.mesh.meanEdgeLength();
     for (const core::Seed& seed : feature().seeds)
-      if (seed.point)
+      if (seed.point) {
         EXPECT_LE(distanceToCurve(*curve->refined, seed.point->position), 1e-9 * L) << what;
+      }
   }
 
   core::LoadedMesh molar_;

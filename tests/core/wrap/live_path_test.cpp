@@ -410,7 +410,9 @@ TEST(LivePath, DeterministicWithTies) {
     for (size_t k = 1; k + 1 < reference.size(); ++k)
       for (const Path& p : earlier)
         touches = touches || std::count(p.begin(), p.end(), reference[k]);
-    if (!touches) EXPECT_EQ(seg, reference) << i;
+    if (!touches) {
+      EXPECT_EQ(seg, reference) << i;
+    }
     EXPECT_EQ(seg, simpleRoute(mesh, w, seg.front(), seg.back(), earlier)) << i;
     earlier.push_back(seg);
   }
