@@ -27,6 +27,22 @@ core::Vec3 lifted(const core::Mesh& mesh, VertexId v, double lift) {
   return mesh.point(v) + lift * mesh.vertexNormals()[static_cast<size_t>(v)];
 }
 
+// A surface point lifted along the barycentric mix of its triangle's vertex normals: the
+// mix is continuous across edges, where face normals jump. A refined curve passing close to a
+// vertex crosses every triangle of its fan within a hair of it; lifted by face normals those
+// crossings fanned out into spikes of the tube drawn through them.
+core::Vec3 lifted(const core::Mesh& mesh, const core::SurfacePoint& p, double lift) {
+  if (p.triangle < 0) return p.position;
+  const auto& corners = mesh.triangles()[static_cast<size_t>(p.triangle)];
+  core::Vec3 n = core::Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+    n += p.barycentric[k] * mesh.vertexNormals()[static_cast<size_t>(corners[k])];
+  const double norm = n.norm();
+  if (!(norm > 0.0)) n = mesh.faceNormals()[static_cast<size_t>(p.triangle)];
+  else n /= norm;
+  return p.position + lift * n;
+}
+
 void setPolyline(vtkPolyData* data, const core::Mesh& mesh, const std::vector<VertexId>& path,
                  double lift) {
   vtkNew<vtkPoints> points;
@@ -236,12 +252,21 @@ void FeatureScene::updateFeatures(const Document& document) {
     const bool byBac = document.toolSettings().colorLinesByBac && document.fieldsReady();
     if (refined) {
       std::vector<core::Vec3> pts;
+      // Points a thousandth of an edge apart draw as one: the tube filter turns such hairs
+      // into twisted caps. The curve itself (trace, the export) keeps every crossing.
+      const double hair = 1e-3 * L;
       for (size_t i = 0; i < refined->points.size(); ++i) {
         const core::SurfacePoint& p = refined->points[i];
         const int v = refined->meshVertex[i];
-        const core::Vec3 n = v >= 0 ? mesh.vertexNormals()[static_cast<size_t>(v)]
-                                    : mesh.faceNormals()[static_cast<size_t>(p.triangle)];
-        pts.push_back(p.position + up * n);
+        const core::Vec3 q = v >= 0 ? lifted(mesh, v, up) : lifted(mesh, p, up);
+        const bool last = i + 1 == refined->points.size();
+        if (!pts.empty() && (q - pts.back()).norm() < hair) {
+          if (!last) continue;
+          pts.back() = q;  // the curve still ends where it ends
+          if (byBac) bacAlong.back() = interpolated(mesh, document.fields().bac, p);
+          continue;
+        }
+        pts.push_back(q);
         if (byBac) bacAlong.push_back(interpolated(mesh, document.fields().bac, p));
       }
       // A closed curve may repeat its first point; the polyline closes it once.
@@ -290,9 +315,7 @@ void FeatureScene::updateFeatures(const Document& document) {
     // On the refined curve a snapped seed sits on the feature line, off its vertex; without
     // one (a feature of one seed, --refine none) a clicked seed shows at its picked point.
     const bool seedsOnCurve = refined && refined->seedPositions.size() >= feature.seeds.size();
-    auto onSurface = [&](const core::SurfacePoint& q) {
-      return core::Vec3(q.position + up * mesh.faceNormals()[static_cast<size_t>(q.triangle)]);
-    };
+    auto onSurface = [&](const core::SurfacePoint& q) { return lifted(mesh, q, up); };
     for (size_t k = 0; k < feature.seeds.size(); ++k) {
       const core::Seed& s = feature.seeds[k];
       const core::Vec3 p =
