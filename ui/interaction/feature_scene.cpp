@@ -38,8 +38,7 @@ core::Vec3 lifted(const core::Mesh& mesh, const core::SurfacePoint& p, double li
   for (int k = 0; k < 3; ++k)
     n += p.barycentric[k] * mesh.vertexNormals()[static_cast<size_t>(corners[k])];
   const double norm = n.norm();
-  if (!(norm > 0.0)) n = mesh.faceNormals()[static_cast<size_t>(p.triangle)];
-  else n /= norm;
+  n = norm > 0.0 ? core::Vec3(n / norm) : mesh.faceNormals()[static_cast<size_t>(p.triangle)];
   return p.position + lift * n;
 }
 
