@@ -65,7 +65,43 @@ Deviation deviation(const std::vector<Vec3>& curve, const Polyline& truth, bool 
   return d;
 }
 
+// How far the analytic line itself lies from the mesh surface (a piecewise-linear surface
+// cuts the groove's curved bottom by up to about kappa L^2 / 8 across a cell): every point of a
+// curve on the mesh is at least as far from its nearest line point q as q is from the mesh, so
+// this is the floor of any surface curve's deviation. Also the line projected onto the mesh
+// (each resampled point's closest surface point): the on-surface truth, against which a curve's
+// deviation is the method's own error, without the floor.
+struct SurfaceTruth {
+  Deviation floor;
+  std::vector<Vec3> projected;
+};
+SurfaceTruth surfaceTruth(const Mesh& mesh, const Polyline& line, bool closed, double L) {
+  const TriangleClosestPoint surface(mesh);
+  std::vector<Vec3> points(line.begin(), line.end());
+  if (closed) points.push_back(line.front());
+  SurfaceTruth truth;
+  const std::vector<Vec3> samples = resample(points, L / 10.0);
+  for (const Vec3& p : samples) {
+    const ClosestPointResult c = surface.query(p);
+    const double d = (c.point - p).norm() / L;
+    truth.floor.mean += d;
+    truth.floor.max = std::max(truth.floor.max, d);
+    truth.projected.push_back(c.point);
+  }
+  truth.floor.mean /= std::max<size_t>(1, samples.size());
+  return truth;
+}
+
+struct FissureScore {
+  std::string name;
+  Deviation raw, refined;  // against the analytic line
+  Deviation floor;         // the analytic line's distance to the mesh surface
+  Deviation onSurface;     // the refined curve against the line projected onto the mesh
+  bool snappedCostOk = true;
+};
+
 struct MolarScore {
+  std::vector<FissureScore> fissures;
   Deviation raw, refined;  // worst mean and worst max over the fissures
   double ms = 0.0;
   bool costNeverAbove = true;
@@ -113,10 +149,14 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     if (!traced.refined) continue;
     const Deviation raw = deviation(pathPoints(mesh, traced.trace.vertexPath), line, closed, L);
     const Deviation refined = deviation(traced.refined->positions(), line, closed, L);
+    const SurfaceTruth truth = surfaceTruth(mesh, line, closed, L);
+    const Deviation onSurface = deviation(traced.refined->positions(), truth.projected, false, L);
     std::printf(
-        "noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms)\n",
+        "noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms) | "
+        "line to mesh mean %.3f max %.3f | refined to the projected line mean %.3f max %.3f\n",
         noise, sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
-        traced.refineMs);
+        traced.refineMs, truth.floor.mean, truth.floor.max, onSurface.mean, onSurface.max);
+    score.fissures.push_back({sample.featureNames[f], raw, refined, truth.floor, onSurface});
     // Per fissure: the refined curve lies no farther from the line than the edge path.
     score.neverFarther = score.neverFarther && refined.mean <= raw.mean && refined.max <= raw.max;
     score.raw.mean = std::max(score.raw.mean, raw.mean);
@@ -130,12 +170,27 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
   return score;
 }
 
-// The targets (mean <= 0.1 L, max <= 0.5 L per fissure) are not met yet (worst mean
-// 0.19 L, the closed loop's max 0.67 L): the figures are printed and docs/refinement.md
-// records them. What holds is asserted: refinement never costs more than the edge path under
-// rho, and on every fissure, at every noise level, its mean and max distance are no larger
-// than the edge path's.
+// The targets (mean <= 0.1 L, max <= 0.5 L per fissure from the analytic line) are not
+// met, and the mean cannot be for every fissure by any curve on this mesh: the analytic line
+// itself lies 0.071-0.110 L (mean) from the mesh surface (the chords of the groove's curved
+// bottom), and a surface curve is at least that far from it. Asserted: refinement never costs
+// more than the edge path under rho; on every fissure, at every noise level, its mean and max
+// distance are no larger than the edge path's; without noise, each fissure's figures as
+// reached (docs/refinement.md), against the analytic line and against the line projected onto
+// the mesh (the method's own error, where the targets hold on four of the five).
 TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
+  struct Bound {
+    const char* name;
+    Deviation refined, onSurface;  // at most, without noise
+  };
+  // Measured 0.129/0.391 and 0.075/0.385 (central), 0.194/0.673 and 0.118/0.615 (lips), 0.117/
+  // 0.414 and 0.084/0.373 (buccal), 0.141/0.395 and 0.091/0.392 (lingual), 0.135/0.358 and
+  // 0.096/0.334 (distobuccal); the bounds allow 0.005 L on a mean and 0.01 L on a max.
+  const Bound bounds[] = {{"central", {0.134, 0.401}, {0.080, 0.395}},
+                          {"lips", {0.199, 0.683}, {0.123, 0.625}},
+                          {"buccal", {0.122, 0.424}, {0.089, 0.383}},
+                          {"lingual", {0.146, 0.405}, {0.096, 0.402}},
+                          {"distobuccal", {0.140, 0.368}, {0.100, 0.344}}};
   for (double noise : {0.0, 0.05, 0.10}) {
     const MolarScore s = scoreMolar(noise, DensityInterpolation::Smooth);
     std::printf(
@@ -143,6 +198,23 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
         s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
     EXPECT_TRUE(s.costNeverAbove);
     EXPECT_TRUE(s.neverFarther) << "noise " << noise;
+    if (noise > 0.0) continue;
+    int checked = 0;
+    for (const FissureScore& f : s.fissures)
+      for (const Bound& b : bounds) {
+        if (f.name != b.name) continue;
+        EXPECT_LE(f.refined.mean, b.refined.mean) << f.name;
+        EXPECT_LE(f.refined.max, b.refined.max) << f.name;
+        EXPECT_LE(f.onSurface.mean, b.onSurface.mean) << f.name;
+        EXPECT_LE(f.onSurface.max, b.onSurface.max) << f.name;
+        // The floor: no curve on the mesh comes closer to the line than the line is to the
+        // mesh (up to the resampling), which the refined curve's figures must respect.
+        EXPECT_GE(f.refined.mean, 0.95 * f.floor.mean) << f.name;
+        RecordProperty(f.name + "_line_to_mesh_mean_L", std::to_string(f.floor.mean));
+        RecordProperty(f.name + "_on_surface_mean_L", std::to_string(f.onSurface.mean));
+        ++checked;
+      }
+    EXPECT_EQ(checked, 5);
   }
 }
 
@@ -334,17 +406,41 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       const double endVertexOff =
           distanceToPolyline(mesh.point(traced.trace.vertexPath.back()), line, false) / L;
       const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
+      // The nearest analytic line of any name: the central end seed starts where the central
+      // fissure runs through a lip corner, and the hill-climb ends on the crest between the two
+      // grooves (3.3 L from the lips, 4.6 L from the central line), which the paper's potential
+      // (BAC, convex or concave) ranks as a feature.
+      double endNearest = 1e300;
+      for (size_t g = 0; g < c.sample.features.size(); ++g)
+        endNearest = std::min(endNearest,
+                              distanceToPolyline(traced.refined->points.back().position,
+                                                 c.sample.features[g], c.sample.featureClosed[g]) /
+                                  L);
+      // Against the line projected onto the mesh (the floor of a surface point removed).
+      const SurfaceTruth truth = surfaceTruth(mesh, line, false, L);
+      const double pointOnSurface =
+          distanceToPolyline(traced.refined->points.front().position, truth.projected, false) / L;
+      const double endOnSurface =
+          distanceToPolyline(traced.refined->points.back().position, truth.projected, false) / L;
+      std::printf(
+          "snap noise %.2f %-20s on the mesh: start point %.3f L, end point %.3f L; end point to "
+          "the nearest line of any name %.3f L\n",
+          c.noise, c.sample.featureNames[f].c_str(), pointOnSurface, endOnSurface, endNearest);
       std::printf(
           "snap noise %.2f %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f "
           "L; end seed: vertex %.3f L, point %.3f L\n",
           c.noise, c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff, endVertexOff,
           endOff);
       if (c.noise > 0.0) continue;
-      // The target: a snapped seed within 0.1 L of the analytic line, asserted for the
-      // start seeds. The end seeds do not meet it yet and are printed and recorded: the molar's
-      // central end seed climbs to another groove 4.8 L away (the paper's hill-climb), lingual's
-      // and distobuccal's least-rho points lie 0.30 and 0.32 L off (docs/refinement.md).
+      // The target: a snapped seed within 0.1 L of the analytic line, met by every
+      // start seed and by buccal's end seed. Lingual's and distobuccal's end points (the
+      // least-rho points of their fans) lie 0.296 and 0.321 L off (0.235 and 0.245 L on the
+      // mesh), asserted as reached; central's end is on the crest (above), printed only.
       EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
+      EXPECT_LE(pointOnSurface, 0.1) << c.sample.featureNames[f];
+      const std::string& name = c.sample.featureNames[f];
+      if (name != "central")
+        EXPECT_LE(endOff, name == "lingual" ? 0.30 : name == "distobuccal" ? 0.33 : 0.1) << name;
       offSum += pointOff;
       ++offCount;
       RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
