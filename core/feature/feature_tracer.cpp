@@ -29,6 +29,10 @@ const TriangleClosestPoint& FeatureTracer::surface() {
   return *surface_;
 }
 
+bool snapsSeedPoints(bool snap, WrapMethod method, RefineMode refine) {
+  return snap && method != WrapMethod::Livelane && refine == RefineMode::Feature;
+}
+
 TracedFeature tracedFeatureOf(const Mesh& mesh, const FeaturePath& feature) {
   TracedFeature out;
   out.method = feature.method;
@@ -72,11 +76,19 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
   TraceOptions options;
   options.method = request_.method;
   // A seed point goes with its seed where snapping left the seed at the point's corner; a
-  // seed the hill-climb moved is at a vertex (and snapped on from there below).
-  if (points)
+  // seed the hill-climb moved is at a vertex. With refinement, a snapped seed point is the
+  // feature's point beside the vertex the climb reached instead (snapsSeedPoints), so the
+  // stored seed is where the curve starts, not the click it was snapped from.
+  if (points) {
+    const bool toFeature = snapsSeedPoints(request_.snap, request_.method, request_.refine.mode);
+    if (toFeature && !density_)
+      density_ = makeCostDensity(mesh_, fields_, request_.cost, request_.interpolation);
     for (size_t i = 0; i < input.size(); ++i)
-      options.points.push_back(input[i] == vertices[i] ? std::optional((*points)[i])
-                                                       : std::nullopt);
+      options.points.push_back(toFeature
+                                   ? std::optional(snapToDensityMinimum(mesh_, *density_, input[i]))
+                               : input[i] == vertices[i] ? std::optional((*points)[i])
+                                                         : std::nullopt);
+  }
   options.closed = request_.closed;
   if (request_.windowRadius > 0) options.window = request_.windowRadius;
   if (request_.cursorMode)
@@ -128,8 +140,9 @@ void FeatureTracer::refineAndSmooth(TracedFeature& out, const FeaturePath& featu
       }
       const Seed& seed = feature.seeds[i];
       // Snapping moves each user seed on from the vertex the hill-climb reached to the
-      // least-rho point of that vertex's fan: onto the feature line between the vertices.
-      seeds.push_back(snapSeeds && seed.kind == SeedKind::User
+      // least-rho point of that vertex's fan: onto the feature line between the vertices. A
+      // seed that holds its point already has it (snapsSeedPoints) and keeps it.
+      seeds.push_back(snapSeeds && seed.kind == SeedKind::User && !seed.point
                           ? snapToDensityMinimum(mesh_, *density_, seed.vertex)
                           : seedPoint(mesh_, seed));
     }

@@ -31,6 +31,13 @@ struct FeatureRequest {
   DensityInterpolation interpolation = DensityInterpolation::Smooth;
 };
 
+// Whether snapping puts a seed given as a surface point (a click, --seed-points) on the
+// feature's sub-vertex point (snapToDensityMinimum of the vertex the hill-climb reached),
+// stored as the seed's point: snapping on, refinement on, and a method whose user seeds are
+// snapped (not Livelane, whose cursor is). Otherwise a seed keeps its point where snapping left
+// it at the point's corner. The GUI's seeding and FeatureTracer::trace share this rule.
+bool snapsSeedPoints(bool snap, WrapMethod method, RefineMode refine);
+
 struct TracedFeature {
   TraceResult trace;
   WrapMethod method = WrapMethod::Livewire;

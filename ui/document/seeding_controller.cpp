@@ -1,6 +1,10 @@
 // SeedingController: the GUI's gestures mapped onto core's feature editor, one call each.
 #include "ui/document/seeding_controller.h"
 
+#include "core/feature/feature_tracer.h"
+#include "core/refine/cost_density.h"
+#include "core/refine/surface_snap.h"
+
 namespace meshwire::ui {
 
 SeedingController::SeedingController(const MeshSession& session, FeatureList& features)
@@ -105,7 +109,16 @@ const Hover& SeedingController::hoverWith(VertexId picked, std::optional<core::S
   const core::SnapResult snapped = snap(picked);
   hover_.cursor = snapped.end;
   hover_.trajectory = snapped.trajectory;
-  if (hover_.cursor == picked) hover_.cursorPoint = hover_.pickedPoint;
+  if (hover_.pickedPoint &&
+      core::snapsSeedPoints(tools_.snap && session_.fieldsReady(), tools_.method, tools_.refine)) {
+    // The seed goes on the feature beside the snapped vertex, where the refined curve starts
+    // (the same rule and point as trace --seed-points --snap).
+    const auto density =
+        core::makeCostDensity(session_.mesh(), session_.fields(), session_.fieldOptions().cost);
+    hover_.cursorPoint = core::snapToDensityMinimum(session_.mesh(), *density, hover_.cursor);
+  } else if (hover_.cursor == picked) {
+    hover_.cursorPoint = hover_.pickedPoint;
+  }
   const std::optional<int> active = features_.active();
   if (!active) return hover_;
   core::LivePath* editor = editorFor(*active);

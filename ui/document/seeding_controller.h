@@ -42,9 +42,10 @@ struct Hover {
   // its nearest corner, where the graph search runs from and to.
   std::optional<core::SurfacePoint> pickedPoint;
   VertexId cursor = -1;  // after snapping
-  // pickedPoint while snapping left the cursor at its corner: the exact point a click puts the
-  // seed on (the committed curve passes through it). A snapped seed (the hill-climb moved it)
-  // is at its vertex, and the refined curve moves it on to the feature line (sub-vertex snap).
+  // The exact point a click puts the seed on (the committed curve passes through it):
+  // pickedPoint while snapping is off or left the cursor at its corner; with snapping and
+  // refinement (core::snapsSeedPoints) the feature's point beside the snapped cursor vertex
+  // (sub-vertex snap), so the seed stores where the curve starts rather than the click.
   std::optional<core::SurfacePoint> cursorPoint;
   std::vector<VertexId> trajectory;  // snapping trajectory, picked first
   std::vector<VertexId> livePath;    // active seed -> cursor, empty if none
