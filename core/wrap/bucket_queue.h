@@ -51,16 +51,23 @@ class BucketQueue {
   }
 
   // Calls visit(entry) for every entry of the bucket, in push order. visit may push, to this
-  // bucket too: those entries form a new list, left for the next drain.
-  template <typename Visit>
-  void drain(size_t bucket, Visit&& visit) {
+  // bucket too: those entries form a new list, left for the next drain. Within a chunk,
+  // far(entry) runs kFar entries before visit(entry) and near(entry) kNear before it: a
+  // two-stage software pipeline whose first stage fetches what the second needs to address.
+  static constexpr int kFar = 8, kNear = 4;
+  template <typename Visit, typename Far, typename Near>
+  void drain(size_t bucket, Visit&& visit, Far&& far, Near&& near) {
     if (empty(bucket)) return;
     int c = buckets_[bucket].head;
     buckets_[bucket] = Bucket{};
     while (c >= 0) {
-      // Copied out by index: a push inside visit may grow the pool and move the entries.
-      for (int i = 0; i < size_[c]; ++i) {
-        const QueuedVertex entry = entries_[static_cast<size_t>(c) * kChunk + i];
+      const int n = size_[c];
+      for (int i = 0; i < n; ++i) {
+        // Re-read by index each time: a push inside visit may grow the pool and move it.
+        const QueuedVertex* chunk = entries_.data() + static_cast<size_t>(c) * kChunk;
+        if (i + kFar < n) far(chunk[i + kFar]);
+        if (i + kNear < n) near(chunk[i + kNear]);
+        const QueuedVertex entry = chunk[i];
         visit(entry);
       }
       const int following = next_[c];

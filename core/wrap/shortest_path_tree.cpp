@@ -133,46 +133,60 @@ void ShortestPathTree::relaxInBuckets() {
   buckets_.push(0, {source_, 0.0f});
   for (size_t current = 0; current < buckets_.bucketCount(); ++current) {
     while (!buckets_.empty(current)) {
-      buckets_.drain(current, [&](const QueuedVertex& queued) {
-        const VertexId u = queued.v;
-        Node& nu = nodes[u];
-        if (nu.dist != queued.dist) return;  // stale: queued again with a smaller distance
-        if (nu.mark != settled) {
-          nu.mark = settled;
-          settled_.push_back(u);
-        }
-        const float du = queued.dist;
-        for (int e = offsets[u], end = offsets[u + 1]; e < end; ++e) {
-          const VertexId v = targets[e];
-          Node& nv = nodes[v];
-          const float dv = du + w[e];
-          if (nv.mark >= reached) {
-            if (dv > nv.dist) continue;
-            if (dv == nv.dist) {
-              // A tie: Dijkstra keeps the predecessor it settles first, the one of smallest
-              // (distance, id). A zero step (du == dv) keeps the parent it has: on a plateau
-              // of equal distances that keeps the tree acyclic. The source has no parent.
-              const VertexId p = nv.parent;
-              if (du == dv || p < 0 || du > nodes[p].dist || (du == nodes[p].dist && u > p))
-                continue;
-              nv.parent = u;
-              continue;
+      buckets_.drain(
+          current,
+          [&](const QueuedVertex& queued) {
+            const VertexId u = queued.v;
+            Node& nu = nodes[u];
+            if (nu.dist != queued.dist) return;  // stale: queued again with a smaller distance
+            if (nu.mark != settled) {
+              nu.mark = settled;
+              settled_.push_back(u);
             }
-          } else if (entersOnFirstReach<kWindowed>(v)) {
-            nv.mark = reached;
-          } else {
-            continue;
-          }
-          nv.dist = dv;
-          nv.parent = u;
-          const float ahead = dv * inverseWidth - static_cast<float>(current);
-          buckets_.push(
-              current + (ahead <= 0.0f              ? size_t{0}
-                         : ahead < kMaxBucketsAhead ? static_cast<size_t>(ahead)
-                                                    : static_cast<size_t>(kMaxBucketsAhead)),
-              {v, dv});
-        }
-      });
+            const float du = queued.dist;
+            for (int e = offsets[u], end = offsets[u + 1]; e < end; ++e) {
+              const VertexId v = targets[e];
+              Node& nv = nodes[v];
+              const float dv = du + w[e];
+              if (nv.mark >= reached) {
+                if (dv > nv.dist) continue;
+                if (dv == nv.dist) {
+                  // A tie: Dijkstra keeps the predecessor it settles first, the one of smallest
+                  // (distance, id). A zero step (du == dv) keeps the parent it has: on a plateau
+                  // of equal distances that keeps the tree acyclic. The source has no parent.
+                  const VertexId p = nv.parent;
+                  if (du == dv || p < 0 || du > nodes[p].dist || (du == nodes[p].dist && u > p))
+                    continue;
+                  nv.parent = u;
+                  continue;
+                }
+              } else if (entersOnFirstReach<kWindowed>(v)) {
+                nv.mark = reached;
+              } else {
+                continue;
+              }
+              nv.dist = dv;
+              nv.parent = u;
+              const float ahead = dv * inverseWidth - static_cast<float>(current);
+              buckets_.push(
+                  current + (ahead <= 0.0f              ? size_t{0}
+                             : ahead < kMaxBucketsAhead ? static_cast<size_t>(ahead)
+                                                        : static_cast<size_t>(kMaxBucketsAhead)),
+                  {v, dv});
+            }
+          },
+          // The search waits on memory, not arithmetic, beyond the caches: a vertex's node and
+          // CSR offset first, then (once the offset is in) its edges' targets and weights.
+          // Bunny, alternating runs (fastest of 15): 603k 37.7 -> 35.2 ms, 2.4M 165 -> 144 ms.
+          [&](const QueuedVertex& ahead) {
+            __builtin_prefetch(nodes + ahead.v);
+            __builtin_prefetch(offsets + ahead.v);
+          },
+          [&](const QueuedVertex& ahead) {
+            const int first = offsets[ahead.v];
+            __builtin_prefetch(targets + first);
+            __builtin_prefetch(w + first);
+          });
     }
   }
 }
