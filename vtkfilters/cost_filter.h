@@ -24,8 +24,8 @@ class vtkMeshWireCostFilter : public vtkMeshWireFieldFilter {
   vtkSetMacro(Threshold, double);
   vtkGetMacro(Threshold, double);
   // A core::CostMode: 0 default, 1 paper, 2 length, 3 edge-bac, 4 robust, 5 scaled,
-  // 6 scaled-robust, 7 aniso, 8 multiscale (the CLI's --cost names, in that order).
-  vtkSetClampMacro(CostMode, int, 0, static_cast<int>(meshwire::core::CostMode::MultiScale));
+  // 6 scaled-robust, 7 aniso, 8 multiscale, 9 peak (the CLI's --cost names, in that order).
+  vtkSetClampMacro(CostMode, int, 0, static_cast<int>(meshwire::core::CostMode::Peak));
   vtkGetMacro(CostMode, int);
   void SetCostMode(meshwire::core::CostMode mode) { SetCostMode(static_cast<int>(mode)); }
   // The edge-length term lambda; used only when UseModeLengthWeight is off.

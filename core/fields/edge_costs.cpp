@@ -11,6 +11,7 @@
 
 #include "core/fields/approximate_curvature.h"
 #include "core/fields/curvature_blur.h"
+#include "core/fields/local_peak.h"
 #include "core/fields/noise_scale.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
@@ -20,8 +21,10 @@
 namespace meshwire::core {
 namespace {
 
-// Keeps a flat region finite and lets length decide there; 0.05 as 3D Slicer uses.
-constexpr double kStrengthFloor = 0.05;
+// Keeps a flat region finite and lets length decide there. 0.1 rather than 3D Slicer's 0.05:
+// as accurate or better on every scan-part line and CAD mesh (docs/scan-accuracy.md), and a
+// narrower weight range makes the whole-tree search faster.
+constexpr double kStrengthFloor = 0.1;
 
 double cosine(const Vec3& a, const Vec3& b) {
   const double d = a.norm() * b.norm();
@@ -124,7 +127,8 @@ namespace {
 
 bool isEdgeFamily(CostMode m) {
   return m == CostMode::EdgeBac || m == CostMode::Robust || m == CostMode::Scaled ||
-         m == CostMode::ScaledRobust || m == CostMode::Aniso || m == CostMode::MultiScale;
+         m == CostMode::ScaledRobust || m == CostMode::Aniso || m == CostMode::MultiScale ||
+         m == CostMode::Peak;
 }
 
 // The 99th percentile of the positive edge terms (a strided sample of at most 65536): noise
@@ -192,7 +196,8 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   std::vector<float> scaledBac;
   std::vector<Eigen::Vector3f> across;
   const bool scaled = mode == CostMode::Scaled || mode == CostMode::ScaledRobust ||
-                      mode == CostMode::Aniso || mode == CostMode::MultiScale;
+                      mode == CostMode::Aniso || mode == CostMode::MultiScale ||
+                      mode == CostMode::Peak;
   PhaseTimer phases;
   if (isEdgeFamily(mode)) {
     const int passes = scaled ? smoothingPasses(estimateNoise(mesh, faceNormals)) : 0;
@@ -229,11 +234,18 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
     if (mode == CostMode::Aniso) across = acrossDirections(mesh, normals);
     float scale = 0.0f;
     if (mode == CostMode::Robust || mode == CostMode::ScaledRobust || mode == CostMode::Aniso ||
-        mode == CostMode::MultiScale)
+        mode == CostMode::MultiScale || mode == CostMode::Peak)
       scale = robustScale(weight);
     if (scale <= 0.0f)
       for (float x : weight) scale = std::max(scale, x);
     inverseEdgeTerm = scale > 0.0f ? 1.0 / scale : 0.0;
+    // Smoothing at the noise's scale spreads a crease over a band whose top 1% the percentile
+    // clamps flat, and inside a flat band length decides (the path cuts the inside of an arc).
+    // Over its local peak the band keeps its crest; a clean mesh has no band to restore.
+    if (mode == CostMode::Peak && passes > 0 && scale > 0.0f) {
+      divideByLocalPeak(mesh, weight, scale, kPeakRings);
+      inverseEdgeTerm = 1.0;
+    }
     phases.mark("costs: scale");
   } else {
     assignLarge(weight, mesh.directedEdgeCount(), 0.0f);

@@ -48,7 +48,7 @@ float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3&
 // Eq. 5 of every directed edge (for exports and views that show the raw cost).
 std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields);
 
-// MeshWire's default weight of one edge: length (in L) over (strength + 0.05)^2, where the
+// MeshWire's default weight of one edge: length (in L) over (strength + 0.1)^2, where the
 // strength is 3/4 the edge's normalised dihedral term plus 1/4 its endpoints' mean BAC, plus
 // the colour term's attraction `paint` (0 without colours).
 double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,

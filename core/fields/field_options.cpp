@@ -7,35 +7,54 @@ namespace meshwire::core {
 
 std::string toString(CurvatureKind kind) {
   switch (kind) {
-    case CurvatureKind::Normal: return "normal";
-    case CurvatureKind::Circle: return "circle";
-    case CurvatureKind::CirclePaper: return "circle-paper";
-    case CurvatureKind::Mean: return "mean";
-    case CurvatureKind::Gauss: return "gauss";
+    case CurvatureKind::Normal:
+      return "normal";
+    case CurvatureKind::Circle:
+      return "circle";
+    case CurvatureKind::CirclePaper:
+      return "circle-paper";
+    case CurvatureKind::Mean:
+      return "mean";
+    case CurvatureKind::Gauss:
+      return "gauss";
   }
   return "?";
 }
 
 std::string toString(BlurMode mode) {
   switch (mode) {
-    case BlurMode::Normalized: return "normalized";
-    case BlurMode::Paper: return "paper";
-    case BlurMode::None: return "none";
+    case BlurMode::Normalized:
+      return "normalized";
+    case BlurMode::Paper:
+      return "paper";
+    case BlurMode::None:
+      return "none";
   }
   return "?";
 }
 
 std::string toString(CostMode mode) {
   switch (mode) {
-    case CostMode::Default: return "default";
-    case CostMode::Paper: return "paper";
-    case CostMode::Length: return "length";
-    case CostMode::EdgeBac: return "edge-bac";
-    case CostMode::Robust: return "robust";
-    case CostMode::Scaled: return "scaled";
-    case CostMode::ScaledRobust: return "scaled-robust";
-    case CostMode::Aniso: return "aniso";
-    case CostMode::MultiScale: return "multiscale";
+    case CostMode::Default:
+      return "default";
+    case CostMode::Paper:
+      return "paper";
+    case CostMode::Length:
+      return "length";
+    case CostMode::EdgeBac:
+      return "edge-bac";
+    case CostMode::Robust:
+      return "robust";
+    case CostMode::Scaled:
+      return "scaled";
+    case CostMode::ScaledRobust:
+      return "scaled-robust";
+    case CostMode::Aniso:
+      return "aniso";
+    case CostMode::MultiScale:
+      return "multiscale";
+    case CostMode::Peak:
+      return "peak";
   }
   return "?";
 }
@@ -57,15 +76,15 @@ BlurMode parseBlurMode(const std::string& name) {
 CostMode parseCostMode(const std::string& name) {
   for (auto m : {CostMode::Default, CostMode::Paper, CostMode::Length, CostMode::EdgeBac,
                  CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso,
-                 CostMode::MultiScale})
+                 CostMode::MultiScale, CostMode::Peak})
     if (toString(m) == name) return m;
   throw InvalidArgument("unknown cost '" + name +
                         "' (expected default, paper, length, edge-bac, robust, scaled, "
-                        "scaled-robust, aniso or multiscale)");
+                        "scaled-robust, aniso, multiscale or peak)");
 }
 
 CostMode resolveCostMode(CostMode mode) {
-  return mode == CostMode::Default ? CostMode::ScaledRobust : mode;
+  return mode == CostMode::Default ? CostMode::Peak : mode;
 }
 
 double effectiveLengthWeight(const CostOptions& options) {

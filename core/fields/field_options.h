@@ -10,12 +10,13 @@ namespace meshwire::core {
 
 enum class CurvatureKind { Normal, Circle, CirclePaper, Mean, Gauss };
 enum class BlurMode { Normalized, Paper, None };
-// Default is ScaledRobust, chosen by measurement (docs/scan-accuracy.md): EdgeBac is the CAD
+// Default is Peak, chosen by measurement (docs/scan-accuracy.md): EdgeBac is the CAD
 // design (edge dihedral + BAC, normalised by the maximum); Robust normalises by the 99th
 // percentile instead; Scaled reads curvature from face normals averaged at a scale set by
 // the mesh's own noise; ScaledRobust is both; Aniso adds to ScaledRobust a penalty on edges
 // that cross the feature's direction; MultiScale reads ScaledRobust's edge term at the noise's
-// scale and one smoothing pass finer and takes their geometric mean.
+// scale and one smoothing pass finer and takes their geometric mean; Peak is ScaledRobust with,
+// on a noisy mesh, each edge term read over the largest within 4 rings (core/fields/local_peak.h).
 enum class CostMode {
   Default,
   Paper,
@@ -25,7 +26,8 @@ enum class CostMode {
   Scaled,
   ScaledRobust,
   Aniso,
-  MultiScale
+  MultiScale,
+  Peak
 };
 
 struct CurvatureOptions {

@@ -184,9 +184,9 @@ INSTANTIATE_TEST_SUITE_P(Noise, ScanPartPainted, ::testing::Values(0.0, 0.05, 0.
 // (run with --gtest_also_run_disabled_tests; it prints markdown rows).
 TEST(ScanPartVariants, DISABLED_Table) {
   const std::vector<CostMode> modes = {
-      CostMode::Length, CostMode::Paper,      CostMode::EdgeBac,
-      CostMode::Robust, CostMode::Scaled,     CostMode::ScaledRobust,
-      CostMode::Aniso,  CostMode::MultiScale, CostMode::Default};
+      CostMode::Length, CostMode::Paper,        CostMode::EdgeBac, CostMode::Robust,
+      CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso,   CostMode::MultiScale,
+      CostMode::Peak,   CostMode::Default};
   for (double noise : {0.0, 0.05, 0.10, 0.15}) {
     const Scan scan(noise);
     std::printf("\nnoise %.2f L\n| variant |", noise);
@@ -238,6 +238,34 @@ TEST(ScanPartVariants, DISABLED_ColourBlurTable) {
                       d.max);
         }
     }
+  }
+}
+
+// The default's worst line (bends of 20 degrees or more, the weak wall apart), the weak wall
+// and the largest max at every noise level, each line's mean / max beside its oracle's: the
+// figures the targets read (docs/scan-accuracy.md, "The targets").
+TEST(ScanPartVariants, DISABLED_DefaultSummary) {
+  for (double noise : {0.0, 0.05, 0.10, 0.15}) {
+    const Scan scan(noise);
+    const std::vector<float> weights = weightsFor(scan, CostMode::Default);
+    double worst = 0.0, worstMax = 0.0, weak = 0.0;
+    std::printf("noise %.2f:", noise);
+    for (size_t f = 0; f < scan.part.info.size(); ++f) {
+      const ScanFeatureInfo& info = scan.part.info[f];
+      if (info.kind == ScanFeatureKind::Painted) continue;
+      const Deviation d = deviation(scan.mesh, scissors(scan.mesh, weights, info.seeds),
+                                    scan.part.sample.features[f]);
+      const Deviation floor = oracle(scan.mesh, scan.part, f);
+      std::printf(" %.3f/%.2f (%.3f)", d.mean, d.max, floor.mean);
+      if (info.bendDegrees < 20) continue;
+      if (info.weakOfClosePair) {
+        weak = d.mean;
+      } else {
+        worst = std::max(worst, d.mean);
+      }
+      worstMax = std::max(worstMax, d.max);
+    }
+    std::printf("  | worst %.3f weak %.3f max %.2f\n", worst, weak, worstMax);
   }
 }
 
