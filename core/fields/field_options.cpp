@@ -7,54 +7,36 @@ namespace meshwire::core {
 
 std::string toString(CurvatureKind kind) {
   switch (kind) {
-    case CurvatureKind::Normal:
-      return "normal";
-    case CurvatureKind::Circle:
-      return "circle";
-    case CurvatureKind::CirclePaper:
-      return "circle-paper";
-    case CurvatureKind::Mean:
-      return "mean";
-    case CurvatureKind::Gauss:
-      return "gauss";
+    case CurvatureKind::Normal: return "normal";
+    case CurvatureKind::Circle: return "circle";
+    case CurvatureKind::CirclePaper: return "circle-paper";
+    case CurvatureKind::Mean: return "mean";
+    case CurvatureKind::Gauss: return "gauss";
   }
   return "?";
 }
 
 std::string toString(BlurMode mode) {
   switch (mode) {
-    case BlurMode::Normalized:
-      return "normalized";
-    case BlurMode::Paper:
-      return "paper";
-    case BlurMode::None:
-      return "none";
+    case BlurMode::Normalized: return "normalized";
+    case BlurMode::Paper: return "paper";
+    case BlurMode::None: return "none";
   }
   return "?";
 }
 
 std::string toString(CostMode mode) {
   switch (mode) {
-    case CostMode::Default:
-      return "default";
-    case CostMode::Paper:
-      return "paper";
-    case CostMode::Length:
-      return "length";
-    case CostMode::EdgeBac:
-      return "edge-bac";
-    case CostMode::Robust:
-      return "robust";
-    case CostMode::Scaled:
-      return "scaled";
-    case CostMode::ScaledRobust:
-      return "scaled-robust";
-    case CostMode::Aniso:
-      return "aniso";
-    case CostMode::MultiScale:
-      return "multiscale";
-    case CostMode::Peak:
-      return "peak";
+    case CostMode::Default: return "default";
+    case CostMode::Paper: return "paper";
+    case CostMode::Length: return "length";
+    case CostMode::EdgeBac: return "edge-bac";
+    case CostMode::Robust: return "robust";
+    case CostMode::Scaled: return "scaled";
+    case CostMode::ScaledRobust: return "scaled-robust";
+    case CostMode::Aniso: return "aniso";
+    case CostMode::MultiScale: return "multiscale";
+    case CostMode::Peak: return "peak";
   }
   return "?";
 }

@@ -1,15 +1,15 @@
 // Crease tracing quality on real CAD meshes from Debian's CGAL data (issue protocol): for the
 // twelve longest crease chains, scissors between the second and second-to-last chain vertex
 // with the default parameters; the share of path length on crease edges (dihedral > 30 deg).
-#include <gtest/gtest.h>
-
-#include <cstdio>
-
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/off_reader.h"
 #include "core/wrap/live_path.h"
 #include "tests/quality/crease_ground_truth.h"
 #include "tests/support/test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
 
 namespace meshwire::core {
 namespace {
@@ -106,17 +106,15 @@ INSTANTIATE_TEST_SUITE_P(Cgal, HeldOutCadMesh,
                                            HeldOut{"mech-holes-shark.off", 0.250}));
 
 INSTANTIATE_TEST_SUITE_P(Cgal, UnseenCadMesh,
-                         ::testing::Values("anchor.off", "joint.off", "part.off",
-                                           "couplingdown.off", "turbine.off", "spool.off",
-                                           "rotor.off", "cheese.off"));
+                         ::testing::Values("anchor.off", "joint.off", "part.off", "couplingdown.off",
+                                           "turbine.off", "spool.off", "rotor.off", "cheese.off"));
 
 // Every cost variant on every CAD mesh above, as README and docs/scan-accuracy.md report them
 // (run with --gtest_also_run_disabled_tests; prints markdown rows).
 TEST(CreaseTracing, DISABLED_VariantTable) {
-  const char* meshes[] = {"fandisk.off",     "anchor.off",          "joint.off",
-                          "part.off",        "couplingdown.off",    "turbine.off",
-                          "spool.off",       "rotor.off",           "cheese.off",
-                          "rotor_small.off", "ALSTOM_TEST4.off",    "fandisk_large.off",
+  const char* meshes[] = {"fandisk.off",     "anchor.off",       "joint.off",         "part.off",
+                          "couplingdown.off", "turbine.off",      "spool.off",         "rotor.off",
+                          "cheese.off",      "rotor_small.off",  "ALSTOM_TEST4.off",  "fandisk_large.off",
                           "b9_mesh.off",     "mech-holes-shark.off"};
   std::printf("| variant |");
   for (const char* name : meshes) std::printf(" %s |", name);
