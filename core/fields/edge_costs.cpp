@@ -21,10 +21,10 @@
 namespace meshwire::core {
 namespace {
 
-// Keeps a flat region finite and lets length decide there. 0.1 rather than 3D Slicer's 0.05:
-// as accurate or better on every scan-part line and CAD mesh (docs/scan-accuracy.md), and a
-// narrower weight range makes the whole-tree search faster.
-constexpr double kStrengthFloor = 0.1;
+// Keeps a flat region finite and lets length decide there; 0.05 as 3D Slicer uses. 0.1 was
+// measured (docs/scan-accuracy.md): as accurate on scan-part and CAD, but the refined loop of
+// the molar's lips no longer cuts a region (tests/ui livelaneLoopExportsAndRegion).
+constexpr double kStrengthFloor = 0.05;
 
 double cosine(const Vec3& a, const Vec3& b) {
   const double d = a.norm() * b.norm();
@@ -82,6 +82,15 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // field keeps a quarter so smooth fissures, whose bending is spread over several edges,
 // still attract the path.
 namespace {
+// The colour term's attraction of an edge: C times the square of its endpoints' mean colour
+// field. Squared so the stroke's flanks (the two-ring spread) cost more than its centre line:
+// on scan-part's painted stroke at 10% noise 0.284 L mean with C = 1 against 0.309 L for the
+// plain mean (docs/scan-accuracy.md); symmetric like the mean.
+inline double paintTerm(double colorWeight, float colorU, float colorV) {
+  const double mean = 0.5 * (static_cast<double>(colorU) + colorV);
+  return colorWeight * mean * mean;
+}
+
 // defaultWeight's body, inlined into the weights pass (a call per directed edge otherwise).
 inline double defaultWeightInline(double lengthInL, double edgeStrength, double bacU, double bacV,
                                   double paint) {
@@ -280,7 +289,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
         const double bNorm = b.norm();
         const double length = bNorm / L;
         const double paint =
-            color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
+            color ? paintTerm(options.colorWeight, colorField[u], colorField[v]) : 0.0;
         if (mode == CostMode::Length) {
           weight[e] = static_cast<float>(length / ((1.0 + paint) * (1.0 + paint)));
         } else if (isEdgeFamily(mode)) {
@@ -309,7 +318,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
           double w = maxValue > 0.0f ? (maxValue - cost) / maxValue : 0.0;
           if (lambda > 0.0) w += lambda * (mesh.point(v) - mesh.point(u)).norm() / L;
           if (color) {
-            const double paint = options.colorWeight * 0.5 * (colorField[u] + colorField[v]);
+            const double paint = paintTerm(options.colorWeight, colorField[u], colorField[v]);
             w /= (1.0 + paint) * (1.0 + paint);
           }
           weight[e] = static_cast<float>(w);

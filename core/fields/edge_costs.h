@@ -31,7 +31,8 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 // mode's dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one
 // pass. `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode
 // only). `colorField` is the per-vertex colour edge field (colorEdgeField) when options.colorWeight
-// is on; it adds colorWeight times its endpoints' mean to an edge's strength (symmetric).
+// is on; it adds colorWeight times the square of its endpoints' mean to an edge's strength
+// (symmetric).
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                            const CostOptions& options, std::span<const Vec3> faceNormals = {},
                            std::span<const float> colorField = {});
@@ -48,7 +49,7 @@ float edgeCost(const Mesh& mesh, const FieldSet& fields, VertexId u, const Vec3&
 // Eq. 5 of every directed edge (for exports and views that show the raw cost).
 std::vector<float> edgeCostArray(const Mesh& mesh, const FieldSet& fields);
 
-// MeshWire's default weight of one edge: length (in L) over (strength + 0.1)^2, where the
+// MeshWire's default weight of one edge: length (in L) over (strength + 0.05)^2, where the
 // strength is 3/4 the edge's normalised dihedral term plus 1/4 its endpoints' mean BAC, plus
 // the colour term's attraction `paint` (0 without colours).
 double defaultWeight(double lengthInL, double edgeStrength, double bacU, double bacV,

@@ -114,31 +114,36 @@ const char* kinds(const ScanFeatureInfo& info) {
 class ScanPartDefault : public ::testing::TestWithParam<double> {};
 
 // The targets for the default cost at every noise level, for every line bending 20
-// degrees or more. Where a target is not met yet, the bound is the measured figure's guard
-// and the comment says so (docs/scan-accuracy.md has the table).
+// degrees or more (the 15-degree arc is recorded beside its oracle, not asserted). Where a
+// target is not met yet, the bound is the measured figure's guard and the comment says so
+// (docs/scan-accuracy.md has the table).
 TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
   const double noise = GetParam();
   const Scan scan(noise);
   const std::vector<float> weights = weightsFor(scan, CostMode::Default);
   for (size_t f = 0; f < scan.part.info.size(); ++f) {
     const ScanFeatureInfo& info = scan.part.info[f];
-    if (info.kind == ScanFeatureKind::Painted || info.bendDegrees < 20) continue;
+    if (info.kind == ScanFeatureKind::Painted) continue;
     const std::string& name = scan.part.sample.featureNames[f];
     const Polyline& line = scan.part.sample.features[f];
     const Deviation d = deviation(scan.mesh, scissors(scan.mesh, weights, info.seeds), line);
     const Deviation floor = oracle(scan.mesh, scan.part, f);
     RecordProperty(name + "_mean_L", std::to_string(d.mean));
     RecordProperty(name + "_oracle_mean_L", std::to_string(floor.mean));
+    if (info.bendDegrees < 20) continue;
     const std::string where = name + " at noise " + std::to_string(noise);
     if (info.weakOfClosePair) {
-      // Target 0.5 L; met up to 10% noise, 0.56 L at 15% (guarded at 0.6).
-      EXPECT_LE(d.mean, noise <= 0.10 + 1e-9 ? 0.5 : 0.6) << where;
+      // Target 0.5 L, met at every noise level (0.28 / 0.34 / 0.44 / 0.49 L).
+      EXPECT_LE(d.mean, 0.5) << where;
     } else if (noise <= 0.10 + 1e-9) {
       EXPECT_LE(d.max, 1.5) << where;
-      // Target 0.3 L: met at noise 0 where the oracle allows it; at 5-10% the paths stay
-      // within 0.1 L of the oracle (0.31-0.35 L against 0.27-0.28 L for the best vertex path).
-      EXPECT_LE(d.mean, std::max(0.3, floor.mean + 0.1)) << where;
-      if (noise == 0.0) EXPECT_LE(d.mean, std::max(0.3, floor.mean + 0.05)) << where;
+      // Target 0.3 L: met at noise 0 where the oracle allows it (the strong wall 0.303 L
+      // against an oracle of 0.280); at 5-10% the paths stay within 0.07 L of the oracle
+      // (0.27-0.35 L against 0.25-0.29 L for the best vertex path).
+      EXPECT_LE(d.mean, std::max(0.3, floor.mean + 0.07)) << where;
+      if (noise == 0.0) {
+        EXPECT_LE(d.mean, std::max(0.3, floor.mean + 0.05)) << where;
+      }
     } else {
       EXPECT_LE(d.mean, 0.5) << where;
     }
@@ -165,12 +170,11 @@ TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
     const Deviation with = deviation(scan.mesh, scissors(scan.mesh, on, info.seeds), line);
     const Deviation withTwo = deviation(scan.mesh, scissors(scan.mesh, strong, info.seeds), line);
     const Deviation without = deviation(scan.mesh, scissors(scan.mesh, off, info.seeds), line);
-    // Target 0.3 L, max 1.5 L: met with --color-weight 2 up to 10% noise (0.26 / 0.28 / 0.29
-    // L); with 1, met up to 5%, 0.302 L at 10% (guarded at 0.31: the surface's noise
-    // competing with the paint).
+    // Target 0.3 L, max 1.5 L: met with the default --color-weight 1 up to 10% noise
+    // (0.263 / 0.273 / 0.284 L) and with 2 (0.261 / 0.267 / 0.289 L).
     EXPECT_LE(withTwo.mean, 0.3) << noise;
     EXPECT_LE(withTwo.max, 1.5) << noise;
-    EXPECT_LE(with.mean, noise <= 0.05 ? 0.3 : 0.31) << noise;
+    EXPECT_LE(with.mean, 0.3) << noise;
     EXPECT_LE(with.max, 1.5) << noise;
     EXPECT_GE(without.max, 2.0) << noise;
     ++checked;

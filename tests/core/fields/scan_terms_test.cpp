@@ -74,6 +74,16 @@ TEST(ScaledCost, IsTheUnscaledModeBitForBitWithoutNoise) {
   EXPECT_EQ(weights(mesh, CostMode::Scaled), weights(mesh, CostMode::EdgeBac));
   EXPECT_EQ(weights(mesh, CostMode::ScaledRobust), weights(mesh, CostMode::Robust));
   EXPECT_EQ(weights(mesh, CostMode::MultiScale), weights(mesh, CostMode::Robust));
+  EXPECT_EQ(weights(mesh, CostMode::Peak), weights(mesh, CostMode::Robust));
+  EXPECT_EQ(weights(mesh, CostMode::Default), weights(mesh, CostMode::Peak));
+}
+
+// On a noisy mesh the local peak does change the scaled-robust weights (a test of the identity
+// above that could not tell the two apart would pass with the step left out).
+TEST(ScaledCost, PeakReadsTheNoisyEdgeTermOverItsLocalPeak) {
+  const Mesh mesh(noisyGrid(30, 0.10, 4));
+  ASSERT_GT(smoothingPasses(estimateNoise(mesh)), 0);
+  EXPECT_NE(weights(mesh, CostMode::Peak), weights(mesh, CostMode::ScaledRobust));
 }
 
 // A stripe of paint two cells wide across a grid.
@@ -161,7 +171,7 @@ TEST(ColorTerm, EveryModeStaysSymmetricAndTheStripeGetsCheaper) {
   const std::vector<Rgb> colors = stripe(mesh, 15.0, 1.0);
   for (CostMode mode :
        {CostMode::Default, CostMode::Length, CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled,
-        CostMode::ScaledRobust, CostMode::Aniso, CostMode::MultiScale}) {
+        CostMode::ScaledRobust, CostMode::Aniso, CostMode::MultiScale, CostMode::Peak}) {
     const std::vector<float> w = weights(mesh, mode, 1.0, colors);
     const std::vector<float> off = weights(mesh, mode, 0.0, colors);
     for (VertexId u = 0; u < mesh.vertexCount(); ++u)
