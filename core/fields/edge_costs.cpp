@@ -254,6 +254,9 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
     if (mode == CostMode::Peak && passes > 0 && scale > 0.0f) {
       divideByLocalPeak(mesh, weight, scale, kPeakRings);
       inverseEdgeTerm = 1.0;
+      // The vertex term likewise (over its own 99th percentile where nothing near is larger):
+      // the weak wall at 15% noise 0.45 L instead of 0.49 (docs/scan-accuracy.md).
+      divideVerticesByLocalPeak(mesh, scaledBac, robustScale(scaledBac), kPeakRings);
     }
     phases.mark("costs: scale");
   } else {

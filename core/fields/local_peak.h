@@ -1,4 +1,4 @@
-// The default cost's edge term on noisy scans, read against its own neighbourhood's peak
+// The default cost's edge and vertex terms on noisy scans, read against their neighbourhood's peak
 // (beyond paper section 3.3): a crease band smoothed at the noise's scale keeps its profile.
 #pragma once
 
@@ -19,5 +19,11 @@ inline constexpr int kPeakRings = 4;
 // of every crease band reads 1 at its crest only; where no term reaches the floor it is
 // term / floorValue, the robust reading. Symmetric when `term` is. Needs 8 bytes a vertex.
 void divideByLocalPeak(const Mesh& mesh, std::vector<float>& term, float floorValue, int rings);
+
+// The same for a per-vertex term (the blurred curvature read at the noise's scale): each value
+// over the largest within `rings` edges of its vertex, never over less than `floorValue`,
+// clamped at 1. Needs 8 bytes a vertex.
+void divideVerticesByLocalPeak(const Mesh& mesh, std::vector<float>& values, float floorValue,
+                               int rings);
 
 }  // namespace meshwire::core

@@ -133,7 +133,7 @@ TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
     if (info.bendDegrees < 20) continue;
     const std::string where = name + " at noise " + std::to_string(noise);
     if (info.weakOfClosePair) {
-      // Target 0.5 L, met at every noise level (0.28 / 0.34 / 0.44 / 0.49 L).
+      // Target 0.5 L, met at every noise level (0.28 / 0.34 / 0.44 / 0.45 L).
       EXPECT_LE(d.mean, 0.5) << where;
     } else if (noise <= 0.10 + 1e-9) {
       EXPECT_LE(d.max, 1.5) << where;

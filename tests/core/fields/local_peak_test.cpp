@@ -86,6 +86,27 @@ TEST(LocalPeak, CrestsReadOneAndTheWeakBandKeepsTheRobustReading) {
   EXPECT_GT(crests, 0);
 }
 
+TEST(LocalPeak, VertexValuesOverTheLargestWithinTheRingsNotBelowTheFloor) {
+  const Mesh mesh(test::grid(20, 12, true));
+  std::vector<float> values(mesh.vertexCount());
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    const double x = mesh.point(v).x();
+    values[v] = static_cast<float>(2.0 * std::exp(-0.5 * (x - 12.0) * (x - 12.0)) +
+                                   0.5 * std::exp(-0.5 * (x - 3.0) * (x - 3.0)));
+  }
+  for (int rings : {1, 4}) {
+    std::vector<float> peak = values;
+    divideVerticesByLocalPeak(mesh, peak, 1.0f, rings);
+    for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+      float largest = 1.0f;
+      for (VertexId w : ball(mesh, v, rings)) largest = std::max(largest, values[w]);
+      ASSERT_FLOAT_EQ(peak[v], std::min(1.0f, values[v] / largest)) << rings;
+      if (mesh.point(v).x() == 12.0) ASSERT_FLOAT_EQ(peak[v], 1.0f);  // the crest
+      if (rings == 4 && mesh.point(v).x() <= 5.0) ASSERT_FLOAT_EQ(peak[v], values[v]);
+    }
+  }
+}
+
 TEST(LocalPeak, NoFloorLeavesTheTermUntouched) {
   const Mesh mesh(test::grid(6, 6, true));
   const std::vector<float> term = twoBands(mesh);
