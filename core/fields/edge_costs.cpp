@@ -11,6 +11,7 @@
 
 #include "core/fields/approximate_curvature.h"
 #include "core/fields/curvature_blur.h"
+#include "core/fields/local_peak.h"
 #include "core/fields/noise_scale.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
@@ -20,7 +21,9 @@
 namespace meshwire::core {
 namespace {
 
-// Keeps a flat region finite and lets length decide there; 0.05 as 3D Slicer uses.
+// Keeps a flat region finite and lets length decide there; 0.05 as 3D Slicer uses. 0.1 was
+// measured (docs/scan-accuracy.md): as accurate on scan-part and CAD, but the refined loop of
+// the molar's lips no longer cuts a region (tests/ui livelaneLoopExportsAndRegion).
 constexpr double kStrengthFloor = 0.05;
 
 double cosine(const Vec3& a, const Vec3& b) {
@@ -79,6 +82,15 @@ double directionTerm(const Mesh& mesh, const std::vector<float>& bac, VertexId o
 // field keeps a quarter so smooth fissures, whose bending is spread over several edges,
 // still attract the path.
 namespace {
+// The colour term's attraction of an edge: C times the square of its endpoints' mean colour
+// field. Squared so the stroke's flanks (the two-ring spread) cost more than its centre line:
+// on scan-part's painted stroke at 10% noise 0.284 L mean with C = 1 against 0.309 L for the
+// plain mean (docs/scan-accuracy.md); symmetric like the mean.
+inline double paintTerm(double colorWeight, float colorU, float colorV) {
+  const double mean = 0.5 * (static_cast<double>(colorU) + colorV);
+  return colorWeight * mean * mean;
+}
+
 // defaultWeight's body, inlined into the weights pass (a call per directed edge otherwise).
 inline double defaultWeightInline(double lengthInL, double edgeStrength, double bacU, double bacV,
                                   double paint) {
@@ -124,7 +136,8 @@ namespace {
 
 bool isEdgeFamily(CostMode m) {
   return m == CostMode::EdgeBac || m == CostMode::Robust || m == CostMode::Scaled ||
-         m == CostMode::ScaledRobust || m == CostMode::Aniso || m == CostMode::MultiScale;
+         m == CostMode::ScaledRobust || m == CostMode::Aniso || m == CostMode::MultiScale ||
+         m == CostMode::Peak;
 }
 
 // The 99th percentile of the positive edge terms (a strided sample of at most 65536): noise
@@ -192,7 +205,8 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
   std::vector<float> scaledBac;
   std::vector<Eigen::Vector3f> across;
   const bool scaled = mode == CostMode::Scaled || mode == CostMode::ScaledRobust ||
-                      mode == CostMode::Aniso || mode == CostMode::MultiScale;
+                      mode == CostMode::Aniso || mode == CostMode::MultiScale ||
+                      mode == CostMode::Peak;
   PhaseTimer phases;
   if (isEdgeFamily(mode)) {
     const int passes = scaled ? smoothingPasses(estimateNoise(mesh, faceNormals)) : 0;
@@ -229,11 +243,21 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
     if (mode == CostMode::Aniso) across = acrossDirections(mesh, normals);
     float scale = 0.0f;
     if (mode == CostMode::Robust || mode == CostMode::ScaledRobust || mode == CostMode::Aniso ||
-        mode == CostMode::MultiScale)
+        mode == CostMode::MultiScale || mode == CostMode::Peak)
       scale = robustScale(weight);
     if (scale <= 0.0f)
       for (float x : weight) scale = std::max(scale, x);
     inverseEdgeTerm = scale > 0.0f ? 1.0 / scale : 0.0;
+    // Smoothing at the noise's scale spreads a crease over a band whose top 1% the percentile
+    // clamps flat, and inside a flat band length decides (the path cuts the inside of an arc).
+    // Over its local peak the band keeps its crest; a clean mesh has no band to restore.
+    if (mode == CostMode::Peak && passes > 0 && scale > 0.0f) {
+      divideByLocalPeak(mesh, weight, scale, kPeakRings);
+      inverseEdgeTerm = 1.0;
+      // The vertex term likewise (over its own 99th percentile where nothing near is larger):
+      // the weak wall at 15% noise 0.45 L instead of 0.49 (docs/scan-accuracy.md).
+      divideVerticesByLocalPeak(mesh, scaledBac, robustScale(scaledBac), kPeakRings);
+    }
     phases.mark("costs: scale");
   } else {
     assignLarge(weight, mesh.directedEdgeCount(), 0.0f);
@@ -268,7 +292,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
         const double bNorm = b.norm();
         const double length = bNorm / L;
         const double paint =
-            color ? options.colorWeight * 0.5 * (colorField[u] + colorField[v]) : 0.0;
+            color ? paintTerm(options.colorWeight, colorField[u], colorField[v]) : 0.0;
         if (mode == CostMode::Length) {
           weight[e] = static_cast<float>(length / ((1.0 + paint) * (1.0 + paint)));
         } else if (isEdgeFamily(mode)) {
@@ -297,7 +321,7 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
           double w = maxValue > 0.0f ? (maxValue - cost) / maxValue : 0.0;
           if (lambda > 0.0) w += lambda * (mesh.point(v) - mesh.point(u)).norm() / L;
           if (color) {
-            const double paint = options.colorWeight * 0.5 * (colorField[u] + colorField[v]);
+            const double paint = paintTerm(options.colorWeight, colorField[u], colorField[v]);
             w /= (1.0 + paint) * (1.0 + paint);
           }
           weight[e] = static_cast<float>(w);

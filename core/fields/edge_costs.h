@@ -31,7 +31,8 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 // mode's dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one
 // pass. `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode
 // only). `colorField` is the per-vertex colour edge field (colorEdgeField) when options.colorWeight
-// is on; it adds colorWeight times its endpoints' mean to an edge's strength (symmetric).
+// is on; it adds colorWeight times the square of its endpoints' mean to an edge's strength
+// (symmetric).
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                            const CostOptions& options, std::span<const Vec3> faceNormals = {},
                            std::span<const float> colorField = {});

@@ -36,6 +36,7 @@ std::string toString(CostMode mode) {
     case CostMode::ScaledRobust: return "scaled-robust";
     case CostMode::Aniso: return "aniso";
     case CostMode::MultiScale: return "multiscale";
+    case CostMode::Peak: return "peak";
   }
   return "?";
 }
@@ -57,15 +58,15 @@ BlurMode parseBlurMode(const std::string& name) {
 CostMode parseCostMode(const std::string& name) {
   for (auto m : {CostMode::Default, CostMode::Paper, CostMode::Length, CostMode::EdgeBac,
                  CostMode::Robust, CostMode::Scaled, CostMode::ScaledRobust, CostMode::Aniso,
-                 CostMode::MultiScale})
+                 CostMode::MultiScale, CostMode::Peak})
     if (toString(m) == name) return m;
   throw InvalidArgument("unknown cost '" + name +
                         "' (expected default, paper, length, edge-bac, robust, scaled, "
-                        "scaled-robust, aniso or multiscale)");
+                        "scaled-robust, aniso, multiscale or peak)");
 }
 
 CostMode resolveCostMode(CostMode mode) {
-  return mode == CostMode::Default ? CostMode::ScaledRobust : mode;
+  return mode == CostMode::Default ? CostMode::Peak : mode;
 }
 
 double effectiveLengthWeight(const CostOptions& options) {

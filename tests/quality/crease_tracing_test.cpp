@@ -123,7 +123,7 @@ TEST(CreaseTracing, DISABLED_VariantTable) {
   for (const char* name : meshes) loaded.push_back(loadCgal(name));
   for (CostMode mode : {CostMode::Length, CostMode::EdgeBac, CostMode::Robust, CostMode::Scaled,
                         CostMode::ScaledRobust, CostMode::Aniso, CostMode::MultiScale,
-                        CostMode::Default}) {
+                        CostMode::Peak, CostMode::Default}) {
     std::printf("| %s |", toString(mode).c_str());
     for (const Mesh& mesh : loaded) {
       if (mesh.vertexCount() == 0) {
