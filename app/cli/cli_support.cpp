@@ -29,7 +29,7 @@ void FieldArgs::addTo(CLI::App& command) {
   command
       .add_option("--cost", cost,
                   "wrapping weight: default|paper|length|edge-bac|robust|scaled|scaled-robust|"
-                  "aniso|multiscale")
+                  "aniso|multiscale|peak")
       ->capture_default_str();
   command
       .add_option("--color-weight", colorWeight,

@@ -353,7 +353,7 @@ std::unique_ptr<CostDensity> makeCostDensity(const Mesh& mesh, const FieldSet& f
       return makeUniformDensity(mesh);
     case CostMode::Paper:
       return std::make_unique<PaperDensity>(mesh, fields, options);
-    case CostMode::Default:
+    default:  // every edge-weight mode: rho is read from the weights themselves
       break;
   }
   return std::make_unique<EdgeWeightDensity>(mesh, fields.weight, effectiveLengthWeight(options),

@@ -120,18 +120,23 @@ TEST(SurfacePointSeeds, GuiFeatureEqualsCliSeedPointsTrace) {
           // corner is where snapping left them); with snapping (not livelane) every user seed
           // holds its snapped point on the feature instead (core::snapsSeedPoints). Either way
           // the curve runs through every stored point.
-          if (!snap) EXPECT_TRUE(gui.seeds.front().point.has_value()) << what;
+          if (!snap) {
+            EXPECT_TRUE(gui.seeds.front().point.has_value()) << what;
+          }
           const bool snappedPoints = core::snapsSeedPoints(snap, method, core::RefineMode::Feature);
           for (const core::Seed& seed : gui.seeds) {
             if (seed.kind != core::SeedKind::User) continue;
-            if (snappedPoints) EXPECT_TRUE(seed.point.has_value()) << what;
+            if (snappedPoints) {
+              EXPECT_TRUE(seed.point.has_value()) << what;
+            }
             if (!seed.point) continue;
-            if (snappedPoints)
+            if (snappedPoints) {
               EXPECT_FALSE(points.end() != std::find_if(points.begin(), points.end(),
                                                         [&](const SurfacePoint& p) {
                                                           return p.position == seed.point->position;
                                                         }))
                   << what << ": a snapped seed stores the click";
+            }
             EXPECT_LE(distanceToCurve(*curve->refined, seed.point->position), 1e-9 * L) << what;
             ++exactSeeds;
           }

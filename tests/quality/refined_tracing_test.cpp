@@ -439,8 +439,9 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
       EXPECT_LE(pointOnSurface, 0.1) << c.sample.featureNames[f];
       const std::string& name = c.sample.featureNames[f];
-      if (name != "central")
+      if (name != "central") {
         EXPECT_LE(endOff, name == "lingual" ? 0.30 : name == "distobuccal" ? 0.33 : 0.1) << name;
+      }
       offSum += pointOff;
       ++offCount;
       RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));

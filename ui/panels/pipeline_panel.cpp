@@ -72,10 +72,10 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Weight wd"), wd_);
   form->addRow(tr("Weight wg"), wg_);
   cost_ = new QComboBox;
-  for (auto mode :
-       {core::CostMode::Default, core::CostMode::Paper, core::CostMode::Length,
-        core::CostMode::EdgeBac, core::CostMode::Robust, core::CostMode::Scaled,
-        core::CostMode::ScaledRobust, core::CostMode::Aniso, core::CostMode::MultiScale})
+  for (auto mode : {core::CostMode::Default, core::CostMode::Paper, core::CostMode::Length,
+                    core::CostMode::EdgeBac, core::CostMode::Robust, core::CostMode::Scaled,
+                    core::CostMode::ScaledRobust, core::CostMode::Aniso, core::CostMode::MultiScale,
+                    core::CostMode::Peak})
     cost_->addItem(QString::fromStdString(core::toString(mode)), static_cast<int>(mode));
   form->addRow(tr("Cost"), cost_);
   // --color-weight: attraction to painted lines (ALGORITHMS.md section 3); 0 = off.

@@ -79,9 +79,13 @@ TEST(LocalPeak, CrestsReadOneAndTheWeakBandKeepsTheRobustReading) {
         ++crests;
       }
       // The weak band is more than 4 rings from the strong one: term / floor, as `robust`.
-      if (x <= 5.0) EXPECT_FLOAT_EQ(peak[e], term[e]);
+      if (x <= 5.0) {
+        EXPECT_FLOAT_EQ(peak[e], term[e]);
+      }
       // The strong band's flank keeps its profile instead of clamping flat at 1.
-      if (std::abs(x - 13.0) < 1e-9) EXPECT_NEAR(peak[e], std::exp(-0.5), 1e-5);
+      if (std::abs(x - 13.0) < 1e-9) {
+        EXPECT_NEAR(peak[e], std::exp(-0.5), 1e-5);
+      }
     }
   EXPECT_GT(crests, 0);
 }
@@ -101,8 +105,12 @@ TEST(LocalPeak, VertexValuesOverTheLargestWithinTheRingsNotBelowTheFloor) {
       float largest = 1.0f;
       for (VertexId w : ball(mesh, v, rings)) largest = std::max(largest, values[w]);
       ASSERT_FLOAT_EQ(peak[v], std::min(1.0f, values[v] / largest)) << rings;
-      if (mesh.point(v).x() == 12.0) ASSERT_FLOAT_EQ(peak[v], 1.0f);  // the crest
-      if (rings == 4 && mesh.point(v).x() <= 5.0) ASSERT_FLOAT_EQ(peak[v], values[v]);
+      if (mesh.point(v).x() == 12.0) {
+        ASSERT_FLOAT_EQ(peak[v], 1.0f);  // the crest
+      }
+      if (rings == 4 && mesh.point(v).x() <= 5.0) {
+        ASSERT_FLOAT_EQ(peak[v], values[v]);
+      }
     }
   }
 }
