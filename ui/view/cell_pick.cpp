@@ -7,10 +7,11 @@
 #include <vtkPolyData.h>
 #include <vtkProp3D.h>
 #include <vtkRenderer.h>
-#include <vtkStaticCellLocator.h>
 
 #include <algorithm>
 #include <limits>
+
+#include "ui/view/grid_cell_locator.h"
 
 namespace meshwire::ui {
 
@@ -31,7 +32,7 @@ vtkMTimeType cellsTime(vtkPolyData* mesh) {
 
 SurfacePicker::SurfacePicker()
     : picker_(vtkSmartPointer<vtkCellPicker>::New()),
-      locator_(vtkSmartPointer<vtkStaticCellLocator>::New()) {
+      locator_(vtkSmartPointer<GridCellLocator>::New()) {
   // A pick is exact to the triangle; the tolerance only matters for lines and vertices.
   picker_->SetTolerance(1e-6);
   picker_->AddLocator(locator_);

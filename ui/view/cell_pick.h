@@ -1,4 +1,4 @@
-// Picking the mesh under the cursor: a vtkCellPicker accelerated by a vtkStaticCellLocator built
+// Picking the mesh under the cursor: a vtkCellPicker accelerated by a GridCellLocator built
 // once per mesh; the picked surface point (cell + barycentric) and the cell's nearest vertex,
 // which the paper snaps (Sec. 3.4).
 #pragma once
@@ -15,9 +15,10 @@ class vtkCellPicker;
 class vtkPolyData;
 class vtkProp3D;
 class vtkRenderer;
-class vtkStaticCellLocator;
 
 namespace meshwire::ui {
+
+class GridCellLocator;
 
 struct PickResult {
   vtkIdType cellId = -1;
@@ -66,7 +67,7 @@ class SurfacePicker {
   void build(vtkPolyData* mesh);
 
   vtkSmartPointer<vtkCellPicker> picker_;
-  vtkSmartPointer<vtkStaticCellLocator> locator_;
+  vtkSmartPointer<GridCellLocator> locator_;
   vtkSmartPointer<vtkPolyData> mesh_;
   vtkSmartPointer<vtkProp3D> actor_;
   vtkMTimeType builtPointsTime_ = 0;
