@@ -34,6 +34,7 @@
 #include "ui/log/log_panel.h"
 #include "ui/log/log_sink.h"
 #include "ui/view/cell_pick.h"
+#include "ui/view/mesh_mapper.h"
 #include "ui/view/vtk_view_widget.h"
 
 namespace meshwire::ui {
@@ -76,7 +77,7 @@ QLabel* placeholder(const QString& text) {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       picker_(std::make_unique<SurfacePicker>()),
-      mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
+      mapper_(vtkSmartPointer<MeshMapper>::New()),
       actor_(vtkSmartPointer<vtkActor>::New()),
       lookupTable_(vtkSmartPointer<vtkLookupTable>::New()),
       scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()),
