@@ -6,6 +6,7 @@
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkMath.h>
+#include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -80,6 +81,35 @@ class SurfacePickerTest : public QObject {
       ++checked;
     }
     QVERIFY2(checked >= 20, qPrintable(QString::number(checked)));
+  }
+
+  void trianglesArePickedWithoutACellMap() {
+    // A mesh of polygons alone is picked from its cell array: no vtkPolyData cell map (8 bytes
+    // a cell, 39 MB for a scan) is built, on the locator's thread or at the pick.
+    auto mesh = meshwire::test::sphereWithHeight(2.0, 24);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(mesh);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    view_->renderer()->RemoveActor(actor_);
+    view_->renderer()->AddActor(actor);
+    view_->grabFrame();
+    QVERIFY(mesh->NeedToBuildCells());
+    SurfacePicker picker;
+    picker.setMesh(mesh, actor, /*background=*/true);
+    picker.waitUntilReady();
+    const int cx = view_->renderWindow()->GetSize()[0] / 2;
+    const int cy = view_->renderWindow()->GetSize()[1] / 2;
+    const auto hit = picker.pick(cx, cy, view_->renderer());
+    QVERIFY(hit.has_value());
+    QVERIFY(mesh->NeedToBuildCells());
+    // The same cell and points as the cell map gives.
+    vtkIdType npts = 0;
+    const vtkIdType* ids = nullptr;
+    mesh->GetCellPoints(hit->cellId, npts, ids);
+    QCOMPARE(npts, vtkIdType{3});
+    for (int k = 0; k < 3; ++k) QCOMPARE(hit->trianglePoints[static_cast<size_t>(k)], ids[k]);
+    QVERIFY(std::find(ids, ids + npts, hit->vertexId) != ids + npts);
   }
 
   void missIsEmpty() {

@@ -93,13 +93,21 @@ class MeshMapperTest : public QObject {
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray("field");
     mapper->SetScalarRange(0.0, 6.0);
+    const int boundsBefore = mapper->boundsComputations();
     const QImage coloured = view_->grabFrame();
     QVERIFY(coloured != plain);
     QCOMPARE(mapper->directIndexUploads(), 1);
+    // Nor recompute the bounds, which are VTK's cell bounds.
+    double bounds[6], cells[6];
+    mapper->GetBounds(bounds);
+    QCOMPARE(mapper->boundsComputations(), boundsBefore);
+    sphere->GetCellsBounds(cells);
+    for (int i = 0; i < 6; ++i) QCOMPARE(bounds[i], cells[i]);
     // New cells are uploaded again.
     sphere->GetPolys()->Modified();
     view_->grabFrame();
     QCOMPARE(mapper->directIndexUploads(), 2);
+    QCOMPARE(mapper->boundsComputations(), boundsBefore + 1);
   }
 
   void wireframeAndBackAsVtk() {
@@ -121,6 +129,19 @@ class MeshMapperTest : public QObject {
     // And the wireframe once more: VTK must rebuild its lines, not trust its old key.
     actor_->GetProperty()->SetRepresentationToWireframe();
     QVERIFY(view_->grabFrame() == referenceWire);
+  }
+
+  void boundsIgnorePointsNoCellUses() {
+    // A far point no triangle uses stays out of the bounds (VTK's GetCellsBounds too).
+    auto sphere = sphere32(12);
+    sphere->GetPoints()->InsertNextPoint(50.0, 0.0, 0.0);
+    vtkNew<MeshMapper> mapper;
+    mapper->SetInputData(sphere);
+    double bounds[6], cells[6];
+    mapper->GetBounds(bounds);
+    sphere->GetCellsBounds(cells);
+    for (int i = 0; i < 6; ++i) QCOMPARE(bounds[i], cells[i]);
+    QVERIFY(bounds[1] < 2.01);
   }
 
   void sixtyFourBitCellsTakeVtksPath() {

@@ -28,6 +28,13 @@ vtkMTimeType cellsTime(vtkPolyData* mesh) {
   return t;
 }
 
+// Cell ids are polygon ids: the cell array answers without vtkPolyData's cell map.
+bool polygonsOnly(vtkPolyData* mesh) {
+  for (vtkCellArray* other : {mesh->GetVerts(), mesh->GetLines(), mesh->GetStrips()})
+    if (other != nullptr && other->GetNumberOfCells() > 0) return false;
+  return mesh->GetPolys() != nullptr;
+}
+
 }  // namespace
 
 SurfacePicker::SurfacePicker()
@@ -59,11 +66,12 @@ void SurfacePicker::setMesh(vtkPolyData* mesh, vtkProp3D* actor, bool background
     rebuildIfStale();
     return;
   }
-  // What the build would compute lazily and the renderer reads too (the bounds, the cell map)
-  // is computed here first, so the two threads only read the geometry.
+  // What the build would compute lazily and the renderer reads too (the bounds) is computed
+  // here first, so the two threads only read the geometry. A mesh of polygons alone needs no
+  // cell map (8 bytes a cell): the locator and pick() read its cell array; others get one.
   double bounds[6];
   mesh->GetBounds(bounds);
-  mesh->BuildCells();
+  if (!polygonsOnly(mesh)) mesh->BuildCells();
   building_ = true;
   builder_ = std::thread([this, keep = vtkSmartPointer<vtkPolyData>(mesh)] {
     build(keep);
@@ -117,7 +125,10 @@ std::optional<PickResult> SurfacePicker::pick(int displayX, int displayY, vtkRen
 
   vtkIdType npts = 0;
   const vtkIdType* ids = nullptr;
-  mesh_->GetCellPoints(result.cellId, npts, ids);
+  if (polygonsOnly(mesh_))
+    mesh_->GetPolys()->GetCellAtId(result.cellId, npts, ids);
+  else
+    mesh_->GetCellPoints(result.cellId, npts, ids);
   double best = std::numeric_limits<double>::infinity();
   for (vtkIdType i = 0; i < npts; ++i) {
     double p[3];

@@ -123,6 +123,27 @@ bool GridCellLocator::cellBounds(vtkIdType cellId, double bounds[6]) const {
   return true;
 }
 
+void GridCellLocator::loadCell(vtkIdType cellId, vtkGenericCell* cell) const {
+  vtkPolyData* poly = polygonsOnly(DataSet);
+  if (poly == nullptr) {
+    DataSet->GetCell(cellId, cell);
+    return;
+  }
+  // Read from the cell array itself: vtkPolyData::GetCell would build the polydata's cell map
+  // (8 bytes a cell) for a lookup that is the identity here.
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  poly->GetPolys()->GetCellAtId(cellId, size, ids);
+  cell->SetCellType(size == 3 ? VTK_TRIANGLE : (size == 4 ? VTK_QUAD : VTK_POLYGON));
+  cell->PointIds->SetNumberOfIds(size);
+  cell->Points->SetNumberOfPoints(size);
+  vtkPoints* points = poly->GetPoints();
+  for (vtkIdType i = 0; i < size; ++i) {
+    cell->PointIds->SetId(i, ids[i]);
+    cell->Points->SetPoint(i, points->GetPoint(ids[i]));
+  }
+}
+
 void GridCellLocator::binRange(const double bounds[6], int lo[3], int hi[3]) const {
   for (int i = 0; i < 3; ++i) {
     const double a = (bounds[2 * i] - binTol_ - origin_[i]) / binSize_[i];
@@ -268,7 +289,7 @@ int GridCellLocator::IntersectWithLine(const double p1[3], const double p2[3], d
         box[2 * i + 1] += tol;
       }
       if (!segmentMeetsBox(p1, d, box, std::min(1.0, best))) continue;
-      DataSet->GetCell(id, cell);
+      loadCell(id, cell);
       double tc, xc[3], pc[3];
       int sc = 0;
       if (cell->IntersectWithLine(p1, p2, tol, tc, xc, pc, sc) != 0 && tc < best) {
@@ -292,7 +313,7 @@ int GridCellLocator::IntersectWithLine(const double p1[3], const double p2[3], d
   std::copy(bestPcoords, bestPcoords + 3, pcoords);
   subId = bestSub;
   cellId = bestId;
-  DataSet->GetCell(bestId, cell);
+  loadCell(bestId, cell);
   return 1;
 }
 

@@ -59,6 +59,7 @@ class GridCellLocator : public vtkAbstractCellLocator {
   void build();
   vtkMTimeType geometryTime() const;
   bool cellBounds(vtkIdType cellId, double bounds[6]) const;
+  void loadCell(vtkIdType cellId, vtkGenericCell* cell) const;
   void binRange(const double bounds[6], int lo[3], int hi[3]) const;
 
   double origin_[3]{};

@@ -4,6 +4,8 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLIndexBufferObject.h>
 #include <vtkOpenGLVertexBufferObject.h>
@@ -12,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace meshwire::ui {
@@ -61,6 +64,49 @@ void MeshMapper::BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* p
   uploadedCells_ = polys;
   uploadedTime_ = polys->GetMTime();
   ++directUploads_;
+}
+
+void MeshMapper::ComputeBounds() {
+  vtkPolyData* input = GetInput();
+  if (input == nullptr || input->GetPoints() == nullptr) {
+    vtkMath::UninitializeBounds(Bounds);
+    return;
+  }
+  vtkMTimeType time = input->GetPoints()->GetMTime();
+  for (vtkCellArray* cells :
+       {input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips()})
+    if (cells != nullptr) time = std::max(time, cells->GetMTime());
+  if (input != boundsInput_ || time != boundsTime_) {
+    ++boundsComputations_;
+    auto* points = vtkDoubleArray::FastDownCast(input->GetPoints()->GetData());
+    vtkCellArray* polys = input->GetPolys();
+    bool others = false;
+    for (vtkCellArray* cells : {input->GetVerts(), input->GetLines(), input->GetStrips()})
+      others = others || (cells != nullptr && cells->GetNumberOfCells() > 0);
+    if (points != nullptr && polys != nullptr && !polys->IsStorage64Bit() && !others &&
+        polys->GetNumberOfCells() > 0) {
+      // Every id of the connectivity, once per corner: the same bounds, no per-cell traversal.
+      const double* p = points->GetPointer(0);
+      vtkTypeInt32Array* connectivity = polys->GetConnectivityArray32();
+      const vtkTypeInt32* ids = connectivity->GetPointer(0);
+      const vtkIdType count = connectivity->GetNumberOfValues();
+      double b[6] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+                     VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN};
+      for (vtkIdType k = 0; k < count; ++k) {
+        const double* q = p + 3 * static_cast<vtkIdType>(ids[k]);
+        for (int i = 0; i < 3; ++i) {
+          b[2 * i] = std::min(b[2 * i], q[i]);
+          b[2 * i + 1] = std::max(b[2 * i + 1], q[i]);
+        }
+      }
+      std::copy(b, b + 6, cachedBounds_);
+    } else {
+      input->GetCellsBounds(cachedBounds_);
+    }
+    boundsInput_ = input;
+    boundsTime_ = time;
+  }
+  std::copy(cachedBounds_, cachedBounds_ + 6, Bounds);
 }
 
 void MeshMapper::BuildBufferObjects(vtkRenderer* renderer, vtkActor* actor) {

@@ -21,12 +21,19 @@ class MeshMapper : public vtkOpenGLPolyDataMapper {
 
   // How many times the triangles were uploaded straight from the cell array (tests).
   int directIndexUploads() const { return directUploads_; }
+  // How many times the bounds were computed (tests).
+  int boundsComputations() const { return boundsComputations_; }
 
  protected:
   MeshMapper() = default;
   ~MeshMapper() override = default;
   void BuildBufferObjects(vtkRenderer* renderer, vtkActor* actor) override;
   void BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) override;
+  // The bounds of the points the cells use, as VTK's (vtkPolyData::GetCellsBounds), but kept
+  // until the points or cells change: VTK recomputes them whenever a point array is added
+  // (the fields' arrays, once they are ready), 0.3 s at 4.8M triangles, and reads the
+  // connectivity straight for triangles alone.
+  void ComputeBounds() override;
 
  private:
   bool directPath(vtkActor* actor, vtkPolyData* poly);
@@ -35,6 +42,10 @@ class MeshMapper : public vtkOpenGLPolyDataMapper {
   vtkMTimeType uploadedTime_ = 0;
   bool direct_ = false;
   int directUploads_ = 0;
+  vtkPolyData* boundsInput_ = nullptr;
+  vtkMTimeType boundsTime_ = 0;
+  double cachedBounds_[6]{};
+  int boundsComputations_ = 0;
 };
 
 }  // namespace meshwire::ui
