@@ -38,14 +38,24 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
   nlohmann::json out;
   out["file"] = path.toStdString();
   const double beforeOpen = since();
+  ui::VtkViewWidget* view = controller.window()->view();
   if (!controller.openMesh(path, false)) {
     out["error"] = "cannot open the mesh";
     return out;
   }
   out["opened_ms"] = since();
   out["rss_after_open_bytes"] = residentBytes();
-  controller.window()->view()->grabFrame();  // the first frame that shows the mesh
-  out["first_frame_ms"] = since();
+  // The first frame that shows the mesh: the window paints it during the open (the pipeline
+  // panel's relayout); a grab would render a second one that no user waits for.
+  if (view->framesPainted() > controller.window()->framesBeforeMesh()) {
+    out["first_frame_ms"] =
+        std::chrono::duration<double, std::milli>(view->lastFrameEnd() - start).count();
+    out["first_frame"] = "painted by the open";
+  } else {
+    view->grabFrame();
+    out["first_frame_ms"] = since();
+    out["first_frame"] = "grabbed";
+  }
   out["rss_after_first_frame_bytes"] = residentBytes();
   if (!controller.waitForFields(600000) || !controller.document().fieldsReady()) {
     out["error"] = "the fields were not computed";

@@ -64,6 +64,18 @@ class MainWindowTest : public QObject {
     QCOMPARE(stats.blueDominant, 0);
   }
 
+  void framesAfterTheMeshAreCounted() {
+    // The open benchmark's first frame: one painted after the mesh went into the mapper.
+    window_->view()->grabFrame();
+    const int before = window_->view()->framesPainted();
+    QVERIFY(before > 0);
+    window_->loadPolyData(meshwire::test::sphereWithHeight());
+    QCOMPARE(window_->framesBeforeMesh(), before);
+    window_->view()->grabFrame();
+    QCOMPARE(window_->view()->framesPainted(), before + 1);
+    QVERIFY(window_->view()->lastFrameEnd() > std::chrono::steady_clock::time_point{});
+  }
+
   void colouredByArrayShowsRangeAndScalarBar() {
     auto sphere = meshwire::test::sphereWithHeight();
     window_->loadPolyData(sphere, QStringLiteral("height"));

@@ -226,6 +226,8 @@ void VtkViewWidget::paintGL() {
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   state->PopDrawFramebufferBinding();
   state->Pop();
+  ++framesPainted_;
+  lastFrameEnd_ = std::chrono::steady_clock::now();
 }
 
 void VtkViewWidget::onMakeCurrent(vtkObject*, unsigned long, void*) {

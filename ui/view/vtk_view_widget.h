@@ -10,6 +10,7 @@
 #include <QPoint>
 #include <QPointF>
 #include <QString>
+#include <chrono>
 
 class QInputEvent;
 class vtkGenericOpenGLRenderWindow;
@@ -55,6 +56,10 @@ class VtkViewWidget : public QOpenGLWidget {
 
   // Renders now and returns the frame at device-pixel resolution, alpha opaque.
   QImage grabFrame();
+  // Frames painted so far and when the last one ended (the open benchmark's first frame is the
+  // one the window paints itself, not a grab that renders another).
+  int framesPainted() const { return framesPainted_; }
+  std::chrono::steady_clock::time_point lastFrameEnd() const { return lastFrameEnd_; }
   // grabFrame() written as PNG; false (and a logged error) when the file cannot be written.
   bool saveScreenshot(const QString& path);
 
@@ -94,6 +99,8 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkInteractorStyle> defaultStyle_;
   bool inPaint_ = false;
+  int framesPainted_ = 0;
+  std::chrono::steady_clock::time_point lastFrameEnd_{};
   int wheelAccumulatorY_ = 0;
   int wheelAccumulatorX_ = 0;
 };

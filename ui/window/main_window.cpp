@@ -215,6 +215,7 @@ void MainWindow::loadPolyData(vtkPolyData* mesh, const QString& colorArray) {
   core::PhaseTimer phases;
   mesh_ = mesh;
   mapper_->SetInputData(mesh);
+  framesBeforeMesh_ = view_->framesPainted();
   actor_->SetVisibility(mesh != nullptr);
   picker_->setMesh(mesh, actor_, /*background=*/true);
   phases.mark("gui: picker set-up");

@@ -76,6 +76,9 @@ class MainWindow : public QMainWindow {
 
   VtkViewWidget* view() const;
   SurfacePicker* picker() const;
+  // The view's frame count when the current mesh was put into the mapper: any later frame
+  // shows it (the open benchmark's first frame).
+  int framesBeforeMesh() const { return framesBeforeMesh_; }
   vtkPolyData* polyData() const;
   vtkActor* meshActor() const;
   vtkPolyDataMapper* meshMapper() const;
@@ -123,6 +126,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<SurfacePicker> picker_;
   vtkSmartPointer<vtkPolyData> mesh_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
+  int framesBeforeMesh_ = 0;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkLookupTable> lookupTable_;
   vtkSmartPointer<vtkScalarBarActor> scalarBar_;
