@@ -92,6 +92,10 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
   if (hover.livePath.empty()) out["error"] = "the hover returned no path";
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
+  // The process's CPU time to the first hover (every thread): steadier than the wall time
+  // when other jobs share the two cores.
+  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec / 1e3; };
+  out["cpu_to_first_hover_ms"] = ms(usage.ru_utime) + ms(usage.ru_stime);
   const double peakBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
   out["peak_rss_bytes"] = peakBytes;
   out["vertices"] = doc.mesh().vertexCount();
