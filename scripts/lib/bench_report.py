@@ -375,6 +375,9 @@ def merge_gui_open(target, runs):
     for key in ("open_to_first_hover_ms", "first_frame_ms", "fields_ready_ms", "peak_rss_bytes",
                 "peak_rss_bytes_per_vertex"):
         gui[key] = statistics.median(s[key] for s in samples)
+    # The CPU time (every thread): what the wall time would be on two quiet cores, roughly.
+    if all("cpu_to_first_hover_ms" in s for s in samples):
+        gui["cpu_to_first_hover_ms"] = statistics.median(s["cpu_to_first_hover_ms"] for s in samples)
     result["gui_open"] = gui
     with open(target, "w") as f:
         json.dump(result, f, indent=2)
