@@ -89,6 +89,15 @@ int compareOnRandomSegments(vtkPolyData* mesh, int count, int cellsPerBin = 10) 
   return hits;
 }
 
+// As the GUI's mesh is stored: double points, 32-bit cells (the build reads those straight).
+void storeAsTheGuiDoes(vtkPolyData* mesh) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->DeepCopy(mesh->GetPoints());
+  mesh->SetPoints(points);
+  mesh->GetPolys()->ConvertTo32BitStorage();
+}
+
 }  // namespace
 
 class GridCellLocatorTest : public QObject {
@@ -99,6 +108,10 @@ class GridCellLocatorTest : public QObject {
     auto sphere = meshwire::test::sphereWithHeight(2.0, 48);
     const int hits = compareOnRandomSegments(sphere, 3000);
     QVERIFY2(hits > 1000, qPrintable(QString("first mismatch or hit count: %1").arg(hits)));
+    storeAsTheGuiDoes(sphere);
+    QCOMPARE(sphere->GetPoints()->GetDataType(), VTK_DOUBLE);
+    QVERIFY(!sphere->GetPolys()->IsStorage64Bit());
+    QCOMPARE(compareOnRandomSegments(sphere, 3000), hits);
   }
 
   void sameNearestHitsWhenTrianglesSpanManyBins() {
@@ -128,6 +141,8 @@ class GridCellLocatorTest : public QObject {
     soup->SetPolys(cells);
     const int hits = compareOnRandomSegments(soup, 3000, /*cellsPerBin=*/1);
     QVERIFY2(hits > 1000, qPrintable(QString("first mismatch or hit count: %1").arg(hits)));
+    storeAsTheGuiDoes(soup);
+    QCOMPARE(compareOnRandomSegments(soup, 3000, /*cellsPerBin=*/1), hits);
   }
 
   void sameNearestHitsOnAFlatGrid() {

@@ -7,6 +7,7 @@
 #include <vtkFloatArray.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -23,9 +24,13 @@ using meshwire::ui::VtkViewWidget;
 
 namespace {
 
-// The core mesh's display copy stores its cells in 32 bits, as the direct path needs.
+// As the core mesh's display copy is stored: double points, 32-bit cells (the direct paths).
 vtkSmartPointer<vtkPolyData> sphere32(int resolution) {
   auto sphere = meshwire::test::sphereWithHeight(2.0, resolution);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->DeepCopy(sphere->GetPoints());
+  sphere->SetPoints(points);
   sphere->GetPolys()->ConvertTo32BitStorage();
   return sphere;
 }

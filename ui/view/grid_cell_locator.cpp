@@ -194,13 +194,29 @@ void GridCellLocator::build() {
   const int workers = threadSafe ? std::max(1, std::min<int>(core::workerCount(), n / 65536)) : 1;
   const vtkIdType chunk = (n + workers - 1) / workers;
   std::vector<std::vector<int64_t>> counts(workers, std::vector<int64_t>(bins + 1, 0));
+  // The common case read straight (32-bit cells, double points): the dispatch of cellBounds()
+  // per cell cost as much as the binning itself at 4.8M triangles.
+  const vtkTypeInt32* offsets32 = nullptr;
+  const vtkTypeInt32* connectivity32 = nullptr;
+  const double* points64 = nullptr;
+  if (vtkPolyData* poly = polygonsOnly(DataSet)) {
+    auto* points = vtkDoubleArray::FastDownCast(poly->GetPoints()->GetData());
+    if (points != nullptr && !poly->GetPolys()->IsStorage64Bit()) {
+      offsets32 = poly->GetPolys()->GetOffsetsArray32()->GetPointer(0);
+      connectivity32 = poly->GetPolys()->GetConnectivityArray32()->GetPointer(0);
+      points64 = points->GetPointer(0);
+    }
+  }
   auto forCells = [&](auto&& body) {
     auto run = [&](int w) {
       const vtkIdType begin = w * chunk, end = std::min(n, begin + chunk);
       double b[6];
       int lo[3], hi[3];
       for (vtkIdType c = begin; c < end; ++c) {
-        cellBounds(c, b);
+        if (points64 != nullptr)
+          boundsOf(offsets32, connectivity32, points64, c, b);
+        else
+          cellBounds(c, b);
         binRange(b, lo, hi);
         for (int k = lo[2]; k <= hi[2]; ++k)
           for (int j = lo[1]; j <= hi[1]; ++j)
