@@ -38,14 +38,24 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
   nlohmann::json out;
   out["file"] = path.toStdString();
   const double beforeOpen = since();
+  ui::VtkViewWidget* view = controller.window()->view();
   if (!controller.openMesh(path, false)) {
     out["error"] = "cannot open the mesh";
     return out;
   }
   out["opened_ms"] = since();
   out["rss_after_open_bytes"] = residentBytes();
-  controller.window()->view()->grabFrame();  // the first frame that shows the mesh
-  out["first_frame_ms"] = since();
+  // The first frame that shows the mesh: the window paints it during the open (the pipeline
+  // panel's relayout); a grab would render a second one that no user waits for.
+  if (view->framesPainted() > controller.window()->framesBeforeMesh()) {
+    out["first_frame_ms"] =
+        std::chrono::duration<double, std::milli>(view->lastFrameEnd() - start).count();
+    out["first_frame"] = "painted by the open";
+  } else {
+    view->grabFrame();
+    out["first_frame_ms"] = since();
+    out["first_frame"] = "grabbed";
+  }
   out["rss_after_first_frame_bytes"] = residentBytes();
   if (!controller.waitForFields(600000) || !controller.document().fieldsReady()) {
     out["error"] = "the fields were not computed";
@@ -82,6 +92,10 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
   if (hover.livePath.empty()) out["error"] = "the hover returned no path";
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
+  // The process's CPU time to the first hover (every thread): steadier than the wall time
+  // when other jobs share the two cores.
+  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec / 1e3; };
+  out["cpu_to_first_hover_ms"] = ms(usage.ru_utime) + ms(usage.ru_stime);
   const double peakBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
   out["peak_rss_bytes"] = peakBytes;
   out["vertices"] = doc.mesh().vertexCount();
