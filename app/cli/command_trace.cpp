@@ -27,6 +27,7 @@ struct TraceArgs {
   std::string method = "livewire";
   bool closed = false;
   bool snap = false;
+  bool snapKeepSign = false;
   SnapArgs snapArgs;
   std::string smooth = "none";
   std::optional<double> sampleSpacing;
@@ -114,6 +115,7 @@ nlohmann::json runTrace(const TraceArgs& args) {
   request.closed = args.closed;
   request.snap = args.snap;
   request.snapOptions = args.snapArgs.toOptions();
+  request.snapOptions.keepFeatureSign = args.snapKeepSign;
   try {
     request.refine.mode = core::parseRefineMode(args.refine);
   } catch (const core::InvalidArgument& e) {
@@ -239,6 +241,8 @@ void registerTrace(CLI::App& app, CommandRunner& runner) {
   command->add_flag("--closed", args->closed, "close the feature into a loop");
   command->add_flag("--snap", args->snap,
                     "snap seeds and cursor vertices to the nearest feature first");
+  command->add_flag("--snap-keep-sign", args->snapKeepSign,
+                    "with --snap: every later seed keeps the first snapped seed's curvature sign");
   args->snapArgs.addTo(*command);
   command->add_option("--smooth", args->smooth, "none|bspline|seed-spline")->capture_default_str();
   command->add_option("--sample-spacing", args->sampleSpacing,

@@ -66,8 +66,12 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
   std::vector<VertexId> input = vertices;
   if (request_.snap) {
     bool moved = false;
-    for (VertexId& v : input) {
-      const VertexId snapped = snapVertex(mesh_, fields_, v, request_.snapOptions).end;
+    int sign = 0;  // the feature's kind, from its first snapped seed (keepFeatureSign)
+    for (size_t i = 0; i < input.size(); ++i) {
+      VertexId& v = input[i];
+      const VertexId snapped = snapVertex(mesh_, fields_, v, request_.snapOptions, sign).end;
+      if (i == 0 && request_.snapOptions.keepFeatureSign && !request_.cursorMode)
+        sign = curvatureSign(mesh_, snapped);
       moved = moved || snapped != v;
       v = snapped;
     }

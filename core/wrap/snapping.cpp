@@ -135,8 +135,19 @@ void gatherCandidates(const Mesh& mesh, VertexId u, const SnapOptions& options, 
 
 }  // namespace
 
+int curvatureSign(const Mesh& mesh, VertexId v) {
+  const auto ring = mesh.neighbors(v);
+  if (ring.empty()) return 0;
+  Vec3 centroid = Vec3::Zero();
+  for (VertexId w : ring) centroid += mesh.point(w);
+  centroid /= static_cast<double>(ring.size());
+  const double height = (centroid - mesh.point(v)).dot(mesh.vertexNormal(v));
+  const double flat = 1e-3 * mesh.meanEdgeLength();
+  return height > flat ? 1 : height < -flat ? -1 : 0;
+}
+
 SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
-                      const SnapOptions& options) {
+                      const SnapOptions& options, int featureSign) {
   const int n = mesh.vertexCount();
   if (start < 0 || start >= n)
     throw InvalidArgument("snap vertex " + std::to_string(start) + " out of range [0, " +
@@ -157,12 +168,16 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
   std::vector<Candidate> candidates;
   std::vector<VertexId> queue;
   VertexId u = start;
+  // A candidate of the opposite kind to the feature's is never climbed onto.
+  auto allowed = [&](VertexId w) {
+    return featureSign == 0 || curvatureSign(mesh, w) != -featureSign;
+  };
   if (options.coarseToFine && static_cast<int>(fields.snapGuide.size()) == n) {
     // Steepest one-ring ascent on the guide; strictly increasing, so it ends.
     for (int move = 0; move < options.maxMoves; ++move) {
       VertexId best = -1;
       for (VertexId w : mesh.neighbors(u))
-        if (fields.snapGuide[w] > fields.snapGuide[u] &&
+        if (fields.snapGuide[w] > fields.snapGuide[u] && allowed(w) &&
             (best < 0 || fields.snapGuide[w] > fields.snapGuide[best] ||
              (fields.snapGuide[w] == fields.snapGuide[best] && w < best)))
           best = w;
@@ -180,7 +195,7 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
     double bestCost = -std::numeric_limits<double>::infinity();
     for (const Candidate& c : candidates) {
       const float fv = fields.potential(c.v);
-      if (!(fv > fu)) continue;
+      if (!(fv > fu) || !allowed(c.v)) continue;
       double cost;
       if (c.edge >= 0 && edgeCosts) {
         cost = fields.cost[c.edge];

@@ -28,6 +28,10 @@ struct SnapOptions {
   // 1-ring BAC is exactly 0 a few rings off a crease on flat faces, and weak curvature
   // elsewhere then pulls the climb away; the guide field reaches those starts.
   bool coarseToFine = true;
+  // Sign-consistent seeds (MeshWire's addition, off = the paper's rule): every seed after a
+  // feature's first climbs with the first snapped seed's curvatureSign (snapVertex's
+  // featureSign). Per feature, so FeatureTracer applies it; a lone snap has no feature.
+  bool keepFeatureSign = false;
   // Candidates that are not neighbours of u are scored with eq. 5's weights as the fields
   // hold them (FieldSet derives from Eq5Weights: one place for wz, wd, wg); neighbours use
   // eq. 5 of their edge (FieldSet::cost if stored, else edgeCost()).
@@ -41,6 +45,11 @@ struct SnapResult {
   int moves = 0;                     // trajectory.size() - 1
 };
 
+// The sign of v's mean curvature read from its one-ring alone (the fields' BAC is unsigned):
+// +1 where the ring's centroid lies above v along its normal (concave: a groove, a valley),
+// -1 below (convex: a crest, a ridge), 0 within 1e-3 L of flat or for an isolated vertex.
+int curvatureSign(const Mesh& mesh, VertexId v);
+
 // Throws InvalidArgument on a start out of range, fields of the wrong size, hops < 1 or a
 // non-positive radius. Work is local: a candidate search touches only the vertices it visits.
 //
@@ -49,7 +58,12 @@ struct SnapResult {
 // otherwise eq. 5 evaluated on the pair, cost = wz fz(v) + wd fd(u, v) +
 // wg fg(v) = F(v) + wd fd(u, v), with fd's b = v - u and o = u's neighbour of largest BAC
 // (lowest id on ties), exactly as for an edge.
+//
+// featureSign (MeshWire's addition, 0 = the paper's rule): a feature keeps its kind along its
+// length, so a seed of a feature whose first seed has curvatureSign s != 0 climbs only onto
+// vertices whose sign is not -s (both climbs skip such candidates): a convex crest between two
+// grooves, which |curvature| ranks like a groove, no longer ends a groove's seed.
 SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
-                      const SnapOptions& options = {});
+                      const SnapOptions& options = {}, int featureSign = 0);
 
 }  // namespace meshwire::core

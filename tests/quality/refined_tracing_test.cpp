@@ -391,60 +391,75 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       const Vec3 across = n.cross(q - p).normalized();
       const VertexId start = nearestVertex(mesh, p + 2.0 * L * across);
       const VertexId end = nearestVertex(mesh, line[3 * line.size() / 4] - 2.0 * L * across);
-      FeatureRequest request;
-      request.snap = true;
-      request.refine.mode = RefineMode::Feature;
-      FeatureTracer tracer(mesh, set, request);
-      const TracedFeature traced = tracer.trace(std::vector<VertexId>{start, end});
-      ASSERT_TRUE(traced.refined.has_value());
-      const double vertexOff =
-          distanceToPolyline(mesh.point(traced.trace.vertexPath.front()), line, false) / L;
-      const double pointOff =
-          distanceToPolyline(traced.refined->points.front().position, line, false) / L;
-      const double endOff =
-          distanceToPolyline(traced.refined->points.back().position, line, false) / L;
-      const double endVertexOff =
-          distanceToPolyline(mesh.point(traced.trace.vertexPath.back()), line, false) / L;
-      const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
-      // The nearest analytic line of any name: the central end seed starts where the central
-      // fissure runs through a lip corner, and the hill-climb ends on the crest between the two
-      // grooves (3.3 L from the lips, 4.6 L from the central line), which the paper's potential
-      // (BAC, convex or concave) ranks as a feature.
-      double endNearest = 1e300;
-      for (size_t g = 0; g < c.sample.features.size(); ++g)
-        endNearest = std::min(endNearest,
-                              distanceToPolyline(traced.refined->points.back().position,
-                                                 c.sample.features[g], c.sample.featureClosed[g]) /
-                                  L);
-      // Against the line projected onto the mesh (the floor of a surface point removed).
-      const SurfaceTruth truth = surfaceTruth(mesh, line, false, L);
-      const double pointOnSurface =
-          distanceToPolyline(traced.refined->points.front().position, truth.projected, false) / L;
-      const double endOnSurface =
-          distanceToPolyline(traced.refined->points.back().position, truth.projected, false) / L;
-      std::printf(
-          "snap noise %.2f %-20s on the mesh: start point %.3f L, end point %.3f L; end point to "
-          "the nearest line of any name %.3f L\n",
-          c.noise, c.sample.featureNames[f].c_str(), pointOnSurface, endOnSurface, endNearest);
-      std::printf(
-          "snap noise %.2f %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f "
-          "L; end seed: vertex %.3f L, point %.3f L\n",
-          c.noise, c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff, endVertexOff,
-          endOff);
-      if (c.noise > 0.0) continue;
-      // The target: a snapped seed within 0.1 L of the analytic line, met by every
-      // start seed and by buccal's end seed. Lingual's and distobuccal's end points (the
-      // least-rho points of their fans) lie 0.296 and 0.321 L off (0.235 and 0.245 L on the
-      // mesh), asserted as reached; central's end is on the crest (above), printed only.
-      EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
-      EXPECT_LE(pointOnSurface, 0.1) << c.sample.featureNames[f];
-      const std::string& name = c.sample.featureNames[f];
-      if (name != "central")
-        EXPECT_LE(endOff, name == "lingual" ? 0.30 : name == "distobuccal" ? 0.33 : 0.1) << name;
-      offSum += pointOff;
-      ++offCount;
-      RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
-      RecordProperty(c.sample.featureNames[f] + "_snapped_end_point_L", std::to_string(endOff));
+      // Each rule: the paper's, and keepFeatureSign (the end seed keeps the start's kind).
+      for (bool keepSign : {false, true}) {
+        const char* rule = keepSign ? " keep-sign" : "";
+        FeatureRequest request;
+        request.snap = true;
+        request.snapOptions.keepFeatureSign = keepSign;
+        request.refine.mode = RefineMode::Feature;
+        FeatureTracer tracer(mesh, set, request);
+        const TracedFeature traced = tracer.trace(std::vector<VertexId>{start, end});
+        ASSERT_TRUE(traced.refined.has_value());
+        const double vertexOff =
+            distanceToPolyline(mesh.point(traced.trace.vertexPath.front()), line, false) / L;
+        const double pointOff =
+            distanceToPolyline(traced.refined->points.front().position, line, false) / L;
+        const double endOff =
+            distanceToPolyline(traced.refined->points.back().position, line, false) / L;
+        const double endVertexOff =
+            distanceToPolyline(mesh.point(traced.trace.vertexPath.back()), line, false) / L;
+        const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
+        // The nearest analytic line of any name: the central end seed starts where the central
+        // fissure runs through a lip corner, and the hill-climb ends on the crest between the two
+        // grooves (3.3 L from the lips, 4.6 L from the central line), which the paper's potential
+        // (BAC, convex or concave) ranks as a feature.
+        double endNearest = 1e300;
+        for (size_t g = 0; g < c.sample.features.size(); ++g)
+          endNearest = std::min(
+              endNearest, distanceToPolyline(traced.refined->points.back().position,
+                                             c.sample.features[g], c.sample.featureClosed[g]) /
+                              L);
+        // Against the line projected onto the mesh (the floor of a surface point removed).
+        const SurfaceTruth truth = surfaceTruth(mesh, line, false, L);
+        const double pointOnSurface =
+            distanceToPolyline(traced.refined->points.front().position, truth.projected, false) / L;
+        const double endOnSurface =
+            distanceToPolyline(traced.refined->points.back().position, truth.projected, false) / L;
+        std::printf(
+            "snap%s noise %.2f %-20s on the mesh: start point %.3f L, end point %.3f L; end point "
+            "to the nearest line of any name %.3f L\n",
+            rule, c.noise, c.sample.featureNames[f].c_str(), pointOnSurface, endOnSurface,
+            endNearest);
+        std::printf(
+            "snap%s noise %.2f %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point "
+            "%.3f L; end seed: vertex %.3f L, point %.3f L\n",
+            rule, c.noise, c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff,
+            endVertexOff, endOff);
+        const std::string& name = c.sample.featureNames[f];
+        if (keepSign && name == "central" && c.noise <= 0.05) {
+          // The end seed keeps the start's kind (a groove): off the crest, onto the central
+          // fissure (4.617 L off with the paper's rule, 4.625 L at 5% noise).
+          EXPECT_LE(endOff, 0.04) << name << " noise " << c.noise;
+          EXPECT_LE(endOnSurface, 0.04) << name << " noise " << c.noise;
+        }
+        if (c.noise > 0.0) continue;
+        // The target: a snapped seed within 0.1 L of the analytic line, met by every
+        // start seed and by buccal's end seed (and central's with keepFeatureSign). Lingual's and
+        // distobuccal's end points (the least-rho points of their fans) lie 0.296 and 0.321 L off
+        // (0.235 and 0.245 L on the mesh), asserted as reached; central's end with the paper's
+        // rule is on the crest (above), printed only.
+        EXPECT_LE(pointOff, 0.1) << name;
+        EXPECT_LE(pointOnSurface, 0.1) << name;
+        if (name != "central" || keepSign) {
+          EXPECT_LE(endOff, name == "lingual" ? 0.30 : name == "distobuccal" ? 0.33 : 0.1) << name;
+        }
+        if (keepSign) continue;  // the first seed snaps by the paper's rule either way
+        offSum += pointOff;
+        ++offCount;
+        RecordProperty(name + "_snapped_point_L", std::to_string(pointOff));
+        RecordProperty(name + "_snapped_end_point_L", std::to_string(endOff));
+      }
     }
   }
   ASSERT_EQ(offCount, 6);
