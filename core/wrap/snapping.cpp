@@ -146,8 +146,11 @@ int curvatureSign(const Mesh& mesh, VertexId v) {
   return height > flat ? 1 : height < -flat ? -1 : 0;
 }
 
-SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
-                      const SnapOptions& options, int featureSign) {
+namespace {
+
+// One climb; candidates of the opposite kind to `featureSign` (when not 0) are never entered.
+SnapResult climb(const Mesh& mesh, const FieldSet& fields, VertexId start,
+                 const SnapOptions& options, int featureSign) {
   const int n = mesh.vertexCount();
   if (start < 0 || start >= n)
     throw InvalidArgument("snap vertex " + std::to_string(start) + " out of range [0, " +
@@ -219,6 +222,19 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
   result.end = u;
   result.moves = static_cast<int>(result.trajectory.size()) - 1;
   return result;
+}
+
+}  // namespace
+
+SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
+                      const SnapOptions& options, int featureSign) {
+  // The paper's climb wherever it ends on the feature's kind (or flat): the sign only
+  // redirects a seed that would end on the opposite kind, so a climb that passes a vertex of
+  // that kind on its way (a flat face's rim beside a crease) is not blocked.
+  SnapResult plain = climb(mesh, fields, start, options, 0);
+  if (featureSign == 0 || curvatureSign(mesh, plain.end) != -featureSign) return plain;
+  SnapResult kept = climb(mesh, fields, start, options, featureSign);
+  return kept.moves > 0 || curvatureSign(mesh, kept.end) != -featureSign ? kept : plain;
 }
 
 }  // namespace meshwire::core

@@ -60,9 +60,10 @@ int curvatureSign(const Mesh& mesh, VertexId v);
 // (lowest id on ties), exactly as for an edge.
 //
 // featureSign (MeshWire's addition, 0 = the paper's rule): a feature keeps its kind along its
-// length, so a seed of a feature whose first seed has curvatureSign s != 0 climbs only onto
-// vertices whose sign is not -s (both climbs skip such candidates): a convex crest between two
-// grooves, which |curvature| ranks like a groove, no longer ends a groove's seed.
+// length. Where the paper's climb ends on a vertex whose curvatureSign is -featureSign (a
+// convex crest between two grooves, which |curvature| ranks like a groove), the climb runs
+// again never entering such vertices; otherwise (and if that second climb cannot leave the
+// start) the paper's result stands.
 SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
                       const SnapOptions& options = {}, int featureSign = 0);
 

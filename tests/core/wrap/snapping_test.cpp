@@ -201,8 +201,8 @@ SnapStats snapFrom(const Mesh& mesh, const FieldSet& f, const std::vector<uint8_
 
 // Measured here (fandisk, 712 crease vertices): default fields (normal AC, 1-ring blur), the
 // paper's rule alone: ring 2 0.990 (3.24 moves), ring 3 only 0.377, because the 1-ring blur
-// leaves BAC = 0 three rings off a crease on flat faces and the climb cannot start. Circle AC: ring 2 0.980,
-// ring 3 0.954; moves adjacent 3.46 / 4.64, hops 2.75 / 2.94, euclidean 3 L 2.75 / 3.14.
+// leaves BAC = 0 three rings off a crease on flat faces and the climb cannot start. Circle AC: ring
+// 2 0.980, ring 3 0.954; moves adjacent 3.46 / 4.64, hops 2.75 / 2.94, euclidean 3 L 2.75 / 3.14.
 TEST(Snapping, FandiskStartsOffACreaseEndOnIt) {
   const std::string path = test::cgalMesh("fandisk.off");
   if (path.empty()) GTEST_SKIP() << "libcgal-demo not installed";
@@ -236,6 +236,39 @@ TEST(Snapping, FandiskStartsOffACreaseEndOnIt) {
   EXPECT_GE(both.share(), 0.95);
   EXPECT_LT(snapFrom(mesh, fc, crease, rings, 2, 3, paperHops).moves, both.moves);
   EXPECT_LT(snapFrom(mesh, fc, crease, rings, 2, 3, paperEuclidean).moves, both.moves);
+}
+
+// keepFeatureSign on a CAD mesh (fandisk: 601 convex, 111 concave crease vertices by
+// curvatureSign, none flat). Measured: of 2,010 starts two or three rings off a crease, 1,750
+// climb to a convex end and 260 to a concave one; with their own end's sign every climb is
+// unchanged; with the opposite sign 1,712 ends move, only 127 of them onto a crease of that
+// kind, the rest off every crease: on a feature mixing convex and concave creases the rule
+// would pull a seed off its crease, so it is opt-in (SnapOptions::keepFeatureSign).
+TEST(Snapping, FandiskFeatureSignRedirectsOnlyTheOppositeKind) {
+  const std::string path = test::cgalMesh("fandisk.off");
+  if (path.empty()) GTEST_SKIP() << "libcgal-demo not installed";
+  Mesh mesh(readOff(path).geometry);
+  const auto crease = creaseVertices(mesh);
+  const auto rings = ringsOff(mesh, crease);
+  MeshFields defaults(mesh);
+  const FieldSet& f = defaults.update();
+  int starts = 0, redirected = 0, onCrease = 0;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    if (rings[v] < 2 || rings[v] > 3) continue;
+    ++starts;
+    const SnapResult plain = snapVertex(mesh, f, v);
+    const int s = curvatureSign(mesh, plain.end);
+    ASSERT_NE(s, 0) << v;
+    ASSERT_EQ(snapVertex(mesh, f, v, {}, s).trajectory, plain.trajectory) << v;
+    const SnapResult other = snapVertex(mesh, f, v, {}, -s);
+    if (other.end == plain.end) continue;
+    ++redirected;
+    ASSERT_NE(curvatureSign(mesh, other.end), s) << v;
+    onCrease += crease[other.end];
+  }
+  EXPECT_EQ(starts, 2010);
+  EXPECT_EQ(onCrease, 127);
+  EXPECT_EQ(redirected, 1712);
 }
 
 }  // namespace
