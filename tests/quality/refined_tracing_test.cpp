@@ -7,15 +7,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 #include "core/feature/feature_tracer.h"
+#include "core/refine/surface_snap.h"
 #include "core/region/curve_cut.h"
 #include "core/region/region_cut.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
 #include "core/smooth/closest_point.h"
 #include "tests/support/molar_fixture.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -446,13 +449,18 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
         if (c.noise > 0.0) continue;
         // The target: a snapped seed within 0.1 L of the analytic line, met by every
         // start seed and by buccal's end seed (and central's with keepFeatureSign). Lingual's and
-        // distobuccal's end points (the least-rho points of their fans) lie 0.296 and 0.321 L off
-        // (0.235 and 0.245 L on the mesh), asserted as reached; central's end with the paper's
-        // rule is on the crest (above), printed only.
+        // distobuccal's end seeds find their fans' least rho on the rim and keep near their
+        // vertices (snapToDensityMinimum): 0.128 and 0.234 L off (0.046 and 0.190 L on the mesh;
+        // on the rim they were 0.296 and 0.321 L), asserted as reached; central's end with the
+        // paper's rule is on the crest (above), printed only.
         EXPECT_LE(pointOff, 0.1) << name;
         EXPECT_LE(pointOnSurface, 0.1) << name;
         if (name != "central" || keepSign) {
-          EXPECT_LE(endOff, name == "lingual" ? 0.30 : name == "distobuccal" ? 0.33 : 0.1) << name;
+          EXPECT_LE(endOff, name == "lingual" ? 0.135 : name == "distobuccal" ? 0.24 : 0.1) << name;
+          EXPECT_LE(endOnSurface, name == "lingual"       ? 0.05
+                                  : name == "distobuccal" ? 0.195
+                                                          : 0.1)
+              << name;
         }
         if (keepSign) continue;  // the first seed snaps by the paper's rule either way
         offSum += pointOff;
@@ -464,6 +472,44 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
   }
   ASSERT_EQ(offCount, 6);
   RecordProperty("mean_snapped_point_L", std::to_string(offSum / offCount));
+}
+
+// Sub-vertex snapping (core/refine/surface_snap) on an analytic rho: the fan's interior
+// minimum exactly, and a minimum on the fan's rim kept near the vertex.
+// rho given as a function of the 3D point (undirected), for exact expectations.
+class AnalyticDensity : public CostDensity {
+ public:
+  AnalyticDensity(const Mesh& mesh, std::function<double(const Vec3&)> f)
+      : CostDensity(mesh), f_(std::move(f)) {}
+  void fill(int triangle, DensityPatch& patch) const override { fillCorners(triangle, patch); }
+  double rho(const DensityPatch& p, const Eigen::Vector3d& b, const Vec3&) const override {
+    return f_(b[0] * p.corner[0] + b[1] * p.corner[1] + b[2] * p.corner[2]);
+  }
+
+ private:
+  std::function<double(const Vec3&)> f_;
+};
+
+constexpr int kCentre = 9 * 2 + 4;  // (4, 2) of grid(8, 4)
+
+TEST(RefinedTracing, SurfaceSnapFindsTheInteriorMinimumExactly) {
+  const Mesh mesh(test::grid(8, 4));
+  ASSERT_EQ(mesh.point(kCentre), Vec3(4, 2, 0));
+  const Vec3 target(4.3, 2.1, 0.0);
+  const AnalyticDensity density(mesh,
+                                [&](const Vec3& x) { return 1.0 + (x - target).squaredNorm(); });
+  const SurfacePoint p = snapToDensityMinimum(mesh, density, kCentre);
+  EXPECT_LT((p.position - target).norm(), 1e-6);
+}
+
+TEST(RefinedTracing, SurfaceSnapKeepsARimMinimumNearTheVertex) {
+  const Mesh mesh(test::grid(8, 4));
+  // rho falls on along +x beyond the fan (a feature growing stronger along itself): the fan's
+  // least point is on its rim at x = 5; the seed keeps to weight >= 0.75 on its vertex, whose
+  // largest x is 4.25, nearest to the vertex at (4.25, 2).
+  const AnalyticDensity density(mesh, [](const Vec3& x) { return 2.0 - 0.1 * x.x(); });
+  const SurfacePoint p = snapToDensityMinimum(mesh, density, kCentre);
+  EXPECT_LT((p.position - Vec3(4.25, 2.0, 0.0)).norm(), 1e-6) << p.position.transpose();
 }
 
 }  // namespace
