@@ -17,6 +17,7 @@
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
 #include "core/smooth/closest_point.h"
+#include "core/wrap/snapping.h"
 #include "tests/support/molar_fixture.h"
 #include "tests/support/test_meshes.h"
 
@@ -510,6 +511,51 @@ TEST(RefinedTracing, SurfaceSnapKeepsARimMinimumNearTheVertex) {
   const AnalyticDensity density(mesh, [](const Vec3& x) { return 2.0 - 0.1 * x.x(); });
   const SurfacePoint p = snapToDensityMinimum(mesh, density, kCentre);
   EXPECT_LT((p.position - Vec3(4.25, 2.0, 0.0)).norm(), 1e-6) << p.position.transpose();
+}
+
+// Every distinct end of the paper's climb (from every vertex) within 1 L of a fissure line, its
+// sub-vertex point's distance to the nearest line (any name). Measured against the fan search
+// without the rim rule (mean over these seeds 0.166 / 0.169 / 0.166 L at noise 0 / 5 / 10%,
+// within 0.1 L 0.438 / 0.435 / 0.414; the rim cases alone 29 / 31 / 33 seeds, mean 0.218 /
+// 0.202 / 0.200 -> 0.168 / 0.136 / 0.138 L, 19-22 closer and 9-10 farther): asserted as reached.
+TEST(RefinedTracing, SnappedClimbEndsNearTheFissures) {
+  const double meanAtMost[] = {0.157, 0.155, 0.152}, shareAtLeast[] = {0.455, 0.468, 0.442};
+  int level = 0;
+  for (double noise : {0.0, 0.05, 0.10}) {
+    const SampleMesh sample = test::molarSample(noise);
+    const Mesh mesh(sample.geometry);
+    MeshFields fields(mesh);
+    const FieldSet& set = fields.update();
+    const auto density = makeCostDensity(mesh, set, CostOptions{}, DensityInterpolation::Smooth);
+    const double L = mesh.meanEdgeLength();
+    auto nearest = [&](const Vec3& p) {
+      double d = 1e300;
+      for (size_t g = 0; g < sample.features.size(); ++g)
+        d = std::min(d, distanceToPolyline(p, sample.features[g], sample.featureClosed[g]));
+      return d / L;
+    };
+    std::vector<char> seen(mesh.vertexCount(), 0);
+    int count = 0, within = 0;
+    double sum = 0.0;
+    for (VertexId v0 = 0; v0 < mesh.vertexCount(); ++v0) {
+      const VertexId v = snapVertex(mesh, set, v0).end;
+      if (seen[v] || nearest(mesh.point(v)) > 1.0) continue;
+      seen[v] = 1;
+      const double d = nearest(snapToDensityMinimum(mesh, *density, v).position);
+      ++count;
+      sum += d;
+      within += d <= 0.1;
+    }
+    ASSERT_GT(count, 100);
+    const double mean = sum / count, share = double(within) / count;
+    std::printf(
+        "noise %.2f: %d snapped vertices within 1 L of a fissure, their points mean %.3f L "
+        "from the nearest line, %.3f within 0.1 L\n",
+        noise, count, mean, share);
+    EXPECT_LE(mean, meanAtMost[level]) << noise;
+    EXPECT_GE(share, shareAtLeast[level]) << noise;
+    ++level;
+  }
 }
 
 }  // namespace
