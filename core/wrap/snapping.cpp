@@ -135,8 +135,22 @@ void gatherCandidates(const Mesh& mesh, VertexId u, const SnapOptions& options, 
 
 }  // namespace
 
-SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
-                      const SnapOptions& options) {
+int curvatureSign(const Mesh& mesh, VertexId v) {
+  const auto ring = mesh.neighbors(v);
+  if (ring.empty()) return 0;
+  Vec3 centroid = Vec3::Zero();
+  for (VertexId w : ring) centroid += mesh.point(w);
+  centroid /= static_cast<double>(ring.size());
+  const double height = (centroid - mesh.point(v)).dot(mesh.vertexNormal(v));
+  const double flat = 1e-3 * mesh.meanEdgeLength();
+  return height > flat ? 1 : height < -flat ? -1 : 0;
+}
+
+namespace {
+
+// One climb; candidates of the opposite kind to `featureSign` (when not 0) are never entered.
+SnapResult climb(const Mesh& mesh, const FieldSet& fields, VertexId start,
+                 const SnapOptions& options, int featureSign) {
   const int n = mesh.vertexCount();
   if (start < 0 || start >= n)
     throw InvalidArgument("snap vertex " + std::to_string(start) + " out of range [0, " +
@@ -157,12 +171,16 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
   std::vector<Candidate> candidates;
   std::vector<VertexId> queue;
   VertexId u = start;
+  // A candidate of the opposite kind to the feature's is never climbed onto.
+  auto allowed = [&](VertexId w) {
+    return featureSign == 0 || curvatureSign(mesh, w) != -featureSign;
+  };
   if (options.coarseToFine && static_cast<int>(fields.snapGuide.size()) == n) {
     // Steepest one-ring ascent on the guide; strictly increasing, so it ends.
     for (int move = 0; move < options.maxMoves; ++move) {
       VertexId best = -1;
       for (VertexId w : mesh.neighbors(u))
-        if (fields.snapGuide[w] > fields.snapGuide[u] &&
+        if (fields.snapGuide[w] > fields.snapGuide[u] && allowed(w) &&
             (best < 0 || fields.snapGuide[w] > fields.snapGuide[best] ||
              (fields.snapGuide[w] == fields.snapGuide[best] && w < best)))
           best = w;
@@ -180,7 +198,7 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
     double bestCost = -std::numeric_limits<double>::infinity();
     for (const Candidate& c : candidates) {
       const float fv = fields.potential(c.v);
-      if (!(fv > fu)) continue;
+      if (!(fv > fu) || !allowed(c.v)) continue;
       double cost;
       if (c.edge >= 0 && edgeCosts) {
         cost = fields.cost[c.edge];
@@ -204,6 +222,19 @@ SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
   result.end = u;
   result.moves = static_cast<int>(result.trajectory.size()) - 1;
   return result;
+}
+
+}  // namespace
+
+SnapResult snapVertex(const Mesh& mesh, const FieldSet& fields, VertexId start,
+                      const SnapOptions& options, int featureSign) {
+  // The paper's climb wherever it ends on the feature's kind (or flat): the sign only
+  // redirects a seed that would end on the opposite kind, so a climb that passes a vertex of
+  // that kind on its way (a flat face's rim beside a crease) is not blocked.
+  SnapResult plain = climb(mesh, fields, start, options, 0);
+  if (featureSign == 0 || curvatureSign(mesh, plain.end) != -featureSign) return plain;
+  SnapResult kept = climb(mesh, fields, start, options, featureSign);
+  return kept.moves > 0 || curvatureSign(mesh, kept.end) != -featureSign ? kept : plain;
 }
 
 }  // namespace meshwire::core

@@ -7,15 +7,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 #include "core/feature/feature_tracer.h"
+#include "core/refine/surface_snap.h"
 #include "core/region/curve_cut.h"
 #include "core/region/region_cut.h"
 #include "core/sample/crease_block_generator.h"
 #include "core/sample/molar_generator.h"
 #include "core/smooth/closest_point.h"
+#include "core/wrap/snapping.h"
 #include "tests/support/molar_fixture.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -391,65 +395,167 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       const Vec3 across = n.cross(q - p).normalized();
       const VertexId start = nearestVertex(mesh, p + 2.0 * L * across);
       const VertexId end = nearestVertex(mesh, line[3 * line.size() / 4] - 2.0 * L * across);
-      FeatureRequest request;
-      request.snap = true;
-      request.refine.mode = RefineMode::Feature;
-      FeatureTracer tracer(mesh, set, request);
-      const TracedFeature traced = tracer.trace(std::vector<VertexId>{start, end});
-      ASSERT_TRUE(traced.refined.has_value());
-      const double vertexOff =
-          distanceToPolyline(mesh.point(traced.trace.vertexPath.front()), line, false) / L;
-      const double pointOff =
-          distanceToPolyline(traced.refined->points.front().position, line, false) / L;
-      const double endOff =
-          distanceToPolyline(traced.refined->points.back().position, line, false) / L;
-      const double endVertexOff =
-          distanceToPolyline(mesh.point(traced.trace.vertexPath.back()), line, false) / L;
-      const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
-      // The nearest analytic line of any name: the central end seed starts where the central
-      // fissure runs through a lip corner, and the hill-climb ends on the crest between the two
-      // grooves (3.3 L from the lips, 4.6 L from the central line), which the paper's potential
-      // (BAC, convex or concave) ranks as a feature.
-      double endNearest = 1e300;
-      for (size_t g = 0; g < c.sample.features.size(); ++g)
-        endNearest = std::min(endNearest,
-                              distanceToPolyline(traced.refined->points.back().position,
-                                                 c.sample.features[g], c.sample.featureClosed[g]) /
-                                  L);
-      // Against the line projected onto the mesh (the floor of a surface point removed).
-      const SurfaceTruth truth = surfaceTruth(mesh, line, false, L);
-      const double pointOnSurface =
-          distanceToPolyline(traced.refined->points.front().position, truth.projected, false) / L;
-      const double endOnSurface =
-          distanceToPolyline(traced.refined->points.back().position, truth.projected, false) / L;
-      std::printf(
-          "snap noise %.2f %-20s on the mesh: start point %.3f L, end point %.3f L; end point to "
-          "the nearest line of any name %.3f L\n",
-          c.noise, c.sample.featureNames[f].c_str(), pointOnSurface, endOnSurface, endNearest);
-      std::printf(
-          "snap noise %.2f %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point %.3f "
-          "L; end seed: vertex %.3f L, point %.3f L\n",
-          c.noise, c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff, endVertexOff,
-          endOff);
-      if (c.noise > 0.0) continue;
-      // The target: a snapped seed within 0.1 L of the analytic line, met by every
-      // start seed and by buccal's end seed. Lingual's and distobuccal's end points (the
-      // least-rho points of their fans) lie 0.296 and 0.321 L off (0.235 and 0.245 L on the
-      // mesh), asserted as reached; central's end is on the crest (above), printed only.
-      EXPECT_LE(pointOff, 0.1) << c.sample.featureNames[f];
-      EXPECT_LE(pointOnSurface, 0.1) << c.sample.featureNames[f];
-      const std::string& name = c.sample.featureNames[f];
-      if (name != "central") {
-        EXPECT_LE(endOff, name == "lingual" ? 0.30 : name == "distobuccal" ? 0.33 : 0.1) << name;
+      // Each rule: the paper's, and keepFeatureSign (the end seed keeps the start's kind).
+      for (bool keepSign : {false, true}) {
+        const char* rule = keepSign ? " keep-sign" : "";
+        FeatureRequest request;
+        request.snap = true;
+        request.snapOptions.keepFeatureSign = keepSign;
+        request.refine.mode = RefineMode::Feature;
+        FeatureTracer tracer(mesh, set, request);
+        const TracedFeature traced = tracer.trace(std::vector<VertexId>{start, end});
+        ASSERT_TRUE(traced.refined.has_value());
+        const double vertexOff =
+            distanceToPolyline(mesh.point(traced.trace.vertexPath.front()), line, false) / L;
+        const double pointOff =
+            distanceToPolyline(traced.refined->points.front().position, line, false) / L;
+        const double endOff =
+            distanceToPolyline(traced.refined->points.back().position, line, false) / L;
+        const double endVertexOff =
+            distanceToPolyline(mesh.point(traced.trace.vertexPath.back()), line, false) / L;
+        const double startOff = distanceToPolyline(mesh.point(start), line, false) / L;
+        // The nearest analytic line of any name: the central end seed starts where the central
+        // fissure runs through a lip corner, and the hill-climb ends on the crest between the two
+        // grooves (3.3 L from the lips, 4.6 L from the central line), which the paper's potential
+        // (BAC, convex or concave) ranks as a feature.
+        double endNearest = 1e300;
+        for (size_t g = 0; g < c.sample.features.size(); ++g)
+          endNearest = std::min(
+              endNearest, distanceToPolyline(traced.refined->points.back().position,
+                                             c.sample.features[g], c.sample.featureClosed[g]) /
+                              L);
+        // Against the line projected onto the mesh (the floor of a surface point removed).
+        const SurfaceTruth truth = surfaceTruth(mesh, line, false, L);
+        const double pointOnSurface =
+            distanceToPolyline(traced.refined->points.front().position, truth.projected, false) / L;
+        const double endOnSurface =
+            distanceToPolyline(traced.refined->points.back().position, truth.projected, false) / L;
+        std::printf(
+            "snap%s noise %.2f %-20s on the mesh: start point %.3f L, end point %.3f L; end point "
+            "to the nearest line of any name %.3f L\n",
+            rule, c.noise, c.sample.featureNames[f].c_str(), pointOnSurface, endOnSurface,
+            endNearest);
+        std::printf(
+            "snap%s noise %.2f %-20s start %.3f L off, snapped vertex %.3f L, sub-vertex point "
+            "%.3f L; end seed: vertex %.3f L, point %.3f L\n",
+            rule, c.noise, c.sample.featureNames[f].c_str(), startOff, vertexOff, pointOff,
+            endVertexOff, endOff);
+        const std::string& name = c.sample.featureNames[f];
+        if (keepSign && name == "central" && c.noise <= 0.05) {
+          // The end seed keeps the start's kind (a groove): off the crest, onto the central
+          // fissure (4.617 L off with the paper's rule, 4.625 L at 5% noise).
+          EXPECT_LE(endOff, 0.04) << name << " noise " << c.noise;
+          EXPECT_LE(endOnSurface, 0.04) << name << " noise " << c.noise;
+        }
+        if (c.noise > 0.0) continue;
+        // The target: a snapped seed within 0.1 L of the analytic line, met by every
+        // start seed and by buccal's end seed (and central's with keepFeatureSign). Lingual's and
+        // distobuccal's end seeds find their fans' least rho on the rim and keep near their
+        // vertices (snapToDensityMinimum): 0.128 and 0.234 L off (0.046 and 0.190 L on the mesh;
+        // on the rim they were 0.296 and 0.321 L), asserted as reached; central's end with the
+        // paper's rule is on the crest (above), printed only.
+        EXPECT_LE(pointOff, 0.1) << name;
+        EXPECT_LE(pointOnSurface, 0.1) << name;
+        if (name != "central" || keepSign) {
+          EXPECT_LE(endOff, name == "lingual" ? 0.135 : name == "distobuccal" ? 0.24 : 0.1) << name;
+          EXPECT_LE(endOnSurface, name == "lingual"       ? 0.05
+                                  : name == "distobuccal" ? 0.195
+                                                          : 0.1)
+              << name;
+        }
+        if (keepSign) continue;  // the first seed snaps by the paper's rule either way
+        offSum += pointOff;
+        ++offCount;
+        RecordProperty(name + "_snapped_point_L", std::to_string(pointOff));
+        RecordProperty(name + "_snapped_end_point_L", std::to_string(endOff));
       }
-      offSum += pointOff;
-      ++offCount;
-      RecordProperty(c.sample.featureNames[f] + "_snapped_point_L", std::to_string(pointOff));
-      RecordProperty(c.sample.featureNames[f] + "_snapped_end_point_L", std::to_string(endOff));
     }
   }
   ASSERT_EQ(offCount, 6);
   RecordProperty("mean_snapped_point_L", std::to_string(offSum / offCount));
+}
+
+// Sub-vertex snapping (core/refine/surface_snap) on an analytic rho: the fan's interior
+// minimum exactly, and a minimum on the fan's rim kept near the vertex.
+// rho given as a function of the 3D point (undirected), for exact expectations.
+class AnalyticDensity : public CostDensity {
+ public:
+  AnalyticDensity(const Mesh& mesh, std::function<double(const Vec3&)> f)
+      : CostDensity(mesh), f_(std::move(f)) {}
+  void fill(int triangle, DensityPatch& patch) const override { fillCorners(triangle, patch); }
+  double rho(const DensityPatch& p, const Eigen::Vector3d& b, const Vec3&) const override {
+    return f_(b[0] * p.corner[0] + b[1] * p.corner[1] + b[2] * p.corner[2]);
+  }
+
+ private:
+  std::function<double(const Vec3&)> f_;
+};
+
+constexpr int kCentre = 9 * 2 + 4;  // (4, 2) of grid(8, 4)
+
+TEST(RefinedTracing, SurfaceSnapFindsTheInteriorMinimumExactly) {
+  const Mesh mesh(test::grid(8, 4));
+  ASSERT_EQ(mesh.point(kCentre), Vec3(4, 2, 0));
+  const Vec3 target(4.3, 2.1, 0.0);
+  const AnalyticDensity density(mesh,
+                                [&](const Vec3& x) { return 1.0 + (x - target).squaredNorm(); });
+  const SurfacePoint p = snapToDensityMinimum(mesh, density, kCentre);
+  EXPECT_LT((p.position - target).norm(), 1e-6);
+}
+
+TEST(RefinedTracing, SurfaceSnapKeepsARimMinimumNearTheVertex) {
+  const Mesh mesh(test::grid(8, 4));
+  // rho falls on along +x beyond the fan (a feature growing stronger along itself): the fan's
+  // least point is on its rim at x = 5; the seed keeps to weight >= 0.75 on its vertex, whose
+  // largest x is 4.25, nearest to the vertex at (4.25, 2).
+  const AnalyticDensity density(mesh, [](const Vec3& x) { return 2.0 - 0.1 * x.x(); });
+  const SurfacePoint p = snapToDensityMinimum(mesh, density, kCentre);
+  EXPECT_LT((p.position - Vec3(4.25, 2.0, 0.0)).norm(), 1e-6) << p.position.transpose();
+}
+
+// Every distinct end of the paper's climb (from every vertex) within 1 L of a fissure line, its
+// sub-vertex point's distance to the nearest line (any name). Measured against the fan search
+// without the rim rule (mean over these seeds 0.166 / 0.169 / 0.166 L at noise 0 / 5 / 10%,
+// within 0.1 L 0.438 / 0.435 / 0.414; the rim cases alone 29 / 31 / 33 seeds, mean 0.218 /
+// 0.202 / 0.200 -> 0.168 / 0.136 / 0.138 L, 19-22 closer and 9-10 farther): asserted as reached.
+TEST(RefinedTracing, SnappedClimbEndsNearTheFissures) {
+  const double meanAtMost[] = {0.157, 0.155, 0.152}, shareAtLeast[] = {0.455, 0.468, 0.442};
+  int level = 0;
+  for (double noise : {0.0, 0.05, 0.10}) {
+    const SampleMesh sample = test::molarSample(noise);
+    const Mesh mesh(sample.geometry);
+    MeshFields fields(mesh);
+    const FieldSet& set = fields.update();
+    const auto density = makeCostDensity(mesh, set, CostOptions{}, DensityInterpolation::Smooth);
+    const double L = mesh.meanEdgeLength();
+    auto nearest = [&](const Vec3& p) {
+      double d = 1e300;
+      for (size_t g = 0; g < sample.features.size(); ++g)
+        d = std::min(d, distanceToPolyline(p, sample.features[g], sample.featureClosed[g]));
+      return d / L;
+    };
+    std::vector<char> seen(mesh.vertexCount(), 0);
+    int count = 0, within = 0;
+    double sum = 0.0;
+    for (VertexId v0 = 0; v0 < mesh.vertexCount(); ++v0) {
+      const VertexId v = snapVertex(mesh, set, v0).end;
+      if (seen[v] || nearest(mesh.point(v)) > 1.0) continue;
+      seen[v] = 1;
+      const double d = nearest(snapToDensityMinimum(mesh, *density, v).position);
+      ++count;
+      sum += d;
+      within += d <= 0.1;
+    }
+    ASSERT_GT(count, 100);
+    const double mean = sum / count, share = double(within) / count;
+    std::printf(
+        "noise %.2f: %d snapped vertices within 1 L of a fissure, their points mean %.3f L "
+        "from the nearest line, %.3f within 0.1 L\n",
+        noise, count, mean, share);
+    EXPECT_LE(mean, meanAtMost[level]) << noise;
+    EXPECT_GE(share, shareAtLeast[level]) << noise;
+    ++level;
+  }
 }
 
 }  // namespace
