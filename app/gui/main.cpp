@@ -56,6 +56,7 @@ struct Args {
   bool finishTrace = false;
   bool closeTrace = false;
   std::optional<bool> snap;  // --snap / --no-snap: the tools panel's snapping
+  bool snapKeepSign = false;
   bool colorLinesByBac = false;
   std::string refine;  // --refine feature|none: the tools panel's refinement
   int benchDrag = 0;
@@ -122,6 +123,9 @@ int run(int argc, char** argv) {
   cli.add_flag_function(
       "--snap,!--no-snap", [&](int64_t count) { args.snap = count > 0; },
       "Snap the cursor to features (the default) or not, as `meshwire-cli trace --snap`");
+  cli.add_flag("--snap-keep-sign", args.snapKeepSign,
+               "Later seeds of a feature snap to its first seed's curvature sign, as "
+               "`meshwire-cli trace --snap --snap-keep-sign`");
   cli.add_option("--refine", args.refine,
                  "feature (the default) or none: committed lines cross triangles, as "
                  "`meshwire-cli trace --refine`")
@@ -234,11 +238,13 @@ int run(int argc, char** argv) {
     }
   }
   controller.waitForFields();
-  if (!args.method.empty() || args.snap || args.colorLinesByBac || !args.refine.empty()) {
+  if (!args.method.empty() || args.snap || args.colorLinesByBac || !args.refine.empty() ||
+      args.snapKeepSign) {
     try {
       auto tools = controller.document().toolSettings();
       if (!args.method.empty()) tools.method = meshwire::core::parseWrapMethod(args.method);
       if (args.snap) tools.snap = *args.snap;
+      if (args.snapKeepSign) tools.snapOptions.keepFeatureSign = true;
       if (!args.refine.empty()) tools.refine = meshwire::core::parseRefineMode(args.refine);
       tools.colorLinesByBac = tools.colorLinesByBac || args.colorLinesByBac;
       controller.document().setToolSettings(tools);

@@ -57,7 +57,15 @@ core::SnapResult SeedingController::snap(VertexId picked) const {
     none.trajectory = {picked};
     return none;
   }
-  return core::snapVertex(session_.mesh(), session_.fields(), picked, tools_.snapOptions);
+  // keepFeatureSign: every later seed of a feature snaps with its first seed's kind, as
+  // FeatureTracer does for trace --snap --snap-keep-sign (the first seed is stored snapped).
+  int sign = 0;
+  if (tools_.snapOptions.keepFeatureSign && tools_.method != core::WrapMethod::Livelane) {
+    const std::optional<int> active = features_.active();
+    if (active && features_.valid(*active) && !features_.at(*active).seeds.empty())
+      sign = core::curvatureSign(session_.mesh(), features_.at(*active).seeds.front().vertex);
+  }
+  return core::snapVertex(session_.mesh(), session_.fields(), picked, tools_.snapOptions, sign);
 }
 
 core::LivePath* SeedingController::editorFor(int index) {

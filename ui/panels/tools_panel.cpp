@@ -29,6 +29,11 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
   hops_->setRange(1, 20);
   hops_->setKeyboardTracking(false);
   form->addRow(tr("Hops"), hops_);
+  keepSign_ = new QCheckBox(tr("keep the first seed's kind (groove or ridge)"));
+  keepSign_->setToolTip(
+      tr("Later seeds of a feature snap to vertices of its first seed's curvature sign "
+         "(meshwire-cli trace --snap-keep-sign)"));
+  form->addRow(tr("Seed kind"), keepSign_);
   method_ = new QComboBox;
   for (auto m :
        {core::WrapMethod::Scissors, core::WrapMethod::Livewire, core::WrapMethod::Livelane})
@@ -58,7 +63,7 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
 
   for (QComboBox* box : {strategy_, method_, smoothing_})
     connect(box, &QComboBox::currentIndexChanged, this, &ToolsPanel::emitChanged);
-  for (QCheckBox* box : {snap_, refine_, tree_, trajectory_})
+  for (QCheckBox* box : {snap_, keepSign_, refine_, tree_, trajectory_})
     connect(box, &QCheckBox::toggled, this, &ToolsPanel::emitChanged);
   connect(radiusEdges_, &QDoubleSpinBox::valueChanged, this, &ToolsPanel::emitChanged);
   connect(windowEdges_, &QDoubleSpinBox::valueChanged, this, &ToolsPanel::emitChanged);
@@ -72,6 +77,7 @@ void ToolsPanel::setSettings(const ToolSettings& s) {
   strategy_->setCurrentIndex(strategy_->findData(static_cast<int>(s.snapOptions.strategy)));
   radiusEdges_->setValue(s.snapOptions.radiusEdges.value_or(0.0));
   hops_->setValue(s.snapOptions.hops);
+  keepSign_->setChecked(s.snapOptions.keepFeatureSign);
   method_->setCurrentIndex(method_->findData(static_cast<int>(s.method)));
   windowEdges_->setValue(s.windowEdges);
   smoothing_->setCurrentIndex(smoothing_->findData(static_cast<int>(s.smoothing)));
@@ -90,6 +96,7 @@ ToolSettings ToolsPanel::settings() const {
   s.snapOptions.radiusEdges.reset();
   if (radiusEdges_->value() > 0.0) s.snapOptions.radiusEdges = radiusEdges_->value();
   s.snapOptions.hops = hops_->value();
+  s.snapOptions.keepFeatureSign = keepSign_->isChecked();
   s.method = static_cast<core::WrapMethod>(method_->currentData().toInt());
   s.window.reset();
   s.windowEdges = windowEdges_->value();
@@ -106,6 +113,7 @@ void ToolsPanel::updateEnabled() {
   radiusEdges_->setEnabled(snap_->isChecked() && strategy == core::SnapStrategy::Euclidean);
   hops_->setEnabled(snap_->isChecked() && strategy == core::SnapStrategy::Hops);
   const auto method = static_cast<core::WrapMethod>(method_->currentData().toInt());
+  keepSign_->setEnabled(snap_->isChecked() && method != core::WrapMethod::Livelane);
   windowEdges_->setEnabled(method == core::WrapMethod::Livelane);
   tree_->setEnabled(method == core::WrapMethod::Scissors);
 }

@@ -33,6 +33,7 @@ class ToolsPanel : public QWidget {
   void updateEnabled();
 
   QCheckBox* snap_;
+  QCheckBox* keepSign_;
   QComboBox* strategy_;
   QDoubleSpinBox* radiusEdges_;
   QSpinBox* hops_;
