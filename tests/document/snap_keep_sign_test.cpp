@@ -27,19 +27,6 @@ core::TracedFeature traceKeepingSign(const core::Mesh& mesh, core::WrapMethod me
   return tracer.trace(seeds);
 }
 
-// Clicks two rings off fissure f, across it, at its first- and third-quarter points (as
-// RefinedTracing.SnappedSeedsLieOnTheFeature places them): snapping has ground to cover.
-std::vector<core::VertexId> seedsOffTheLine(const core::Mesh& mesh, const core::SampleMesh& sample,
-                                            size_t f) {
-  const double L = mesh.meanEdgeLength();
-  const core::Polyline& line = sample.features[f];
-  const core::Vec3 p = line[line.size() / 4], q = line[line.size() / 4 + 1];
-  const core::Vec3 n = mesh.vertexNormal(test::nearestVertex(mesh, p));
-  const core::Vec3 across = n.cross(q - p).normalized();
-  return {test::nearestVertex(mesh, p + 2.0 * L * across),
-          test::nearestVertex(mesh, line[3 * line.size() / 4] - 2.0 * L * across)};
-}
-
 TEST(SnapKeepSign, GuiFeatureEqualsTheCliOnEveryOpenMolarFissure) {
   const core::SampleMesh sample = test::molarSample();
   ui::Document document;
@@ -54,7 +41,7 @@ TEST(SnapKeepSign, GuiFeatureEqualsTheCliOnEveryOpenMolarFissure) {
     for (size_t f = 0; f < sample.featureNames.size(); ++f) {
       if (sample.featureClosed[f]) continue;
       const std::string what = sample.featureNames[f] + " " + core::toString(method);
-      const std::vector<core::VertexId> seeds = seedsOffTheLine(mesh, sample, f);
+      const std::vector<core::VertexId> seeds = test::seedsTwoRingsOff(mesh, sample.features[f]);
       ASSERT_TRUE(test::traceInDocument(document, method, true, false, seeds))
           << document.lastError();
       const ui::Feature& gui = document.features().back();

@@ -389,12 +389,9 @@ TEST(RefinedTracing, SnappedSeedsLieOnTheFeature) {
       if (std::find(c.names.begin(), c.names.end(), c.sample.featureNames[f]) == c.names.end())
         continue;
       const Polyline& line = c.sample.features[f];
-      // Two rings off: the vertex two edges away from the line's first-quarter point, across.
-      const Vec3 p = line[line.size() / 4], q = line[line.size() / 4 + 1];
-      const Vec3 n = mesh.vertexNormal(nearestVertex(mesh, p));
-      const Vec3 across = n.cross(q - p).normalized();
-      const VertexId start = nearestVertex(mesh, p + 2.0 * L * across);
-      const VertexId end = nearestVertex(mesh, line[3 * line.size() / 4] - 2.0 * L * across);
+      // Two rings off: the vertices two edges across from the line's quarter points.
+      const std::vector<VertexId> clicks = test::seedsTwoRingsOff(mesh, line);
+      const VertexId start = clicks[0], end = clicks[1];
       // Each rule: the paper's, and keepFeatureSign (the end seed keeps the start's kind).
       for (bool keepSign : {false, true}) {
         const char* rule = keepSign ? " keep-sign" : "";

@@ -42,4 +42,13 @@ std::vector<core::Vec3> pathPoints(const core::Mesh& mesh,
   return points;
 }
 
+std::vector<core::VertexId> seedsTwoRingsOff(const core::Mesh& mesh, const core::Polyline& line) {
+  const double L = mesh.meanEdgeLength();
+  const core::Vec3 p = line[line.size() / 4], q = line[line.size() / 4 + 1];
+  const core::Vec3 n = mesh.vertexNormal(nearestVertex(mesh, p));
+  const core::Vec3 across = n.cross(q - p).normalized();
+  return {nearestVertex(mesh, p + 2.0 * L * across),
+          nearestVertex(mesh, line[3 * line.size() / 4] - 2.0 * L * across)};
+}
+
 }  // namespace meshwire::test

@@ -21,6 +21,10 @@ core::VertexId nearestVertex(const core::Mesh& mesh, const core::Vec3& p);
 std::vector<core::VertexId> fissureSeeds(const core::Mesh& mesh, const core::SampleMesh& sample,
                                          size_t f);
 
+// Clicks two rings off a feature line, across it: at its first-quarter point on one side and
+// at its third-quarter point on the other (snapping has ground to cover from both).
+std::vector<core::VertexId> seedsTwoRingsOff(const core::Mesh& mesh, const core::Polyline& line);
+
 // The positions of a vertex path.
 std::vector<core::Vec3> pathPoints(const core::Mesh& mesh, const std::vector<core::VertexId>& path);
 
