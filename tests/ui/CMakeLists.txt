@@ -3,7 +3,7 @@
 file(GLOB meshwire_ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_library(meshwire_ui_test_support STATIC gui_test_support.cpp gui_test_support.h)
 target_include_directories(meshwire_ui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshwire_ui_test_support PUBLIC meshwire_ui)
+target_link_libraries(meshwire_ui_test_support PUBLIC meshwire_ui meshwire_core_sample)
 meshwire_warnings(meshwire_ui_test_support)
 
 add_executable(meshwire_tests_ui test_main.cpp gui_test_registry.h ${meshwire_ui_test_sources})

@@ -21,8 +21,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/sample/molar_generator.h"
-#include "core/sample/off_writer.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/snapping.h"
 #include "gui_test_registry.h"
@@ -123,9 +121,8 @@ class AppControllerTest : public QObject {
   void initTestCase() {
     QVERIFY(dir_.isValid());
     qputenv("MESHWIRE_RECOVERY_FILE", dir_.filePath(QStringLiteral("recovery.json")).toUtf8());
-    molar_ = core::generateMolar({.resolution = 60});
     meshPath_ = dir_.filePath(QStringLiteral("molar60.off"));
-    core::writeOff(meshPath_.toStdString(), molar_.geometry);
+    molar_ = meshwire::test::writeSmallMolar(meshPath_.toStdString());
     window_ = std::make_unique<ui::MainWindow>();
     controller_ = new ui::AppController(window_.get());
     window_->resize(1100, 760);

@@ -10,9 +10,8 @@
 #include <QTest>
 #include <nlohmann/json.hpp>
 
-#include "core/sample/molar_generator.h"
-#include "core/sample/off_writer.h"
 #include "gui_test_registry.h"
+#include "gui_test_support.h"
 
 namespace {
 
@@ -48,8 +47,7 @@ class CrashRecoveryTest : public QObject {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const QString mesh = dir.filePath("molar.off");
-    const meshwire::core::SampleMesh molar = meshwire::core::generateMolar({.resolution = 60});
-    meshwire::core::writeOff(mesh.toStdString(), molar.geometry);
+    const meshwire::core::SampleMesh molar = meshwire::test::writeSmallMolar(mesh.toStdString());
     const QString recovery = dir.filePath("state/recovery.json");
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("MESHWIRE_RECOVERY_FILE", recovery);

@@ -7,6 +7,9 @@
 
 #include <cstdlib>
 
+#include "core/sample/molar_generator.h"
+#include "core/sample/off_writer.h"
+
 namespace meshwire::test {
 
 vtkSmartPointer<vtkPolyData> sphereWithHeight(double radius, int resolution) {
@@ -64,6 +67,12 @@ PixelStats pixelStats(const QImage& image, const QColor& background, int toleran
   stats.blackShare = static_cast<double>(black) / static_cast<double>(total);
   stats.meanForegroundLuma = foreground > 0 ? luma / static_cast<double>(foreground) : 0.0;
   return stats;
+}
+
+core::SampleMesh writeSmallMolar(const std::string& path) {
+  core::SampleMesh molar = core::generateMolar({.resolution = 60});
+  core::writeOff(path, molar.geometry);
+  return molar;
 }
 
 }  // namespace meshwire::test

@@ -6,6 +6,9 @@
 
 #include <QColor>
 #include <QImage>
+#include <string>
+
+#include "core/sample/sample_mesh.h"
 
 class vtkPolyData;
 
@@ -24,5 +27,8 @@ struct PixelStats {
 };
 
 PixelStats pixelStats(const QImage& image, const QColor& background, int tolerance = 12);
+
+// The small molar the GUI tests open (`sample molar` at resolution 60), written as OFF to path.
+core::SampleMesh writeSmallMolar(const std::string& path);
 
 }  // namespace meshwire::test

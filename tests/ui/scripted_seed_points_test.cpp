@@ -7,9 +7,8 @@
 #include <QTest>
 #include <nlohmann/json.hpp>
 
-#include "core/sample/molar_generator.h"
-#include "core/sample/off_writer.h"
 #include "gui_test_registry.h"
+#include "gui_test_support.h"
 
 class ScriptedSeedPointsTest : public QObject {
   Q_OBJECT
@@ -22,8 +21,7 @@ class ScriptedSeedPointsTest : public QObject {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const QString mesh = dir.filePath("molar.off");
-    const meshwire::core::SampleMesh molar = meshwire::core::generateMolar({.resolution = 60});
-    meshwire::core::writeOff(mesh.toStdString(), molar.geometry);
+    const meshwire::core::SampleMesh molar = meshwire::test::writeSmallMolar(mesh.toStdString());
     const auto triangles = static_cast<int>(molar.geometry.triangles.size());
     const int t0 = triangles / 4, t1 = (3 * triangles) / 4;
     const std::vector<std::array<double, 2> > weights = {{0.3, 0.25}, {0.2, 0.45}};
