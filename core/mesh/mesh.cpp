@@ -11,6 +11,7 @@
 #include "core/mesh/bucket_sort.h"
 #include "core/mesh/concurrent_union_find.h"
 #include "core/mesh/coordinate_check.h"
+#include "core/mesh/edge_length_sum.h"
 #include "core/mesh/errors.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
@@ -361,29 +362,23 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
   }
 }
 
-// The mean edge length (the face counts per edge come with the rings). The lengths are
-// computed on every core, a block of vertices at a time, and summed in one serial loop in edge
-// order, so the rounding is that of a plain loop over the edges whatever the thread count (an
-// edge counted from its other end adds +0.0, which leaves every sum's bits as they are).
+// The mean edge length (the face counts per edge come with the rings), summed on every core in
+// edge_length_sum.h's fixed order: the same bits whatever the thread count, and the same as
+// `info`'s summary, which never builds these rings.
 void Mesh::buildEdgeData() {
-  const int n = vertexCount();
   const int m = directedEdgeCount();
-  constexpr int kBlock = 1 << 17;  // vertices: ~6 MB of lengths, reused block after block
-  std::vector<double> lengths;
-  double lengthSum = 0.0;
-  for (int vb = 0; vb < n; vb += kBlock) {
-    const int ve = std::min(n, vb + kBlock);
-    const EdgeId first = edgeOffsets_[vb];
-    lengths.resize(static_cast<size_t>(edgeOffsets_[ve] - first));
-    parallelFor(ve - vb, [&](int b, int e) {
-      for (int u = vb + b; u < vb + e; ++u)
-        for (EdgeId edge = edgeBegin(u); edge < edgeEnd(u); ++edge) {
-          const int v = edgeTargets_[edge];
-          lengths[edge - first] = u < v ? (points_[u] - points_[v]).norm() : 0.0;
-        }
-    });
-    for (const double length : lengths) lengthSum += length;
-  }
+  const double lengthSum = sumEdgeLengthsInBlocks(vertexCount(), [&](int vBegin, int vEnd) {
+    std::vector<int> upper;
+    double sum = 0.0;
+    for (int u = vBegin; u < vEnd; ++u) {
+      upper.clear();
+      for (EdgeId edge = edgeBegin(u); edge < edgeEnd(u); ++edge)
+        if (edgeTargets_[edge] > u) upper.push_back(edgeTargets_[edge]);
+      sortSmall(upper.data(), upper.data() + upper.size());
+      sum += upperEdgeLengthSum(points_, u, upper.data(), static_cast<int>(upper.size()));
+    }
+    return sum;
+  });
   meanEdgeLength_ = m > 0 ? lengthSum / (m / 2) : 0.0;
 }
 

@@ -1,5 +1,5 @@
-// `info`'s figures in one parallel pass over the vertex -> faces table (paper section 3: the
-// same one-ring walk as Mesh's, kept only as long as a vertex's edges are counted).
+// `info`'s figures in one parallel pass over the vertex -> faces table (paper section 3's
+// one-rings, tallied per vertex rather than walked: the figures do not depend on ring order).
 #include "core/mesh/mesh_summary.h"
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 
 #include "core/mesh/bucket_sort.h"
 #include "core/mesh/concurrent_union_find.h"
+#include "core/mesh/edge_length_sum.h"
 #include "core/mesh/large_array.h"
 #include "core/mesh/parallel_for.h"
 #include "core/mesh/phase_timer.h"
@@ -18,68 +19,82 @@
 namespace meshwire::core {
 namespace {
 
-constexpr int kChunkVertices = 1 << 14;
-
-// What one block of vertices contributes, summed in block order afterwards: the edge lengths
-// are kept in CSR edge order so their sum rounds as Mesh's serial loop does.
+// What one block of vertices contributes, summed in block order afterwards.
 struct ChunkFigures {
-  std::vector<double> lengths;  // edges u -> v with u < v, in ring order
+  double lengthSum = 0.0;  // edge_length_sum.h's order within the block
   int directedEdges = 0;
   int boundaryEdges = 0;
   int nonManifoldEdges = 0;
 };
 
-// One thread's scratch for the ring walk. The walk is Mesh::buildRings's, minus what it stores
-// (ring faces, links, flags): the neighbours come out in the order Mesh's CSR lists them.
-class RingWalker {
+// One thread's scratch: the neighbours x of v with the faces on either side of edge v-x
+// counted, from the corners of v's faces. No ring walk: nothing here depends on the ring's
+// order. Rings of scans hold about six faces, where comparing every pair beats sorting (and
+// a sort of 12 keys stalls on its own stores); larger fans are sorted.
+class NeighbourTally {
  public:
-  // Appends v's neighbours in Mesh's CSR order to `ring` (cleared first).
-  void walk(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
-    fan_.build(v, triangles, faces, count);
-    used_.assign(count, 0);
-    ring.clear();
-    starts_.clear();
-    // Open fan ends (no face precedes them) first, in face order, then whatever is left.
+  struct Neighbour {
+    int vertex;
+    int asA;  // faces (v, x, *): edge v -> x runs along the face
+    int asB;  // faces (v, *, x): edge x -> v runs along the face
+  };
+
+  // Tallies v's neighbours from its faces[0, count), into `neighbours` (in no fixed order).
+  void build(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
+    aOf_.resize(count);
+    bOf_.resize(count);
     for (int i = 0; i < count; ++i) {
-      int first = -1;
-      if (fan_.withB(fan_.a(i), first) == 0) starts_.push_back(i);
+      const Triangle& t = triangles[faces[i]];
+      const int c = cornerOf(t, v);
+      aOf_[i] = t[(c + 1) % 3];
+      bOf_[i] = t[(c + 2) % 3];
     }
-    for (int i = 0; i < count; ++i) starts_.push_back(i);
-    for (const int start : starts_) {
-      if (used_[start]) continue;
-      int i = start;
-      push(fan_.a(i));
-      while (true) {
-        used_[i] = 1;
-        push(fan_.b(i));
-        int first = -1;
-        const int next = fan_.withA(fan_.b(i), first) == 1 ? first : -1;
-        if (next < 0 || used_[next]) break;
-        i = next;
-      }
-    }
+    neighbours.clear();
+    if (count <= kPairwise)
+      tallyPairwise(count);
+    else
+      tallySorted(count);
   }
 
-  // Ring faces (v, a, b) with a == x and with b == x.
-  std::pair<int, int> facesOn(int x) const {
-    int asA = 0, asB = 0;
-    for (int i = 0; i < fan_.count(); ++i) {
-      asA += fan_.a(i) == x;
-      asB += fan_.b(i) == x;
-    }
-    return {asA, asB};
-  }
-
-  std::vector<int> ring;
+  std::vector<Neighbour> neighbours;
 
  private:
-  void push(int x) {
-    if (std::find(ring.begin(), ring.end(), x) == ring.end()) ring.push_back(x);
+  static constexpr int kPairwise = 32;
+
+  static int occurrences(const int* keys, int count, int x) {
+    int found = 0;
+    for (int i = 0; i < count; ++i) found += keys[i] == x;
+    return found;
   }
 
-  RingFanIndex fan_;
-  std::vector<int> starts_;
-  std::vector<uint8_t> used_;
+  void tallyPairwise(int count) {
+    const int* a = aOf_.data();
+    const int* b = bOf_.data();
+    for (int i = 0; i < count; ++i)
+      if (occurrences(a, i, a[i]) == 0)
+        neighbours.push_back({a[i], occurrences(a, count, a[i]), occurrences(b, count, a[i])});
+    for (int i = 0; i < count; ++i)
+      if (occurrences(a, count, b[i]) == 0 && occurrences(b, i, b[i]) == 0)
+        neighbours.push_back({b[i], 0, occurrences(b, count, b[i])});
+  }
+
+  void tallySorted(int count) {
+    keys_.resize(2 * static_cast<size_t>(count));
+    for (int i = 0; i < count; ++i) {
+      keys_[2 * i] = uint64_t(aOf_[i]) << 1;
+      keys_[2 * i + 1] = uint64_t(bOf_[i]) << 1 | 1;
+    }
+    std::sort(keys_.begin(), keys_.end());
+    for (size_t i = 0; i < keys_.size();) {
+      Neighbour n{static_cast<int>(keys_[i] >> 1), 0, 0};
+      for (; i < keys_.size() && static_cast<int>(keys_[i] >> 1) == n.vertex; ++i)
+        ++((keys_[i] & 1) ? n.asB : n.asA);
+      neighbours.push_back(n);
+    }
+  }
+
+  std::vector<int> aOf_, bOf_;
+  std::vector<uint64_t> keys_;
 };
 
 }  // namespace
@@ -125,7 +140,7 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
   // A manifold edge whose two faces run along it in the same direction means orientation
   // would flip faces (and reorder rings): then only the full build gives the figures.
   std::atomic<bool> inconsistent{false};
-  const int chunks = (n + kChunkVertices - 1) / kChunkVertices;
+  const int chunks = (n + kEdgeLengthBlock - 1) / kEdgeLengthBlock;
   std::vector<ChunkFigures> figures(static_cast<size_t>(chunks));
   // Blocks are handed out one at a time: a core that another process takes for a while
   // delays its current block only, not a fixed half of the mesh.
@@ -133,40 +148,40 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
   parallelFor(
       workerCount(),
       [&](int, int) {
-        RingWalker walker;
+        NeighbourTally tally;
+        std::vector<int> upper;
         for (int c = nextChunk++; c < chunks && !inconsistent.load(std::memory_order_relaxed);
              c = nextChunk++) {
           ChunkFigures& out = figures[c];
-          const int vBegin = c * kChunkVertices, vEnd = std::min(n, vBegin + kChunkVertices);
-          // About half the ring of each vertex lies above it; one more for an open fan.
-          out.lengths.reserve(
-              static_cast<size_t>((vfOffsets[vEnd] - vfOffsets[vBegin]) / 2 + (vEnd - vBegin)));
+          const int vBegin = c * kEdgeLengthBlock, vEnd = std::min(n, vBegin + kEdgeLengthBlock);
           for (int v = vBegin; v < vEnd; ++v) {
             const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
             if (count == 0) continue;
-            walker.walk(v, triangles, vfFaces.data() + begin, count);
-            out.directedEdges += static_cast<int>(walker.ring.size());
-            for (const int x : walker.ring) {
-              if (x < v) continue;  // counted at x
-              const auto [asA, asB] = walker.facesOn(x);
-              const int faces = asA + asB;
+            tally.build(v, triangles, vfFaces.data() + begin, count);
+            out.directedEdges += static_cast<int>(tally.neighbours.size());
+            upper.clear();
+            for (const NeighbourTally::Neighbour& x : tally.neighbours) {
+              if (x.vertex < v) continue;  // counted at x
+              const int faces = x.asA + x.asB;
               if (faces == 1) ++out.boundaryEdges;
               if (faces > 2) ++out.nonManifoldEdges;
-              if (faces == 2 && asA != 1) inconsistent.store(true, std::memory_order_relaxed);
-              out.lengths.push_back((points[v] - points[x]).norm());
-              unite(v, x);
+              if (faces == 2 && x.asA != 1) inconsistent.store(true, std::memory_order_relaxed);
+              upper.push_back(x.vertex);
+              unite(v, x.vertex);
             }
+            sortSmall(upper.data(), upper.data() + upper.size());
+            out.lengthSum +=
+                upperEdgeLengthSum(points, v, upper.data(), static_cast<int>(upper.size()));
           }
         }
       },
       1);
-  // Summed in block order, each block in CSR order: the rounding of Mesh's serial loop.
+  // Summed in block order: the rounding of Mesh's own sum (edge_length_sum.h).
   double lengthSum = 0.0;
   int directedEdges = 0;
   MeshSummary s;
-  for (ChunkFigures& chunk : figures) {
-    for (const double length : chunk.lengths) lengthSum += length;
-    std::vector<double>().swap(chunk.lengths);
+  for (const ChunkFigures& chunk : figures) {
+    lengthSum += chunk.lengthSum;
     directedEdges += chunk.directedEdges;
     s.boundaryEdges += chunk.boundaryEdges;
     s.nonManifoldEdges += chunk.nonManifoldEdges;
@@ -192,8 +207,8 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
       [&](int cb, int ce) {
         for (int c = cb; c < ce; ++c) {
           int roots = 0, isolated = 0;
-          const int vEnd = std::min(n, (c + 1) * kChunkVertices);
-          for (int v = c * kChunkVertices; v < vEnd; ++v) {
+          const int vEnd = std::min(n, (c + 1) * kEdgeLengthBlock);
+          for (int v = c * kEdgeLengthBlock; v < vEnd; ++v) {
             if (vfOffsets[v + 1] == vfOffsets[v])
               ++isolated;
             else if (parentOf[v] == v)

@@ -6,7 +6,10 @@
 #include <cstdlib>
 #include <random>
 #include <set>
+#include <utility>
+#include <vector>
 
+#include "core/mesh/edge_length_sum.h"
 #include "core/mesh/mesh.h"
 #include "tests/support/test_meshes.h"
 
@@ -107,11 +110,20 @@ TEST(MeshBuild, TopologyEqualsBruteForceDefinitions) {
   EXPECT_EQ(isolated, 2);
   for (int v = 0; v < n; ++v) ASSERT_EQ(mesh.componentOf(v), component[v]) << "vertex " << v;
 
-  // Mean edge length: a plain serial loop over the CSR edges, bit for bit.
-  double sum = 0.0;
-  for (int u = 0; u < n; ++u)
+  // Mean edge length, bit for bit, in edge_length_sum.h's order: a vertex's upper neighbours
+  // in increasing id, vertices in order within blocks of kEdgeLengthBlock, blocks in order.
+  double sum = 0.0, block = 0.0;
+  for (int u = 0; u < n; ++u) {
+    if (u % kEdgeLengthBlock == 0) sum += std::exchange(block, 0.0);
+    std::vector<int> upper;
     for (int w : mesh.neighbors(u))
-      if (u < w) sum += (mesh.point(u) - mesh.point(w)).norm();
+      if (u < w) upper.push_back(w);
+    std::sort(upper.begin(), upper.end());
+    double vertexSum = 0.0;
+    for (int w : upper) vertexSum += (mesh.point(u) - mesh.point(w)).norm();
+    block += vertexSum;
+  }
+  sum += block;
   EXPECT_EQ(mesh.meanEdgeLength(), sum / mesh.undirectedEdgeCount());
 }
 
