@@ -209,7 +209,10 @@ EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                       mode == CostMode::Peak;
   PhaseTimer phases;
   if (isEdgeFamily(mode)) {
-    const int passes = scaled ? smoothingPasses(estimateNoise(mesh, faceNormals)) : 0;
+    const int passes =
+        scaled ? smoothingPasses(estimateNoise(mesh, faceNormals),
+                                 mode == CostMode::Peak ? kPeakNoisePerPass : kNoisePerPass)
+               : 0;
     phases.mark("costs: noise estimate");
     HugePageVector<Vec3> own, raw;
     std::span<const Vec3> normals = faceNormals;

@@ -42,22 +42,45 @@ double estimateNoise(const Mesh& mesh, std::span<const Vec3> faceNormals) {
   const int n = mesh.vertexCount();
   const double L = mesh.meanEdgeLength();
   if (n == 0 || !(L > 0.0)) return 0.0;
-  // 4096 rings read the median and the flip share to about 1.5%, in about a millisecond.
+  // 4096 rings read the median and the flip share to about 1.5%. The sampled rings lie far
+  // apart (each a few cache misses), so they are shared out over the cores: at 38k vertices
+  // this is most of the fields' fixed cost otherwise.
   const int stride = std::max(1, n / 4096);
+  const int samples = (n + stride - 1) / stride;
+  struct Part {
+    std::vector<double> roughness;
+    long opposite = 0, pairs = 0;
+  };
+  std::vector<Part> parts(static_cast<size_t>(std::max(1, workerCount())));
+  const int perPart =
+      (samples + static_cast<int>(parts.size()) - 1) / static_cast<int>(parts.size());
+  parallelFor(
+      static_cast<int>(parts.size()),
+      [&](int pb, int pe) {
+        for (int p = pb; p < pe; ++p) {
+          Part& part = parts[p];
+          for (int k = p * perPart; k < std::min(samples, (p + 1) * perPart); ++k) {
+            const VertexId v = k * stride;
+            const std::optional<double> r = bend(mesh, faceNormals, v, L);
+            if (!r) continue;
+            part.roughness.push_back(std::abs(*r));
+            if (std::abs(*r) < kFlat) continue;
+            for (VertexId u : mesh.neighbors(v)) {
+              const std::optional<double> ru = bend(mesh, faceNormals, u, L);
+              if (!ru || std::abs(*ru) < kFlat) continue;
+              ++part.pairs;
+              if (*r * *ru < 0.0) ++part.opposite;
+            }
+          }
+        }
+      },
+      1);
   std::vector<double> roughness;
-  roughness.reserve(n / stride + 1);
   long opposite = 0, pairs = 0;
-  for (VertexId v = 0; v < n; v += stride) {
-    const std::optional<double> r = bend(mesh, faceNormals, v, L);
-    if (!r) continue;
-    roughness.push_back(std::abs(*r));
-    if (std::abs(*r) < kFlat) continue;
-    for (VertexId u : mesh.neighbors(v)) {
-      const std::optional<double> ru = bend(mesh, faceNormals, u, L);
-      if (!ru || std::abs(*ru) < kFlat) continue;
-      ++pairs;
-      if (*r * *ru < 0.0) ++opposite;
-    }
+  for (const Part& part : parts) {
+    roughness.insert(roughness.end(), part.roughness.begin(), part.roughness.end());
+    opposite += part.opposite;
+    pairs += part.pairs;
   }
   if (roughness.empty() || pairs == 0) return 0.0;
   auto middle = roughness.begin() + roughness.size() / 2;
@@ -66,9 +89,9 @@ double estimateNoise(const Mesh& mesh, std::span<const Vec3> faceNormals) {
   return *middle * std::clamp((flips - 0.5) / 0.05, 0.0, 1.0);
 }
 
-int smoothingPasses(double noise) {
+int smoothingPasses(double noise, double noisePerPass) {
   if (noise < 0.01) return 0;
-  return std::min(10, static_cast<int>(std::ceil(noise / 0.03)));
+  return std::min(10, static_cast<int>(std::ceil(noise / noisePerPass)));
 }
 
 HugePageVector<Vec3> smoothFaceNormals(const Mesh& mesh, std::span<const Vec3> faceNormals,

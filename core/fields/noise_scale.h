@@ -19,10 +19,19 @@ namespace meshwire::core {
 // `faceNormals` (faceNormalArray(mesh)) makes that cheaper and changes nothing else.
 double estimateNoise(const Mesh& mesh, std::span<const Vec3> faceNormals = {});
 
+// Noise (as estimateNoise reads it, in L) that one smoothing pass takes out, for the scaled
+// modes (measured on scan-part: one per 1.5% blurs close features together at no gain).
+inline constexpr double kNoisePerPass = 0.03;
+// The same for `peak`: each pass also widens a crease's band, which its local peak keeps
+// readable only so far. Along the whole path on scan-part (seeds 1-4) one pass per 4.5% keeps
+// the worst line at 0.29 / 0.34 / 0.44 L at 5 / 10 / 15% noise, against 0.33 / 0.36 / 0.42 L
+// with one per 3%; one per 7% lets the noise through at 15% (docs/scan-accuracy.md).
+inline constexpr double kPeakNoisePerPass = 0.045;
+
 // Smoothing passes for a noise level: none below 1% of L (clean CAD, subdivided scans: the
-// weights stay those of the unscaled modes bit for bit), then one per 3% of L, at most 10
-// (measured on scan-part: one per 1.5% blurs close features together at no gain elsewhere).
-int smoothingPasses(double noise);
+// weights stay those of the unscaled modes bit for bit), then one per `noisePerPass`, at most
+// 10.
+int smoothingPasses(double noise, double noisePerPass = kNoisePerPass);
 
 // Face normals averaged `passes` times through the vertices (face -> area-weighted vertex
 // normal -> mean of the three corners), renormalised. Each pass widens the scale by about

@@ -18,6 +18,7 @@
 #include "core/sample/molar_generator.h"
 #include "core/smooth/closest_point.h"
 #include "core/wrap/snapping.h"
+#include "tests/support/arc_length_samples.h"
 #include "tests/support/molar_fixture.h"
 #include "tests/support/test_meshes.h"
 
@@ -40,25 +41,12 @@ double distanceToPolyline(const Vec3& p, const Polyline& line, bool closed) {
   return best;
 }
 
-// The polyline resampled by arc length at `spacing` or finer (every original point kept).
-std::vector<Vec3> resample(const std::vector<Vec3>& points, double spacing) {
-  std::vector<Vec3> out;
-  for (size_t i = 0; i + 1 < points.size(); ++i) {
-    const double len = (points[i + 1] - points[i]).norm();
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing)));
-    for (int s = 0; s < steps; ++s)
-      out.push_back(points[i] + (points[i + 1] - points[i]) * (double(s) / steps));
-  }
-  if (!points.empty()) out.push_back(points.back());
-  return out;
-}
-
 struct Deviation {
   double mean = 0.0, max = 0.0;  // in L
 };
 
 Deviation deviation(const std::vector<Vec3>& curve, const Polyline& truth, bool closed, double L) {
-  const std::vector<Vec3> samples = resample(curve, L / 10.0);
+  const std::vector<Vec3> samples = test::resampleByArcLength(curve, L / 10.0);
   Deviation d;
   for (const Vec3& p : samples) {
     const double x = distanceToPolyline(p, truth, closed) / L;
@@ -84,7 +72,7 @@ SurfaceTruth surfaceTruth(const Mesh& mesh, const Polyline& line, bool closed, d
   std::vector<Vec3> points(line.begin(), line.end());
   if (closed) points.push_back(line.front());
   SurfaceTruth truth;
-  const std::vector<Vec3> samples = resample(points, L / 10.0);
+  const std::vector<Vec3> samples = test::resampleByArcLength(points, L / 10.0);
   for (const Vec3& p : samples) {
     const ClosestPointResult c = surface.query(p);
     const double d = (c.point - p).norm() / L;

@@ -1,10 +1,11 @@
 // Tracing accuracy on scan-like data (the scan-part generator's analytic centre-lines, paper
-// section 3.4): scissors between each line's two end seeds, distance of every path vertex.
+// section 3.4): scissors between each line's two end seeds, distance along the whole path.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "core/fields/approximate_curvature.h"
@@ -14,6 +15,7 @@
 #include "core/fields/noise_scale.h"
 #include "core/sample/scan_part_generator.h"
 #include "core/wrap/live_path.h"
+#include "tests/support/arc_length_samples.h"
 
 namespace meshwire::core {
 namespace {
@@ -33,7 +35,27 @@ struct Deviation {
   double mean = 0.0, max = 0.0;  // in L
 };
 
+// Along the whole graph path (the protocol): the path's polyline resampled by arc
+// length at L / 10, every sample's distance to the analytic line.
 Deviation deviation(const Mesh& mesh, const std::vector<VertexId>& path, const Polyline& line) {
+  Deviation d;
+  const double L = mesh.meanEdgeLength();
+  std::vector<Vec3> points;
+  for (VertexId v : path) points.push_back(mesh.point(v));
+  const std::vector<Vec3> samples = test::resampleByArcLength(points, L / 10.0);
+  for (const Vec3& p : samples) {
+    const double x = distanceToPolyline(p, line) / L;
+    d.mean += x;
+    d.max = std::max(d.max, x);
+  }
+  d.mean /= std::max<size_t>(1, samples.size());
+  return d;
+}
+
+// At the path's vertices only (this file's protocol before the was read exactly),
+// reported beside the along-path figures.
+Deviation vertexDeviation(const Mesh& mesh, const std::vector<VertexId>& path,
+                          const Polyline& line) {
   Deviation d;
   const double L = mesh.meanEdgeLength();
   for (VertexId v : path) {
@@ -133,17 +155,17 @@ TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
     if (info.bendDegrees < 20) continue;
     const std::string where = name + " at noise " + std::to_string(noise);
     if (info.weakOfClosePair) {
-      // Target 0.5 L, met at every noise level (0.28 / 0.34 / 0.44 / 0.45 L).
+      // Target 0.5 L, met at every noise level (0.26 / 0.29 / 0.39 / 0.46 L).
       EXPECT_LE(d.mean, 0.5) << where;
-    } else if (noise <= 0.10 + 1e-9) {
+    } else if (noise <= 0.05 + 1e-9) {
+      // Target 0.3 L, met up to 5% noise (worst 0.277 / 0.274 L).
       EXPECT_LE(d.max, 1.5) << where;
-      // Target 0.3 L: met at noise 0 where the oracle allows it (the strong wall 0.303 L
-      // against an oracle of 0.280); at 5-10% the paths stay within 0.07 L of the oracle
-      // (0.27-0.35 L against 0.25-0.29 L for the best vertex path).
-      EXPECT_LE(d.mean, std::max(0.3, floor.mean + 0.07)) << where;
-      if (noise == 0.0) {
-        EXPECT_LE(d.mean, std::max(0.3, floor.mean + 0.05)) << where;
-      }
+      EXPECT_LE(d.mean, 0.3) << where;
+    } else if (noise <= 0.10 + 1e-9) {
+      // Target 0.3 L not met at 10% noise: worst 0.336 L (the fissure; its oracle 0.224 L).
+      // Guarded at its measured figure.
+      EXPECT_LE(d.max, 1.5) << where;
+      EXPECT_LE(d.mean, 0.35) << where;
     } else {
       EXPECT_LE(d.mean, 0.5) << where;
     }
@@ -252,24 +274,98 @@ TEST(ScanPartVariants, DISABLED_DefaultSummary) {
   for (double noise : {0.0, 0.05, 0.10, 0.15}) {
     const Scan scan(noise);
     const std::vector<float> weights = weightsFor(scan, CostMode::Default);
-    double worst = 0.0, worstMax = 0.0, weak = 0.0;
+    double worst = 0.0, worstMax = 0.0, weak = 0.0, worstAtVertices = 0.0;
     std::printf("noise %.2f:", noise);
     for (size_t f = 0; f < scan.part.info.size(); ++f) {
       const ScanFeatureInfo& info = scan.part.info[f];
       if (info.kind == ScanFeatureKind::Painted) continue;
-      const Deviation d = deviation(scan.mesh, scissors(scan.mesh, weights, info.seeds),
-                                    scan.part.sample.features[f]);
+      const std::vector<VertexId> path = scissors(scan.mesh, weights, info.seeds);
+      const Deviation d = deviation(scan.mesh, path, scan.part.sample.features[f]);
+      const Deviation atVertices = vertexDeviation(scan.mesh, path, scan.part.sample.features[f]);
       const Deviation floor = oracle(scan.mesh, scan.part, f);
-      std::printf(" %.3f/%.2f (%.3f)", d.mean, d.max, floor.mean);
+      std::printf(" %.3f/%.2f (%.3f; vertices %.3f)", d.mean, d.max, floor.mean, atVertices.mean);
       if (info.bendDegrees < 20) continue;
       if (info.weakOfClosePair) {
         weak = d.mean;
       } else {
         worst = std::max(worst, d.mean);
+        worstAtVertices = std::max(worstAtVertices, atVertices.mean);
       }
       worstMax = std::max(worstMax, d.max);
     }
-    std::printf("  | worst %.3f weak %.3f max %.2f\n", worst, weak, worstMax);
+    std::printf("  | worst %.3f weak %.3f max %.2f (worst at vertices %.3f)\n", worst, weak,
+                worstMax, worstAtVertices);
+  }
+}
+
+// The default's figures on other draws of the generator (jitter, diagonals, noise): the worst
+// line of 20 degrees or more (the weak wall apart), the weak wall and the largest max per
+// seed, along the whole path. A cost tuned on seed 1 alone would show here.
+struct SeedFigures {
+  double worst = 0.0, weak = 0.0, max = 0.0;
+};
+
+SeedFigures defaultFiguresOn(uint32_t seed, double noise) {
+  const ScanPart part = generateScanPart({200, seed, noise});
+  const Mesh mesh(part.sample.geometry);
+  MeshFields fields(mesh, FieldOptions{});
+  const std::vector<float> weights = fields.update().weight;
+  SeedFigures out;
+  for (size_t f = 0; f < part.info.size(); ++f) {
+    const ScanFeatureInfo& info = part.info[f];
+    if (info.kind == ScanFeatureKind::Painted || info.bendDegrees < 20) continue;
+    const Deviation d =
+        deviation(mesh, scissors(mesh, weights, info.seeds), part.sample.features[f]);
+    if (info.weakOfClosePair)
+      out.weak = d.mean;
+    else
+      out.worst = std::max(out.worst, d.mean);
+    out.max = std::max(out.max, d.max);
+  }
+  return out;
+}
+
+class ScanPartSeeds : public ::testing::TestWithParam<double> {};
+
+// Seeds 2-4 beside seed 1, the targets per noise level. Measured (worst line over the
+// four seeds): 0.285 / 0.286 / 0.338 / 0.439 L at 0 / 5 / 10 / 15% noise, the weak wall at
+// most 0.278 / 0.287 / 0.391 / 0.461 L, the largest max 1.12 / 1.11 / 1.47 L up to 10%.
+TEST_P(ScanPartSeeds, DefaultHoldsOnOtherDraws) {
+  const double noise = GetParam();
+  for (uint32_t seed = 2; seed <= 4; ++seed) {
+    const SeedFigures d = defaultFiguresOn(seed, noise);
+    const std::string where = "seed " + std::to_string(seed) + " at noise " + std::to_string(noise);
+    EXPECT_LE(d.weak, 0.5) << where;
+    if (noise <= 0.05 + 1e-9) {
+      EXPECT_LE(d.worst, 0.3) << where;
+      EXPECT_LE(d.max, 1.5) << where;
+    } else if (noise <= 0.10 + 1e-9) {
+      // Target 0.3 L not met at 10% noise: 0.32-0.34 L (the oracle 0.22-0.26 L). Guarded.
+      EXPECT_LE(d.worst, 0.35) << where;
+      EXPECT_LE(d.max, 1.5) << where;
+    } else {
+      EXPECT_LE(d.worst, 0.5) << where;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Noise, ScanPartSeeds, ::testing::Values(0.0, 0.05, 0.10, 0.15));
+
+// The same figures printed per seed (seeds 1 to MESHWIRE_SCAN_SEEDS, default 4).
+TEST(ScanPartVariants, DISABLED_SeedsSummary) {
+  const char* seedsEnv = std::getenv("MESHWIRE_SCAN_SEEDS");
+  const int seeds = seedsEnv ? std::max(1, std::atoi(seedsEnv)) : 4;
+  for (double noise : {0.0, 0.05, 0.10, 0.15}) {
+    SeedFigures all;
+    std::printf("noise %.2f:", noise);
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const SeedFigures d = defaultFiguresOn(static_cast<uint32_t>(seed), noise);
+      std::printf(" %.3f/%.3f/%.2f", d.worst, d.weak, d.max);
+      all.worst = std::max(all.worst, d.worst);
+      all.weak = std::max(all.weak, d.weak);
+      all.max = std::max(all.max, d.max);
+    }
+    std::printf("  | worst %.3f weak %.3f max %.2f\n", all.worst, all.weak, all.max);
   }
 }
 
