@@ -1,5 +1,5 @@
 // Turns VTK's own error messages (reader, writer and the objects they create) into text a
-// caller can rethrow with the file name, instead of noise on stderr (issue 7: clear messages).
+// caller can rethrow with the file name, instead of noise on stderr (clear messages).
 #pragma once
 
 #include <vtkSmartPointer.h>

@@ -1,4 +1,4 @@
-// Hover benchmark of the desktop app (issue 5, Performance): synthesised mouse moves along a
+// Hover benchmark of the desktop app (README, performance): synthesised mouse moves along a
 // path on the shown mesh, timing mouse-move -> updated path geometry (render excluded).
 #pragma once
 

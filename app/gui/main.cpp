@@ -1,4 +1,4 @@
-// meshwire: the desktop application (issue 5). `meshwire [MESH] [--session FILE]
+// meshwire: the desktop application. `meshwire [MESH] [--session FILE]
 // [--screenshot OUT.png]`; with no mesh it opens the bundled synthetic molar.
 #include <vtkCamera.h>
 #include <vtkRenderer.h>

@@ -1,5 +1,6 @@
-// Region cut along a closed surface curve (issue 11, item 4): the triangles the curve crosses
-// are split at its points, so the region's boundary is the curve itself, not an edge loop.
+// Region cut along a closed surface curve (ARCHITECTURE.md, region cut-out): the triangles the
+// curve crosses are split at its points, so the region's boundary is the curve itself, not an edge
+// loop.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
-// The region of a traced closed feature (paper 3.4, issue 11 item 4), one function for the CLI
-// and the GUI: cut along the refined curve where there is one, else the edge-loop triangles.
+// The region of a traced closed feature (paper 3.4; ARCHITECTURE.md, region cut-out), one function
+// for the CLI and the GUI: cut along the refined curve where there is one, else the edge-loop
+// triangles.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the core, vtkfilters, CLI and
-# robustness tests (issue 7), run under ctest; any sanitizer report fails the run. scripts/test
+# robustness tests, run under ctest; any sanitizer report fails the run. scripts/test
 # calls this. RelWithDebInfo at -O1 keeps the build and the tests fast enough for CI.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"

@@ -1,4 +1,4 @@
-// Seeds at picked surface points (issue 11 item 1, ARCHITECTURE.md Picking): a GUI feature
+// Seeds at picked surface points (ARCHITECTURE.md, picking): a GUI feature
 // clicked at points inside triangles equals `meshwire-cli trace --seed-points` point for point,
 // its curve passes through every user seed point, and edits, undo/redo and sessions keep them.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Decodes fuzzer bytes into a small mesh plus algorithm parameters (issue 7), so every byte
+// Decodes fuzzer bytes into a small mesh plus algorithm parameters, so every byte
 // string is a valid request: the fuzzer then explores meshes, not decoding failures.
 #pragma once
 

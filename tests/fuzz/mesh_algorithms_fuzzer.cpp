@@ -1,5 +1,5 @@
 // libFuzzer target: fields (paper 3.2-3.3), snapping (3.4.1), wrapping with all three methods
-// and LivePath edits (3.4.2) and smoothing (3.4.3) on small decoded meshes (issue 7).
+// and LivePath edits (3.4.2) and smoothing (3.4.3) on small decoded meshes.
 // Invariants broken = __builtin_trap(), so libFuzzer keeps the input.
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// libFuzzer target: the OFF reader on arbitrary bytes (issue 7). A well-formed result must be a
+// libFuzzer target: the OFF reader on arbitrary bytes. A well-formed result must be a
 // mesh core::Mesh accepts; anything else must be core::InvalidMesh, never a crash.
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Nothing lost (issue 7, item 5): the running `meshwire` is killed with SIGKILL mid-session;
+// Nothing lost: the running `meshwire` is killed with SIGKILL mid-session;
 // the next start recovers the autosaved session with every feature and seed.
 #include <signal.h>
 #include <sys/types.h>

@@ -1,4 +1,4 @@
-// `meshwire --trace-seed-points` against `meshwire-cli trace --seed-points` (issue 11 item 1):
+// `meshwire --trace-seed-points` against `meshwire-cli trace --seed-points` (surface-point seeds):
 // the GUI's scripted clicks at surface points save a session whose seeds keep those points and
 // whose path is the CLI's vertex_path, and the CLI's refined curve starts and ends on them.
 #include <QFile>

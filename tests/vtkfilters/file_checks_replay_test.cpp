@@ -1,5 +1,5 @@
 // Replays the file-check fuzzer's seeds and every input that once broke it
-// (tests/data/fuzz-regressions/file_checks) in the ordinary and sanitizer test builds (issue 7).
+// (tests/data/fuzz-regressions/file_checks) in the ordinary and sanitizer test builds.
 #define MESHWIRE_FUZZ_REPLAY
 #include <gtest/gtest.h>
 
