@@ -13,30 +13,44 @@ namespace {
 
 using Normals = std::span<const Vec3>;
 
+// The unit normals of one vertex's ring faces, in ring order: read from the caller's array
+// when it has one, else computed here (Mesh::faceNormal, the same bits). Per ring, each face
+// is computed three times, but no 24-bytes-a-face array is held (116 MB at 4.8M faces, the
+// peak of a scan's fields). One per parallelFor chunk: the buffer is reused ring to ring.
+class RingNormals {
+ public:
+  RingNormals(const Mesh& mesh, Normals given) : mesh_(mesh), given_(given) {}
+  std::span<const Vec3> load(VertexId v) {
+    const auto faces = mesh_.ringFaces(v);
+    buffer_.resize(faces.size());
+    for (size_t i = 0; i < faces.size(); ++i)
+      buffer_[i] = given_.empty() ? mesh_.faceNormal(faces[i]) : given_[faces[i]];
+    return buffer_;
+  }
+
+ private:
+  const Mesh& mesh_;
+  Normals given_;
+  std::vector<Vec3> buffer_;
+};
+
 // Eq. 1: 1 - min over consecutive face pairs of f_i . f_{i+1}. Non-orientable parts use the
 // absolute product, since a face flipped against its neighbour would read as a fold.
-double normalCurvature(const Mesh& mesh, Normals normals, VertexId v) {
-  const auto faces = mesh.ringFaces(v);
+double normalCurvature(const Mesh& mesh, RingNormals& ring, VertexId v) {
+  const std::span<const Vec3> normals = ring.load(v);
   const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
   double minDot = 2.0;
-  const int k = static_cast<int>(faces.size());
+  const int k = static_cast<int>(normals.size());
   for (int i = 0; i < k; ++i) {
     if (!mesh.ringFaceLinked(v, i) || k < 2) continue;
-    const Vec3& a = normals[faces[i]];
-    const Vec3& b = normals[faces[(i + 1) % k]];
+    const Vec3& a = normals[i];
+    const Vec3& b = normals[(i + 1) % k];
     if (a.isZero() || b.isZero()) continue;  // a degenerate face has no direction to compare
     double d = a.dot(b);
     if (!orientable) d = std::abs(d);
     minDot = std::min(minDot, d);
   }
   return minDot > 1.5 ? 0.0 : 1.0 - minDot;
-}
-
-// The caller's normals, or the mesh's computed into `storage` when the caller has none.
-Normals normalsOrOwn(const Mesh& mesh, Normals given, HugePageVector<Vec3>& storage) {
-  if (!given.empty() || mesh.triangleCount() == 0) return given;
-  storage = faceNormalArray(mesh);
-  return storage;
 }
 
 // Max's vertex normal (N. Max, 1999): face normals weighted by sin(angle) / (|a| |b|), i.e.
@@ -138,26 +152,29 @@ double gaussCurvature(const Mesh& mesh, VertexId v) {
 
 // vtkCurvatures' mean curvature: over manifold edges, H(e) = 3 |e| angle / (A_f + A_n),
 // averaged over v's edges and halved. The angle is signed by the orientation.
-double meanCurvature(const Mesh& mesh, Normals normals, VertexId v) {
+double meanCurvature(const Mesh& mesh, RingNormals& ring, VertexId v) {
+  const std::span<const Vec3> normals = ring.load(v);
+  const auto faces = mesh.ringFaces(v);
   double sum = 0.0;
   int count = 0;
   for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
     if (mesh.edgeFaceCount(e) != 2) continue;
     const VertexId u = mesh.edgeTarget(e);
-    // The face holding v -> u in its orientation, and the one holding u -> v.
-    int fWith = -1, fAgainst = -1;
-    for (int f : mesh.ringFaces(v)) {
-      const Triangle& t = mesh.triangle(f);
+    // The face holding v -> u in its orientation, and the one holding u -> v (ring indices).
+    int iWith = -1, iAgainst = -1;
+    for (size_t i = 0; i < faces.size(); ++i) {
+      const Triangle& t = mesh.triangle(faces[i]);
       for (int c = 0; c < 3; ++c) {
-        if (t[c] == v && t[(c + 1) % 3] == u) fWith = f;
-        if (t[c] == u && t[(c + 1) % 3] == v) fAgainst = f;
+        if (t[c] == v && t[(c + 1) % 3] == u) iWith = static_cast<int>(i);
+        if (t[c] == u && t[(c + 1) % 3] == v) iAgainst = static_cast<int>(i);
       }
     }
-    if (fWith < 0 || fAgainst < 0) continue;
+    if (iWith < 0 || iAgainst < 0) continue;
+    const int fWith = faces[iWith], fAgainst = faces[iAgainst];
     const Vec3 edge = mesh.point(u) - mesh.point(v);
     const double length = edge.norm();
     if (length <= 0.0) continue;
-    const Vec3 &nWith = normals[fWith], &nAgainst = normals[fAgainst];
+    const Vec3 &nWith = normals[iWith], &nAgainst = normals[iAgainst];
     const double cs = nWith.dot(nAgainst);
     const double sn = nWith.cross(nAgainst).dot(edge / length);
     const double angle = (sn != 0.0 || cs != 0.0) ? std::atan2(sn, cs) : 0.0;
@@ -169,10 +186,6 @@ double meanCurvature(const Mesh& mesh, Normals normals, VertexId v) {
 }
 
 }  // namespace
-
-bool curvatureReadsFaceNormals(CurvatureKind kind) {
-  return kind == CurvatureKind::Normal || kind == CurvatureKind::Mean;
-}
 
 HugePageVector<Vec3> faceNormalArray(const Mesh& mesh) {
   HugePageVector<Vec3> normals(mesh.triangleCount(), Vec3::Zero());
@@ -190,13 +203,17 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind, Normals f
       for (int v = begin; v < end; ++v) values[v] = perVertex(mesh, v);
     });
   };
-  HugePageVector<Vec3> own;
+  // The face-normal kinds: one ring buffer per chunk.
+  auto computeWithRings = [&](auto&& perVertex) {
+    parallelFor(mesh.vertexCount(), [&](int begin, int end) {
+      RingNormals ring(mesh, faceNormals);
+      for (int v = begin; v < end; ++v) values[v] = perVertex(mesh, ring, v);
+    });
+  };
   switch (kind) {
-    case CurvatureKind::Normal: {
-      const Normals normals = normalsOrOwn(mesh, faceNormals, own);
-      compute([&](const Mesh& m, VertexId v) { return normalCurvature(m, normals, v); });
+    case CurvatureKind::Normal:
+      computeWithRings(normalCurvature);
       break;
-    }
     case CurvatureKind::Circle: {
       const std::vector<Vec3> normals = maxVertexNormals(mesh);
       compute([&](const Mesh& m, VertexId v) { return circleCurvature(m, normals, v); });
@@ -205,11 +222,9 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind, Normals f
     case CurvatureKind::CirclePaper:
       compute(circlePaperCurvature);
       break;
-    case CurvatureKind::Mean: {
-      const Normals normals = normalsOrOwn(mesh, faceNormals, own);
-      compute([&](const Mesh& m, VertexId v) { return meanCurvature(m, normals, v); });
+    case CurvatureKind::Mean:
+      computeWithRings(meanCurvature);
       break;
-    }
     case CurvatureKind::Gauss:
       compute(gaussCurvature);
       break;
@@ -229,8 +244,6 @@ std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind, No
 }
 
 std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
-  HugePageVector<Vec3> own;
-  const Normals normals = normalsOrOwn(mesh, faceNormals, own);
   std::vector<float> term;
   assignLarge(term, mesh.directedEdgeCount(), 0.0f);
   auto faceTerm = [&](const Vec3& a, const Vec3& b, bool orientable) {
@@ -239,10 +252,12 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
     return 1.0 - (orientable ? d : std::abs(d));
   };
   parallelFor(mesh.vertexCount(), [&](int begin, int end) {
-    std::vector<int> shared;
+    std::vector<int> shared;  // ring indices of the faces on one edge
+    RingNormals ring(mesh, faceNormals);
     for (VertexId v = begin; v < end; ++v) {
       const bool orientable = mesh.isComponentOrientable(mesh.componentOf(v));
       const auto faces = mesh.ringFaces(v);
+      const std::span<const Vec3> normals = ring.load(v);
       const int k = static_cast<int>(faces.size());
       if (!mesh.isNonManifoldVertex(v)) {
         // Consecutive linked ring faces (v, a, b) and (v, b, c) share the edge v -> b. The CSR
@@ -257,8 +272,7 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
           const VertexId b = t[(c + 2) % 3];
           EdgeId e = first + (i + 1) % valence;
           if (mesh.edgeTarget(e) != b) e = mesh.findEdge(v, b);
-          term[e] = static_cast<float>(
-              faceTerm(normals[faces[i]], normals[faces[(i + 1) % k]], orientable));
+          term[e] = static_cast<float>(faceTerm(normals[i], normals[(i + 1) % k], orientable));
         }
         continue;
       }
@@ -266,9 +280,9 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
       for (EdgeId e = mesh.edgeBegin(v); e < mesh.edgeEnd(v); ++e) {
         const VertexId u = mesh.edgeTarget(e);
         shared.clear();
-        for (int f : faces) {
-          const Triangle& t = mesh.triangle(f);
-          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(f);
+        for (int i = 0; i < k; ++i) {
+          const Triangle& t = mesh.triangle(faces[i]);
+          if (t[0] == u || t[1] == u || t[2] == u) shared.push_back(i);
         }
         double worst = 0.0;
         for (size_t i = 0; i < shared.size(); ++i)

@@ -12,11 +12,13 @@
 namespace meshwire::core {
 
 // Unit face normals (Mesh::faceNormal of every face, computed in parallel). The mesh keeps
-// none resident; a field update computes them once and hands them to every stage below.
+// none resident, and the default fields need none: only the smoothed normals of a noisy scan
+// (noise_scale.h) start from this array.
 HugePageVector<Vec3> faceNormalArray(const Mesh& mesh);
 
-// The functions below read face normals from `faceNormals` (faceNormalArray(mesh)) when
-// given and compute them for the call otherwise; the results are the same bits either way.
+// The functions below read face normals from `faceNormals` (faceNormalArray(mesh), or the
+// smoothed ones) when given, and otherwise compute each ring's own as they go (Mesh::
+// faceNormal): the same bits either way, without the array's 48 bytes a vertex.
 
 // Raw per-vertex values before normalisation: `normal` in [0, 2]; `circle` and
 // `circle-paper` in 1/model units; `mean` and `gauss` signed, exactly as vtkCurvatures.
@@ -26,9 +28,6 @@ std::vector<double> rawCurvature(const Mesh& mesh, CurvatureKind kind,
 // AC(v) = |raw(v)| / max |raw| (an all-zero field stays zero), as float for the fields.
 std::vector<float> approximateCurvature(const Mesh& mesh, CurvatureKind kind,
                                         std::span<const Vec3> faceNormals = {});
-
-// Whether a curvature kind reads face normals (and so profits from faceNormalArray).
-bool curvatureReadsFaceNormals(CurvatureKind kind);
 
 // Dihedral term of an edge, 1 - f_i . f_j for its two faces (eq. 1 restricted to one edge);
 // 0 on boundary edges, the largest pair value on non-manifold edges. Per directed edge.

@@ -29,10 +29,11 @@ VertexId strongestNeighbour(const Mesh& mesh, const std::vector<float>& bac, Ver
 // The weights, the feature mask and (`paper` only) MAX_COST. Eq. 5 itself is not stored (24 bytes a
 // vertex on a scan): edgeCost() and edgeCostArray() evaluate it where it is read. The default
 // mode's dihedral term (edgeDihedralTerm) is recomputed here too, so a weight change costs one
-// pass. `faceNormals` is faceNormalArray(mesh) if the caller has it (read by the default mode
-// only). `colorField` is the per-vertex colour edge field (colorEdgeField) when options.colorWeight
-// is on; it adds colorWeight times the square of its endpoints' mean to an edge's strength
-// (symmetric).
+// pass. `faceNormals` is faceNormalArray(mesh) if the caller has it (the edge modes read it;
+// without it they compute each ring's normals as they go, the same bits, and build the array
+// only where a noisy scan's normals are smoothed). `colorField` is the per-vertex colour edge field
+// (colorEdgeField) when options.colorWeight is on; it adds colorWeight times the square of its
+// endpoints' mean to an edge's strength (symmetric).
 EdgeCosts computeEdgeCosts(const Mesh& mesh, const std::vector<float>& bac,
                            const CostOptions& options, std::span<const Vec3> faceNormals = {},
                            std::span<const float> colorField = {});

@@ -83,22 +83,12 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
     if (progress && !progress(fraction)) throw Cancelled();
   };
   report(0.0);
-  // Face normals are computed once for the stages that read them and dropped after: the mesh
-  // keeps none (48 bytes a vertex), and each stage would otherwise compute its own.
+  // No face-normal array: curvature and the dihedral term compute each ring's normals as they
+  // go (the same bits). The array was 116 MB at 4.8M faces and the peak of a scan's open.
   const bool wantBlur = stage >= FieldStage::Blur, wantCosts = stage >= FieldStage::Costs;
-  const bool costWillRun = wantCosts && (!costValid_ || !blurValid_ || !curvatureValid_);
-  const bool curvatureNeedsNormals =
-      !curvatureValid_ && curvatureReadsFaceNormals(options_.curvature.kind);
-  const CostMode costMode = resolveCostMode(options_.cost.mode);
-  const bool costNeedsNormals =
-      costWillRun && costMode != CostMode::Paper && costMode != CostMode::Length;
   PhaseTimer phases;
-  HugePageVector<Vec3> normals;
-  if (curvatureNeedsNormals) normals = faceNormalArray(mesh_);
-  phases.mark("fields: face normals");
   if (!curvatureValid_) {  // never with an imposed ac: that one stays valid
-    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
-    if (!costNeedsNormals) HugePageVector<Vec3>().swap(normals);
+    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind);
     phases.mark("fields: curvature");
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     phases.mark("fields: snap guide");
@@ -131,11 +121,8 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
     costValid_ = false;
   }
   if (!costValid_) {
-    if (costNeedsNormals && normals.empty()) normals = faceNormalArray(mesh_);
-    storeCosts(fields_,
-               computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
+    storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, {}, fields_.colorEdge),
                options_.cost);
-    HugePageVector<Vec3>().swap(normals);
     phases.mark("fields: costs");
     ++costRuns_;
     costValid_ = true;

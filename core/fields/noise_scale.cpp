@@ -16,8 +16,8 @@ constexpr double kFlat = 1e-4;
 namespace {
 
 // Signed umbrella offset of v along its normal, in L; nullopt for a ring too small to say.
-// The normal is the sum of the ring's unit face normals when the caller has them (only its
-// side matters here), else the mesh's area-weighted one.
+// The normal is the sum of the ring's unit face normals, the caller's or computed here (the
+// same bits): only its side matters here.
 std::optional<double> bend(const Mesh& mesh, std::span<const Vec3> faceNormals, VertexId v,
                            double L) {
   const auto ring = mesh.neighbors(v);
@@ -26,13 +26,10 @@ std::optional<double> bend(const Mesh& mesh, std::span<const Vec3> faceNormals, 
   for (VertexId u : ring) mean += mesh.point(u);
   mean /= static_cast<double>(ring.size());
   Vec3 normal = Vec3::Zero();
-  if (faceNormals.empty()) {
-    normal = mesh.vertexNormal(v);
-  } else {
-    for (int f : mesh.ringFaces(v)) normal += faceNormals[f];
-    const double norm = normal.norm();
-    if (norm > 0.0) normal /= norm;
-  }
+  for (int f : mesh.ringFaces(v))
+    normal += faceNormals.empty() ? mesh.faceNormal(f) : faceNormals[f];
+  const double norm = normal.norm();
+  if (norm > 0.0) normal /= norm;
   return normal.dot(mesh.point(v) - mean) / L;
 }
 

@@ -16,7 +16,8 @@ namespace meshwire::core {
 // correlate them (CGAL's CAD parts 1-24%, cow 31%, b9_mesh 48%), though coarse cylinders and
 // crease-heavy rings give medians up to 0.47 L that are no noise at all. The median is
 // weighed by clamp((flips - 0.5) / 0.05, 0, 1). Reads about 4096 vertices and their rings;
-// `faceNormals` (faceNormalArray(mesh)) makes that cheaper and changes nothing else.
+// `faceNormals` (faceNormalArray(mesh)) is read if given; without it the ring's face
+// normals are computed as it goes, the same bits.
 double estimateNoise(const Mesh& mesh, std::span<const Vec3> faceNormals = {});
 
 // Smoothing passes for a noise level: none below 1% of L (clean CAD, subdivided scans: the

@@ -115,9 +115,10 @@ TEST(Curvature, EdgeDihedralTermOnCube) {
   }
 }
 
-// The shared face-normal array is an optimisation only: with or without it every kind and
-// the dihedral term give the same bits (a bumpy, non-manifold, flipped input exercises all
-// branches), and the array holds exactly Mesh::faceNormal.
+// Face normals read from an array or computed ring by ring (what MeshFields does, no array
+// held): every kind and the dihedral term give the same bits either way (a bumpy,
+// non-manifold, flipped input exercises all branches), and the array holds exactly
+// Mesh::faceNormal.
 TEST(Curvature, SharedFaceNormalsGiveTheSameBits) {
   MeshGeometry g = test::icosphere(1.0, 3);
   for (size_t v = 0; v < g.points.size(); ++v) g.points[v] *= 1.0 + 0.05 * std::sin(7.0 * v);

@@ -36,6 +36,18 @@ TEST(NoiseScale, ReadsGaussianHeightNoiseOnAPlane) {
   }
 }
 
+// MeshFields hands no face-normal array any more: the estimate computes the ring's normals
+// itself, and must read the same bits as from the array (the passes, and so every scaled
+// weight, follow from it).
+TEST(NoiseScale, FaceNormalArrayChangesNoBit) {
+  for (double sigma : {0.05, 0.15}) {
+    const Mesh mesh(noisyGrid(40, sigma, 7));
+    const double estimate = estimateNoise(mesh);
+    ASSERT_GT(estimate, 0.0) << sigma;
+    EXPECT_EQ(estimate, estimateNoise(mesh, faceNormalArray(mesh))) << sigma;
+  }
+}
+
 TEST(NoiseScale, CleanSurfacesReadNoNoise) {
   EXPECT_EQ(estimateNoise(Mesh(test::cube(2.0, 8))), 0.0);
   EXPECT_EQ(estimateNoise(Mesh(test::grid(20, 20))), 0.0);
