@@ -41,11 +41,7 @@ double LivePathOptions::windowRadius(const Mesh& mesh) const {
 }
 
 LivePath::LivePath(const Mesh& mesh, std::span<const float> weights, LivePathOptions options)
-    : mesh_(mesh),
-      weights_(weights),
-      options_(std::move(options)),
-      liveTree_(mesh),
-      routeTree_(mesh) {
+    : mesh_(mesh), weights_(weights), options_(std::move(options)), liveTree_(mesh) {
   if (static_cast<int>(weights.size()) != mesh.directedEdgeCount())
     throw InvalidArgument("live path: " + std::to_string(weights.size()) + " weights for " +
                           std::to_string(mesh.directedEdgeCount()) + " directed edges");
@@ -116,13 +112,15 @@ std::optional<LivePath::Path> LivePath::route(VertexId a, VertexId b,
   }
   if (a == b) return Path{a};
   if (window) {
-    routeTree_.reset(weights_, a, window);
-    if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
+    ShortestPathTree& tree = routeTree();
+    tree.reset(weights_, a, window);
+    if (tree.growUntilSettled(b)) return tree.pathTo(b);
     // Not reachable inside the window (a moved seed, or the closing segment): unrestricted.
   }
   if (routeBlocked_) {
-    routeTree_.reset(weights_, a);
-    if (routeTree_.growUntilSettled(b)) return routeTree_.pathTo(b);
+    ShortestPathTree& tree = routeTree();
+    tree.reset(weights_, a);
+    if (tree.growUntilSettled(b)) return tree.pathTo(b);
   } else if (a == routeFromEnd_) {
     if (ShortestPathTree& tree = treeFrom(b); tree.growUntilSettled(a)) {
       Path path = tree.pathTo(a);
@@ -149,6 +147,11 @@ ShortestPathTree& LivePath::treeFrom(VertexId a) {
   keptRoots_[k] = a;
   lastKept_ = k;
   return *keptTrees_[k];
+}
+
+ShortestPathTree& LivePath::routeTree() {
+  if (!routeTree_) routeTree_ = std::make_unique<ShortestPathTree>(mesh_);
+  return *routeTree_;
 }
 
 void LivePath::forgetKeptTrees() { keptRoots_[0] = keptRoots_[1] = -1; }
@@ -178,11 +181,11 @@ LivePath::Path LivePath::avoidMarked(Path plain, VertexId a, VertexId b,
     return plain;
   const uint8_t blockedA = blocked_[a], blockedB = blocked_[b];
   blocked_[a] = blocked_[b] = 0;
-  routeTree_.setBlocked(blocked_);
+  routeTree().setBlocked(blocked_);
   routeBlocked_ = true;
   auto around = route(a, b, window);
   routeBlocked_ = false;
-  routeTree_.setBlocked({});
+  routeTree().setBlocked({});
   blocked_[a] = blockedA;
   blocked_[b] = blockedB;
   reason_ = NoPathReason::None;
@@ -567,9 +570,10 @@ void LivePath::rebindWeights(std::span<const float> weights) {
 
 const ShortestPathTree& LivePath::fullTree(VertexId root) {
   if (!validVertex(root)) throw InvalidArgument("live path: tree root out of range");
-  routeTree_.reset(weights_, root);
-  routeTree_.growAll();
-  return routeTree_;
+  ShortestPathTree& tree = routeTree();
+  tree.reset(weights_, root);
+  tree.growAll();
+  return tree;
 }
 
 TraceResult traceFeature(const Mesh& mesh, const FieldSet& fields, const TraceOptions& options) {

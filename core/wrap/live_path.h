@@ -150,6 +150,7 @@ class LivePath {
   // further (its settled prefix is final), so that segment costs a path walk. The second tree
   // is allocated at first need (one-shot traces rarely route twice).
   ShortestPathTree& treeFrom(VertexId a);
+  ShortestPathTree& routeTree();
   bool moveSeedRouting(int index, VertexId vertex, const std::optional<SurfacePoint>& point,
                        bool fromFixedEnds);
   // False (reason PointOffSeed) when `point` is set and does not fit `vertex`.
@@ -188,7 +189,9 @@ class LivePath {
   std::span<const float> weights_;
   LivePathOptions options_;
   ShortestPathTree liveTree_;
-  ShortestPathTree routeTree_;  // windowed and blocked routes, and fullTree()
+  // Windowed and blocked routes, and fullTree(): allocated at first need (routeTree()), as a
+  // first hover or a two-seed trace never routes so (12 bytes a vertex, 29 MB on a scan).
+  std::unique_ptr<ShortestPathTree> routeTree_;
   std::unique_ptr<ShortestPathTree> keptTrees_[2];
   VertexId keptRoots_[2] = {-1, -1};
   int lastKept_ = 0;
