@@ -75,4 +75,10 @@ void keepFreedMemoryInProcess() {
 #endif
 }
 
+void releaseFreedMemory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 }  // namespace meshwire::core

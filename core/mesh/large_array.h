@@ -37,6 +37,10 @@ void assignLarge(std::vector<T>& v, size_t n, const T& value = T()) {
 // trace: 253 instead of 233 B/vertex), so only `info` asks for it. A no-op outside glibc.
 void keepFreedMemoryInProcess();
 
+// Returns the free memory the heap still holds (the transients of a computation just done,
+// kept resident by glibc below its mmap threshold) to the OS; a no-op outside glibc.
+void releaseFreedMemory();
+
 // Memory for a transient array of `bytes` (at least 1 MiB): 2 MiB aligned and advised, so
 // even a 1-2 MB array costs one huge-page fault instead of hundreds of 4 KiB ones.
 void* allocateHugeAligned(size_t bytes);

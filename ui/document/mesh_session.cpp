@@ -5,6 +5,8 @@
 #include <fstream>
 #include <vector>
 
+#include "core/mesh/large_array.h"
+#include "core/mesh/phase_timer.h"
 #include "core/smooth/closest_point.h"
 
 namespace meshwire::ui {
@@ -57,6 +59,12 @@ void MeshSession::updateFields(const core::ProgressCallback& progress) {
   if (!meshFields_) return;
   fieldsReady_ = false;
   fieldSet_ = &meshFields_->update(progress);
+  // The fields' transients (the curvature's doubles, the stages' scratch) stay resident in the
+  // worker's heap otherwise, under the first hover's tree and the display's arrays: on the
+  // 2.4M-vertex bunny the open's peak fell from 387 to 376 bytes a vertex (medians), in 7 ms.
+  core::PhaseTimer phases;
+  core::releaseFreedMemory();
+  phases.mark("fields: release memory");
 }
 
 bool MeshSession::publishFields() {
