@@ -81,7 +81,7 @@ namespace {
 template <typename Value>
 bool copyCheckedPoints(const Value* coords, vtkIdType n, const std::string& context,
                        const std::string& element, std::vector<core::Vec3>& points) {
-  core::assignLarge(points, static_cast<size_t>(n));
+  core::assignLarge(points, static_cast<size_t>(n), core::Vec3::Zero().eval());
   const int count = static_cast<int>(n);
   std::atomic<int> firstBad{count};
   core::parallelFor(count, [&](int b, int e) {

@@ -212,7 +212,7 @@ FileGeometry parseStl(const std::string& path, std::string_view bytes) {
   const WeldResult weld = weldExact(std::span<const Corner>(corners), corners.size() / 5);
   FileGeometry out;
   out.pointsDistinct = true;
-  assignLarge(out.points, weld.firstOf.size());
+  assignLarge(out.points, weld.firstOf.size(), Vec3::Zero().eval());
   parallelFor(static_cast<int>(weld.firstOf.size()), [&](int b, int e) {
     for (int j = b; j < e; ++j) {
       const Corner& c = corners[weld.firstOf[j]];

@@ -161,7 +161,7 @@ void sortTrianglesBySmallestVertex(std::vector<Triangle>& triangles, int vertexC
 void applyVertexOrder(MeshGeometry& geometry, const std::vector<int>& newOfOld) {
   const int n = static_cast<int>(geometry.points.size());
   std::vector<Vec3> points;
-  assignLarge(points, geometry.points.size());
+  assignLarge(points, geometry.points.size(), Vec3::Zero().eval());
   parallelFor(n, [&](int b, int e) {
     for (int i = b; i < e; ++i) points[newOfOld[i]] = geometry.points[i];
   });
