@@ -14,6 +14,13 @@
 #include "core/mesh/phase_timer.h"
 
 namespace meshwire::core {
+namespace {
+
+// 1M faces: a 24 MB array, about 500k vertices. The bench's 603k mesh and larger scans
+// compute ring normals on the fly.
+constexpr int kFaceNormalArrayMaxFaces = 1 << 20;
+
+}  // namespace
 
 float FieldSet::potential(VertexId v) const {
   return static_cast<float>(wz * featureMask[v] + wg * bac[v]);
@@ -83,12 +90,21 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
     if (progress && !progress(fraction)) throw Cancelled();
   };
   report(0.0);
-  // No face-normal array: curvature and the dihedral term compute each ring's normals as they
-  // go (the same bits). The array was 116 MB at 4.8M faces and the peak of a scan's open.
+  // Curvature, the noise estimate and the dihedral term read each face normal about three
+  // times. On a scan-sized mesh they compute each ring's normals as they go (the same bits):
+  // the array was 116 MB at 4.8M faces and the peak of a scan's open. Below that size the
+  // array is cheap and computing once is faster (at 38k vertices 1.4 -> 3.5 ms for the noise
+  // estimate alone without it), so it is kept for the pass and dropped after.
   const bool wantBlur = stage >= FieldStage::Blur, wantCosts = stage >= FieldStage::Costs;
+  const bool costWillRun = wantCosts && (!costValid_ || !blurValid_ || !curvatureValid_);
   PhaseTimer phases;
+  HugePageVector<Vec3> normals;
+  if (mesh_.triangleCount() <= kFaceNormalArrayMaxFaces && (!curvatureValid_ || costWillRun)) {
+    normals = faceNormalArray(mesh_);
+    phases.mark("fields: face normals");
+  }
   if (!curvatureValid_) {  // never with an imposed ac: that one stays valid
-    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind);
+    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
     phases.mark("fields: curvature");
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     phases.mark("fields: snap guide");
@@ -121,7 +137,8 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
     costValid_ = false;
   }
   if (!costValid_) {
-    storeCosts(fields_, computeEdgeCosts(mesh_, fields_.bac, options_.cost, {}, fields_.colorEdge),
+    storeCosts(fields_,
+               computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
                options_.cost);
     phases.mark("fields: costs");
     ++costRuns_;
