@@ -9,6 +9,7 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 
 #include <QApplication>
@@ -147,6 +148,34 @@ class VtkViewWidgetTest : public QObject {
       QVERIFY2(stats.foregroundShare > 0.05 && stats.blackShare < 0.05,
                qPrintable(QString("frame %1").arg(i)));
     }
+  }
+
+  void unchangedRepaintReusesTheFrame() {
+    // A repaint Qt asks for on its own, with nothing changed, blits the last frame again: the
+    // same pixels, no new render.
+    const QImage rendered = view_->grabFrame();
+    const int painted = view_->framesPainted();
+    const int reused = view_->framesReused();
+    const QImage again = view_->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(view_->framesReused(), reused + 1);
+    QCOMPARE(view_->framesPainted(), painted);
+    QVERIFY(again == rendered);
+    // A change VTK records renders anew even when nobody asked for a render: the actor's
+    // property, then the mapper's input.
+    actor_->GetProperty()->SetColor(1.0, 0.0, 0.0);
+    const QImage red = view_->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(view_->framesPainted(), painted + 1);
+    QVERIFY(red != rendered);
+    const QColor centre = red.pixelColor(red.width() / 2, red.height() / 2);
+    QVERIFY2(centre.red() > 2 * centre.green(), qPrintable(centre.name()));
+    mesh_->Modified();
+    view_->grabFramebuffer();
+    QCOMPARE(view_->framesPainted(), painted + 2);
+    // A render request always renders.
+    view_->requestRender();
+    view_->grabFramebuffer();
+    QCOMPARE(view_->framesPainted(), painted + 3);
+    QCOMPARE(view_->framesReused(), reused + 1);
   }
 
   void mouseMoveReachesInteractorWithYFlipped() {

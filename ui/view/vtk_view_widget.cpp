@@ -1,12 +1,18 @@
 #include "ui/view/vtk_view_widget.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkOpenGLState.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 
 #include <QCursor>
 #include <QEnterEvent>
@@ -16,9 +22,11 @@
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <QtGlobal>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
+#include "core/mesh/phase_timer.h"
 #include "ui/view/key_sym.h"
 
 namespace meshwire::ui {
@@ -146,11 +154,15 @@ void VtkViewWidget::resetCamera() {
   requestRender();
 }
 
-void VtkViewWidget::requestRender() { update(); }
+void VtkViewWidget::requestRender() {
+  renderRequested_ = true;
+  update();
+}
 
 QImage VtkViewWidget::grabFrame() {
   // grabFramebuffer runs paintGL into the widget's FBO and reads it back: the same pixels the
   // screen gets, independent of window-system compositing.
+  renderRequested_ = true;
   QImage image = grabFramebuffer();
   if (image.isNull()) {
     return image;
@@ -184,6 +196,7 @@ void VtkViewWidget::initializeGL() {
   renderWindow_->SetSupportsOpenGL(true);
   renderWindow_->SetMapped(true);
   renderWindow_->OpenGLInitContext();
+  renderRequested_ = true;  // a new context holds no frame of ours
   syncSize();
   if (interactor_->GetInitialized() == 0) {
     interactor_->Initialize();
@@ -206,11 +219,25 @@ void VtkViewWidget::paintGL() {
   // Qt changed GL state between frames behind VTK's cache.
   state->Reset();
   state->Push();
-  inPaint_ = true;
-  renderWindow_->Render();
-  inPaint_ = false;
-
   const int* size = renderWindow_->GetSize();
+  const bool render = renderRequested_ || size[0] != renderedSize_[0] ||
+                      size[1] != renderedSize_[1] || sceneStamp() > renderedStamp_;
+  if (render) {
+    // A scan's first frames are phases of the open (MESHWIRE_PHASES): seconds on llvmpipe.
+    core::PhaseTimer phases;
+    inPaint_ = true;
+    renderWindow_->Render();
+    inPaint_ = false;
+    phases.mark("gui: frame");
+    renderRequested_ = false;
+    // Taken after the render: it resets the camera's clipping range and moves the headlight.
+    renderedStamp_ = sceneStamp();
+    renderedSize_[0] = size[0];
+    renderedSize_[1] = size[1];
+  } else {
+    ++framesReused_;
+  }
+
   state->PushDrawFramebufferBinding();
   state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
   GLenum drawBuffer = GL_COLOR_ATTACHMENT0;
@@ -226,8 +253,34 @@ void VtkViewWidget::paintGL() {
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   state->PopDrawFramebufferBinding();
   state->Pop();
-  ++framesPainted_;
-  lastFrameEnd_ = std::chrono::steady_clock::now();
+  if (render) {
+    ++framesPainted_;
+    lastFrameEnd_ = std::chrono::steady_clock::now();
+  }
+}
+
+unsigned long long VtkViewWidget::sceneStamp() const {
+  vtkMTimeType stamp = renderWindow_->GetMTime();
+  vtkRendererCollection* renderers = renderWindow_->GetRenderers();
+  stamp = std::max(stamp, renderers->GetMTime());
+  vtkCollectionSimpleIterator it;
+  renderers->InitTraversal(it);
+  while (vtkRenderer* renderer = renderers->GetNextRenderer(it)) {
+    stamp = std::max(stamp, renderer->GetMTime());
+    if (renderer->IsActiveCameraCreated())
+      stamp = std::max(stamp, renderer->GetActiveCamera()->GetMTime());
+    vtkLightCollection* lights = renderer->GetLights();
+    stamp = std::max(stamp, lights->GetMTime());
+    vtkCollectionSimpleIterator lit;
+    lights->InitTraversal(lit);
+    while (vtkLight* light = lights->GetNextLight(lit)) stamp = std::max(stamp, light->GetMTime());
+    vtkPropCollection* props = renderer->GetViewProps();
+    stamp = std::max(stamp, props->GetMTime());
+    vtkCollectionSimpleIterator pit;
+    props->InitTraversal(pit);
+    while (vtkProp* prop = props->GetNextProp(pit)) stamp = std::max(stamp, prop->GetRedrawMTime());
+  }
+  return stamp;
 }
 
 void VtkViewWidget::onMakeCurrent(vtkObject*, unsigned long, void*) {
@@ -246,7 +299,7 @@ void VtkViewWidget::onIsCurrent(vtkObject*, unsigned long, void* callData) {
 
 void VtkViewWidget::onRenderRequested(vtkObject*, unsigned long, void*) {
   if (!inPaint_) {
-    update();
+    requestRender();
   }
 }
 

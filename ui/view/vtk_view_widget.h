@@ -23,7 +23,10 @@ namespace meshwire::ui {
 
 // Owns one renderer in one render window. VTK renders into its own framebuffer (NoBlit) and
 // paintGL blits it into the widget's framebuffer; a render requested by VTK (interactor styles,
-// widgets) schedules a Qt repaint instead of rendering directly.
+// widgets) schedules a Qt repaint instead of rendering directly. A repaint Qt asks for on its
+// own (a sibling's relayout, a backing-store flush) with the scene and the size unchanged
+// blits VTK's last frame again instead of rendering it anew: on a scan that is a second or so
+// of llvmpipe, and the open's window relayout asked for such a frame before the first hover.
 class VtkViewWidget : public QOpenGLWidget {
   Q_OBJECT
 
@@ -54,11 +57,15 @@ class VtkViewWidget : public QOpenGLWidget {
   // Schedules a repaint (the VTK render happens inside paintGL).
   void requestRender();
 
-  // Renders now and returns the frame at device-pixel resolution, alpha opaque.
+  // Renders now (even an unchanged scene) and returns the frame at device-pixel resolution,
+  // alpha opaque.
   QImage grabFrame();
   // Frames painted so far and when the last one ended (the open benchmark's first frame is the
-  // one the window paints itself, not a grab that renders another).
+  // one the window paints itself, not a grab that renders another). A repaint that only blits
+  // the last frame again is no new frame.
   int framesPainted() const { return framesPainted_; }
+  // How many repaints blitted the last frame again instead of rendering (tests).
+  int framesReused() const { return framesReused_; }
   std::chrono::steady_clock::time_point lastFrameEnd() const { return lastFrameEnd_; }
   // grabFrame() written as PNG; false (and a logged error) when the file cannot be written.
   bool saveScreenshot(const QString& path);
@@ -89,6 +96,9 @@ class VtkViewWidget : public QOpenGLWidget {
   void onRenderRequested(vtkObject* caller, unsigned long eventId, void* callData);
   void onCursorChanged(vtkObject* caller, unsigned long eventId, void* callData);
   void syncSize();
+  // The latest modification time of everything a render draws: the renderers, their cameras,
+  // lights and props (a prop's redraw time covers its property, mapper and mapper input).
+  unsigned long long sceneStamp() const;
   void setModifiers(const QInputEvent* event);
   void setPosition(const QPointF& widgetPos, const QInputEvent* event, int repeatCount);
   void forwardButton(QMouseEvent* event, bool press, int repeatCount);
@@ -100,6 +110,12 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkSmartPointer<vtkInteractorStyle> defaultStyle_;
   bool inPaint_ = false;
   int framesPainted_ = 0;
+  int framesReused_ = 0;
+  // The render is redone when asked for (requestRender, VTK's render requests, a grab, a new
+  // context), when the scene changed since the last one, or when the size did.
+  bool renderRequested_ = true;
+  unsigned long long renderedStamp_ = 0;
+  int renderedSize_[2] = {-1, -1};
   std::chrono::steady_clock::time_point lastFrameEnd_{};
   int wheelAccumulatorY_ = 0;
   int wheelAccumulatorX_ = 0;
