@@ -38,6 +38,8 @@ if(MESHWIRE_WITH_VTK AND NOT MESHWIRE_FUZZ)
     FiltersSources IOGeometry IOPLY IOLegacy IOXML IOImage InteractionStyle RenderingCore
     RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionWidgets)
   include(cmake/MeshWireVtkModule.cmake)
+  # Where the install puts meshwire-cli-full, the VTK half of meshwire-cli (app/CMakeLists.txt).
+  set(MESHWIRE_CLI_FULL_DIR lib/meshwire)
   if(MESHWIRE_BUILD_GUI)
     find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
     add_subdirectory(ui)

@@ -1,14 +1,35 @@
-# app/: the two executables. meshwire-cli is the headless contract (ARCHITECTURE.md);
-# meshwire is the Qt6 desktop application.
+# app/: the programs. meshwire-cli is the headless contract (ARCHITECTURE.md): a VTK-free
+# launcher that serves `info` on the native formats itself and execs meshwire-cli-full for the
+# rest; meshwire is the Qt6 desktop application.
+
+# What both CLI executables share, free of VTK: the root command, `info`, finding each other.
+meshwire_library(meshwire_cli_common DIR cli_common
+  DEPS meshwire_core_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Installed, the launcher is in bin/ and the full binary in MESHWIRE_CLI_FULL_DIR; each looks
+# for the other beside itself first (the build tree), then at these relative paths.
+file(RELATIVE_PATH full_from_launcher /prefix/bin /prefix/${MESHWIRE_CLI_FULL_DIR})
+file(RELATIVE_PATH launcher_from_full /prefix/${MESHWIRE_CLI_FULL_DIR} /prefix/bin)
+target_compile_definitions(meshwire_cli_common PRIVATE
+  MESHWIRE_CLI_FULL_FROM_LAUNCHER="${full_from_launcher}"
+  MESHWIRE_CLI_LAUNCHER_FROM_FULL="${launcher_from_full}")
+
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
-add_executable(meshwire-cli ${cli_sources} huge_page_malloc.cpp)
-target_link_libraries(meshwire-cli PRIVATE meshwire_vtkfilters CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(meshwire-cli-full ${cli_sources} huge_page_malloc.cpp)
+target_link_libraries(meshwire-cli-full PRIVATE meshwire_cli_common meshwire_vtkfilters
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The Boost Graph Library is a benchmark-only anchor of `bench` (issue 6); its Dijkstra is
 # header-only.
 find_package(Boost REQUIRED)
-target_link_libraries(meshwire-cli PRIVATE Boost::headers)
+target_link_libraries(meshwire-cli-full PRIVATE Boost::headers)
+meshwire_warnings(meshwire-cli-full)
+vtk_module_autoinit(TARGETS meshwire-cli-full MODULES ${VTK_LIBRARIES})
+
+# No VTK on this link line: the start-up of `info` is the dynamic loader's work on it.
+add_executable(meshwire-cli cli_launcher/main.cpp huge_page_malloc.cpp)
+target_link_libraries(meshwire-cli PRIVATE meshwire_cli_common)
 meshwire_warnings(meshwire-cli)
-vtk_module_autoinit(TARGETS meshwire-cli MODULES ${VTK_LIBRARIES})
+# Building the command users run builds all of it.
+add_dependencies(meshwire-cli meshwire-cli-full)
 
 if(TARGET meshwire_ui)
   file(GLOB gui_sources CONFIGURE_DEPENDS gui/*.cpp)

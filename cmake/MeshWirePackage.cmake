@@ -5,6 +5,8 @@ if(NOT TARGET meshwire-cli)
   return()
 endif()
 install(TARGETS meshwire-cli RUNTIME DESTINATION bin COMPONENT meshwire)
+# The launcher in bin/ execs this one for every command but `info` on the native formats.
+install(TARGETS meshwire-cli-full RUNTIME DESTINATION ${MESHWIRE_CLI_FULL_DIR} COMPONENT meshwire)
 if(TARGET meshwire)
   install(TARGETS meshwire RUNTIME DESTINATION bin COMPONENT meshwire)
 endif()
@@ -27,7 +29,7 @@ if(MESHWIRE_HELP2MAN)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:meshwire-cli> -DOUT=${man_page}
       -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
-    DEPENDS meshwire-cli ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+    DEPENDS meshwire-cli meshwire-cli-full ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
     COMMENT "Generating the meshwire-cli man page")
   add_custom_target(meshwire_man_page ALL DEPENDS ${man_page}.gz)
   install(FILES ${man_page}.gz DESTINATION share/man/man1 COMPONENT meshwire)

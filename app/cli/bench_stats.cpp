@@ -11,7 +11,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -88,8 +87,6 @@ ChildRun runChild(const std::vector<std::string>& argv) {
   run.maxRssBytes = static_cast<int64_t>(usage.ru_maxrss) * 1024;  // Linux: kilobytes
   return run;
 }
-
-std::string selfExecutable() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
 
 namespace {
 

@@ -32,9 +32,6 @@ struct ChildRun {
 // while this process is still small. Throws std::runtime_error if the spawn fails.
 ChildRun runChild(const std::vector<std::string>& argv);
 
-// Absolute path of the running executable (/proc/self/exe).
-std::string selfExecutable();
-
 }  // namespace meshwire::cli
 
 namespace meshwire::cli {

@@ -81,23 +81,7 @@ double FieldArgs::windowRadius(const core::Mesh& mesh) const {
 }
 
 core::LoadedMesh loadMesh(const std::string& path) {
-  try {
-    return vtk::readMesh(path);
-  } catch (const std::bad_alloc&) {
-    throw CliError(kBadMesh, path + ": not enough memory to load the mesh");
-  } catch (const std::exception& e) {
-    throw CliError(kBadMesh, e.what());
-  }
-}
-
-core::io::LoadedSummary loadMeshSummary(const std::string& path) {
-  try {
-    return vtk::readMeshSummary(path);
-  } catch (const std::bad_alloc&) {
-    throw CliError(kBadMesh, path + ": not enough memory to load the mesh");
-  } catch (const std::exception& e) {
-    throw CliError(kBadMesh, e.what());
-  }
+  return loadOrExit(path, [&] { return vtk::readMesh(path); });
 }
 
 core::VertexId toVertex(const core::LoadedMesh& mesh, long long fileId, const std::string& what) {

@@ -2,31 +2,19 @@
 // computing command takes, file-id parsing and JSON output (ARCHITECTURE.md, CLI contract).
 #pragma once
 
-#include "core/fields/field_options.h"
-#include "core/io/load_mesh.h"
-#include "core/mesh/loaded_mesh.h"
-
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/cli_common/cli_contract.h"
+#include "core/fields/field_options.h"
+#include "core/io/load_mesh.h"
+#include "core/mesh/loaded_mesh.h"
+
 namespace meshwire::cli {
-
-enum ExitCode { kOk = 0, kUsage = 2, kBadMesh = 3, kNoPath = 4, kNotWritable = 5 };
-
-// An error that ends the command with a given exit code; the message goes to stderr.
-class CliError : public std::runtime_error {
- public:
-  CliError(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
-  int code() const { return code_; }
-
- private:
-  int code_;
-};
 
 // The field options of the contract, as CLI11 binds them.
 struct FieldArgs {
@@ -35,7 +23,8 @@ struct FieldArgs {
   int blurRings = 1;
   std::optional<double> sigma;
   std::vector<double> sigmaTable = {0.85, 1.7, 2.5, 3.5};
-  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd, core::Eq5Weights{}.wg};
+  std::vector<double> weights = {core::Eq5Weights{}.wz, core::Eq5Weights{}.wd,
+                                 core::Eq5Weights{}.wg};
   double threshold = 0.75;
   std::string cost = "default";
   std::optional<double> lengthWeight;
@@ -51,8 +40,6 @@ struct FieldArgs {
 
 // Loads a mesh with readMesh; any failure becomes exit code 3 with the reader's message.
 core::LoadedMesh loadMesh(const std::string& path);
-// What `info` prints of loadMesh(path), without the full mesh (the same exit codes, messages).
-core::io::LoadedSummary loadMeshSummary(const std::string& path);
 
 // File id -> mesh vertex, exit code 2 when out of range.
 core::VertexId toVertex(const core::LoadedMesh& mesh, long long fileId, const std::string& what);
@@ -89,9 +76,7 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-// Every command registers itself with a callback that runs it and returns the JSON result.
-using CommandRunner = std::function<nlohmann::json()>;
-void registerInfo(CLI::App& app, CommandRunner& runner);
+// Every command but `info` (app/cli_common/command_info.h) registers itself here.
 void registerFields(CLI::App& app, CommandRunner& runner);
 void registerSnap(CLI::App& app, CommandRunner& runner);
 void registerTrace(CLI::App& app, CommandRunner& runner);

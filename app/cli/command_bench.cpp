@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 
+#include "app/cli_common/sibling_executable.h"
 #include "bench_anchors.h"
 #include "bench_stats.h"
 #include "cli_support.h"
@@ -204,16 +205,30 @@ nlohmann::json runGenerator(const BenchArgs& args) {
           {"timings_ms", {{"load", loadMs}, {"subdivide", subdivideMs}, {"write", clock.ms()}}}};
 }
 
+// The meshwire-cli users run (the launcher, app/cli_launcher), beside this binary or in its
+// install: the rows below time whole processes of it, launcher start and any exec included.
+std::string userCli() {
+  const std::vector<std::string> candidates = launcherExecutableCandidates();
+  const std::string path = firstExecutable(candidates);
+  if (path.empty()) {
+    std::string looked;
+    for (const std::string& c : candidates) looked += (looked.empty() ? "" : " and ") + c;
+    throw CliError(1, "bench: cannot find meshwire-cli to time (looked for " + looked + ")");
+  }
+  return path;
+}
+
 // Load rows: `meshwire-cli info FILE` as a whole process (the helper spawns it) against VTK's
 // reader alone in this process, alternated so both see the same machine. In-process VTK
 // readers raise this process's peak, so they run after the core peak was taken.
 nlohmann::json runLoadRows(const BenchArgs& args, ChildSpawner& spawner, Samples& samples, int n) {
   nlohmann::json loadRows = nlohmann::json::array();
+  const std::string cli = args.loadFiles.empty() ? "" : userCli();
   for (const std::string& file : args.loadFiles) {
     std::vector<double> info, reader;
     VtkReaderRun anchor;
     for (int i = 0; i < n; ++i) {
-      const ChildRun run = spawner.run({selfExecutable(), "info", file});
+      const ChildRun run = spawner.run({cli, "info", file});
       if (run.exitCode != 0)
         throw CliError(
             1, "bench: meshwire-cli info " + file + " exited with " + std::to_string(run.exitCode));
@@ -415,10 +430,12 @@ nlohmann::json runBench(const BenchArgs& args) {
                  {"length", walk.length},
                  {"livelane_window", *livelane.window}};
 
-  // The whole process of `meshwire-cli trace --method scissors` between the walk's ends.
+  // The whole process of `meshwire-cli trace --method scissors` between the walk's ends, as a
+  // user runs it: the launcher, which execs meshwire-cli-full (the same process, so wait4's
+  // peak is the trace's).
   if (spawner && !args.noTrace) {
     const ChildRun trace =
-        spawner->run({selfExecutable(), "trace", args.path, "--method", "scissors", "--seeds",
+        spawner->run({userCli(), "trace", args.path, "--method", "scissors", "--seeds",
                       std::to_string(loaded->toFileId(walk.a)) + "," +
                           std::to_string(loaded->toFileId(walk.b))});
     if (trace.exitCode != 0)

@@ -1,54 +1,37 @@
-// meshwire-cli: the headless front end (ARCHITECTURE.md, CLI contract). One JSON object on
-// stdout on success, messages on stderr, the contract's exit codes on failure.
-#include <iostream>
-
+// meshwire-cli-full: every command of the headless front end (ARCHITECTURE.md, CLI contract),
+// run by the meshwire-cli launcher (app/cli_launcher) with its argv. One JSON object on stdout
+// on success, messages on stderr, the contract's exit codes on failure.
+#include "app/cli_common/command_info.h"
 #include "app/huge_page_malloc.h"
 #include "cli_support.h"
-#include "core/mesh/errors.h"
-#include "meshwire/version.h"
+#include "vtkfilters/read_mesh.h"
 
 int main(int argc, char** argv) {
   using namespace meshwire::cli;
   // `bench` keeps glibc's default malloc: the VTK anchors it times in-process run as VTK's
   // users run them; the commands it times as whole processes (info, trace) use huge pages.
   if (!(argc > 1 && std::string(argv[1]) == "bench")) meshwire::app::useHugePageMalloc(argv);
-  CLI::App app{"MeshWire: user-steered feature lines on triangle meshes (Yoo & Ha 2005)",
-               "meshwire-cli"};
-  app.set_version_flag("--version", std::string("meshwire-cli ") + MESHWIRE_VERSION);
-  app.require_subcommand(1);
+  const auto app = makeRootApp();
   CommandRunner runner;
-  registerInfo(app, runner);
-  registerFields(app, runner);
-  registerSnap(app, runner);
-  registerTrace(app, runner);
-  registerSample(app, runner);
-  registerBench(app, runner);
-  registerMeasure(app, runner);
-  registerCompare(app, runner);
+  registerInfo(*app, runner, meshwire::vtk::readMeshSummary);
+  registerFields(*app, runner);
+  registerSnap(*app, runner);
+  registerTrace(*app, runner);
+  registerSample(*app, runner);
+  registerBench(*app, runner);
+  registerMeasure(*app, runner);
+  registerCompare(*app, runner);
   try {
-    app.parse(argc, argv);
+    app->parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return app->exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return app->exit(e);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return app->exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints CLI11's message to stderr
+    app->exit(e);  // prints CLI11's message to stderr
     return kUsage;
   }
-  try {
-    const nlohmann::json result = runner();
-    std::cout << result.dump() << std::endl;
-    return kOk;
-  } catch (const CliError& e) {
-    std::cerr << "meshwire-cli: " << e.what() << '\n';
-    return e.code();
-  } catch (const meshwire::core::InvalidArgument& e) {
-    std::cerr << "meshwire-cli: " << e.what() << '\n';
-    return kUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "meshwire-cli: unexpected error: " << e.what() << '\n';
-    return 1;
-  }
+  return runCommand(runner);
 }

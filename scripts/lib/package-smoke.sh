@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The installed package without the checkout: builds the .deb, unpacks it into a scratch root
 # (dpkg-deb -x), hides the checkout and build tree behind empty mounts, and runs the installed
-# meshwire-cli, the Python module (from the scratch root) and meshwire --screenshot (Xvfb).
+# meshwire-cli (the launcher and the full binary it execs), the Python module (from the scratch
+# root) and meshwire --screenshot (Xvfb).
 source "$(dirname "$0")/common.sh"
 deb=$("$MESHWIRE_ROOT/scripts/package")
 scratch=$(mktemp -d /tmp/meshwire-package.XXXXXX)
@@ -25,7 +26,13 @@ unshare --mount env ROOT="$root" WORK="$scratch" CHECKOUT="$MESHWIRE_ROOT" BUILD
   cd "$WORK"
   cli="$ROOT/usr/bin/meshwire-cli"
   "$cli" --version | grep -q "^meshwire-cli "
+  # bin/meshwire-cli is the VTK-free launcher; it execs lib/meshwire/meshwire-cli-full for
+  # everything but `info` on the native formats, so both must be installed and find each other.
+  [ -x "$ROOT/usr/lib/meshwire/meshwire-cli-full" ]
+  if ldd "$cli" | grep libvtk; then echo "the installed launcher loads VTK"; exit 1; fi
+  "$cli" --help | grep -q "^  trace "
   "$cli" sample crease-block -o block.off --resolution 8 >/dev/null
+  "$cli" info block.off | /usr/bin/python3 -c "import json, sys; j = json.load(sys.stdin); assert j[\"vertices\"] > 0, j"
   "$cli" trace block.off --seeds 0,40 -o feature.vtp | /usr/bin/python3 -c "import json, sys; j = json.load(sys.stdin); assert j[\"length\"] > 0, j"
   "$cli" measure block.off feature.vtp >/dev/null
   [ -s "$ROOT/usr/share/man/man1/meshwire-cli.1.gz" ]

@@ -49,10 +49,14 @@ std::string cliScratch(const std::string& name) {
 }
 
 CliRun runCli(const std::vector<std::string>& args) {
+  return runExecutable(MESHWIRE_CLI_PATH, args);
+}
+
+CliRun runExecutable(const std::string& executable, const std::vector<std::string>& args) {
   static int counter = 0;
   const std::string base = cliScratch("run") + "/" + std::to_string(++counter);
   const std::string outPath = base + ".out", errPath = base + ".err";
-  std::vector<std::string> argv{MESHWIRE_CLI_PATH};
+  std::vector<std::string> argv{executable};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargv;
   for (auto& a : argv) cargv.push_back(a.data());

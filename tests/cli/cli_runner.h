@@ -13,7 +13,10 @@ struct CliRun {
   long peakRssKb = 0;    // the child's maximum resident set size
 };
 
+// Runs meshwire-cli (the launcher users run) with these arguments.
 CliRun runCli(const std::vector<std::string>& args);
+// Runs any executable (argv[0] = its path) the same way.
+CliRun runExecutable(const std::string& executable, const std::vector<std::string>& args);
 
 // A fresh scratch directory for one test (under the build tree's temp dir).
 std::string cliScratch(const std::string& name);
