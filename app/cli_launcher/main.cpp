@@ -1,6 +1,6 @@
-// meshwire-cli, the executable users run: it links no VTK (83 shared libraries, ~60 ms to map
-// per start), serves `info` on the formats core reads natively, and execs meshwire-cli-full for
-// everything else, with the same argv, so every answer is the full binary's own.
+// meshwire-cli, the executable users run: it links no VTK (the full binary's 83 shared objects
+// cost 130-190 ms a start here), serves `info` on the formats core reads natively, and execs
+// meshwire-cli-full for everything else with the same argv, so every other answer is its own.
 #include <unistd.h>
 
 #include <cerrno>
