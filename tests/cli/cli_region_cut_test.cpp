@@ -133,7 +133,8 @@ class CliRegionCut : public testing::Test {
     mesh_ = writeBytes(dir_ + "/plane.off", gridOff(points_));
     // A pentagon of interior vertices around the centre vertex (6, 6).
     for (auto [i, j] : {std::pair{3, 3}, {9, 3}, {10, 8}, {6, 10}, {2, 8}}) {
-      seeds_ += (seeds_.empty() ? "" : ",") + std::to_string(vertexId(i, j));
+      if (!seeds_.empty()) seeds_ += ',';  // (a ternary "" / "," here trips GCC 12's -Wrestrict)
+      seeds_ += std::to_string(vertexId(i, j));
       pentagon_.push_back(points_[vertexId(i, j)]);
     }
   }
