@@ -39,7 +39,8 @@ class NeighbourTally {
     int asB;  // faces (v, *, x): edge x -> v runs along the face
   };
 
-  // Tallies v's neighbours from its faces[0, count), into `neighbours` (in no fixed order).
+  // Tallies v's neighbours from its faces[0, count), into `neighbours` (in increasing order
+  // for a closed fan, in no fixed order otherwise).
   void build(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
     aOf_.resize(count);
     bOf_.resize(count);
@@ -50,10 +51,11 @@ class NeighbourTally {
       bOf_[i] = t[(c + 2) % 3];
     }
     neighbours.clear();
-    if (count <= kPairwise)
-      tallyPairwise(count);
-    else
+    if (count <= kPairwise) {
+      if (!tallyClosedFan(count)) tallyPairwise(count);
+    } else {
       tallySorted(count);
+    }
   }
 
   std::vector<Neighbour> neighbours;
@@ -65,6 +67,20 @@ class NeighbourTally {
     int found = 0;
     for (int i = 0; i < count; ++i) found += keys[i] == x;
     return found;
+  }
+
+  // The common case on a scan, a closed consistently oriented fan: every neighbour follows v
+  // in one face and precedes it in another, so the sorted a's equal the sorted b's and none
+  // repeats. Two sorts of six ids instead of the pairwise counts; false if the fan is not so.
+  bool tallyClosedFan(int count) {
+    sortedA_.assign(aOf_.begin(), aOf_.end());
+    sortedB_.assign(bOf_.begin(), bOf_.end());
+    sortSmall(sortedA_.data(), sortedA_.data() + count);
+    sortSmall(sortedB_.data(), sortedB_.data() + count);
+    for (int i = 0; i < count; ++i)
+      if (sortedA_[i] != sortedB_[i] || (i > 0 && sortedA_[i] == sortedA_[i - 1])) return false;
+    for (int i = 0; i < count; ++i) neighbours.push_back({sortedA_[i], 1, 1});
+    return true;
   }
 
   void tallyPairwise(int count) {
@@ -93,7 +109,7 @@ class NeighbourTally {
     }
   }
 
-  std::vector<int> aOf_, bOf_;
+  std::vector<int> aOf_, bOf_, sortedA_, sortedB_;
   std::vector<uint64_t> keys_;
 };
 
