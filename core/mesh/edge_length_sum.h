@@ -27,6 +27,7 @@ inline double upperEdgeLengthSum(const std::vector<Vec3>& points, int u, const i
 
 // Sorts a vertex's few upper neighbours (six or so on a scan, where insertion sort wins).
 inline void sortSmall(int* begin, int* end) {
+  if (end - begin < 2) return;  // also an empty vector's null data(): no offset from it
   if (end - begin > 16) {
     std::sort(begin, end);
     return;
