@@ -44,7 +44,7 @@ double normalCurvature(const Mesh& mesh, RingNormals& ring, VertexId v) {
   for (int i = 0; i < k; ++i) {
     if (!mesh.ringFaceLinked(v, i) || k < 2) continue;
     const Vec3& a = normals[i];
-    const Vec3& b = normals[(i + 1) % k];
+    const Vec3& b = normals[i + 1 == k ? 0 : i + 1];  // no division: this loop is hot
     if (a.isZero() || b.isZero()) continue;  // a degenerate face has no direction to compare
     double d = a.dot(b);
     if (!orientable) d = std::abs(d);
@@ -265,14 +265,16 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
         // first skips most of the edge searches.
         const EdgeId first = mesh.edgeBegin(v);
         const int valence = mesh.valence(v);
+        // The wraps are compares, not modulos: two integer divisions a face were a fifth of
+        // this pass.
         for (int i = 0; i < k; ++i) {
           if (!mesh.ringFaceLinked(v, i)) continue;
           const Triangle& t = mesh.triangle(faces[i]);
-          const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-          const VertexId b = t[(c + 2) % 3];
-          EdgeId e = first + (i + 1) % valence;
+          const VertexId b = t[0] == v ? t[2] : t[1] == v ? t[0] : t[1];
+          const int next = i + 1;
+          EdgeId e = first + (next < valence ? next : next % valence);
           if (mesh.edgeTarget(e) != b) e = mesh.findEdge(v, b);
-          term[e] = static_cast<float>(faceTerm(normals[i], normals[(i + 1) % k], orientable));
+          term[e] = static_cast<float>(faceTerm(normals[i], normals[next < k ? next : 0], orientable));
         }
         continue;
       }

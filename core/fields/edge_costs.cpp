@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <utility>
@@ -142,15 +143,32 @@ bool isEdgeFamily(CostMode m) {
 
 // The 99th percentile of the positive edge terms (a strided sample of at most 65536): noise
 // spikes and the strongest crease no longer set the scale every other edge is read on.
+// The value is the sample's order statistic at 0.99 (m - 1), as nth_element gives it, found
+// as the smallest of the sample's top 1% kept in a min-heap: one comparison for nearly every
+// element instead of nth_element's partitioning (a serial 0.3 ms at 38k vertices).
 float robustScale(const std::vector<float>& term) {
   const size_t stride = std::max<size_t>(1, term.size() / 65536);
-  std::vector<float> sample;
-  for (size_t e = 0; e < term.size(); e += stride)
-    if (term[e] > 0.0f) sample.push_back(term[e]);
-  if (sample.empty()) return 0.0f;
-  auto at = sample.begin() + static_cast<long>(0.99 * (sample.size() - 1));
-  std::nth_element(sample.begin(), at, sample.end());
-  return *at;
+  size_t count = 0;
+  for (size_t e = 0; e < term.size(); e += stride) count += term[e] > 0.0f;
+  if (count == 0) return 0.0f;
+  const size_t rank = static_cast<size_t>(0.99 * static_cast<double>(count - 1));
+  const size_t top = count - rank;  // sorted ascending, the answer is the smallest of the top
+  std::vector<float> heap;
+  heap.reserve(top);
+  const auto greater = std::greater<float>();
+  for (size_t e = 0; e < term.size(); e += stride) {
+    const float x = term[e];
+    if (!(x > 0.0f)) continue;
+    if (heap.size() < top) {
+      heap.push_back(x);
+      std::push_heap(heap.begin(), heap.end(), greater);
+    } else if (x > heap.front()) {
+      std::pop_heap(heap.begin(), heap.end(), greater);
+      heap.back() = x;
+      std::push_heap(heap.begin(), heap.end(), greater);
+    }
+  }
+  return heap.front();
 }
 
 // Per vertex, the direction across the feature: the principal axis of the spread of the

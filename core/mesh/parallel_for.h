@@ -1,5 +1,5 @@
-// A minimal static-partition parallel loop over std::thread: fields are embarrassingly
-// parallel per vertex and the machine has two cores, so nothing fancier pays off.
+// A static-partition parallel loop: fields are embarrassingly parallel per vertex and the
+// machine has two cores, so nothing fancier than a small pool of persistent workers pays off.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +13,15 @@ namespace meshwire::core {
 // Number of worker threads (hardware concurrency, at least 1; MESHWIRE_THREADS overrides).
 int workerCount();
 
+namespace detail {
+using ChunkJob = void (*)(void* context, int worker);
+// Runs job(context, w) for w in [1, workers) on the pool's persistent threads and
+// job(context, 0) on the caller, and returns when all are done. Returns false without running
+// anything when the pool is taken (another thread's loop, or a loop nested in a pool job) or
+// this process is a fork of the one that started it: the caller then starts threads itself.
+bool runOnWorkerPool(int workers, ChunkJob job, void* context);
+}  // namespace detail
+
 // Calls body(begin, end) on disjoint chunks of [0, n); rethrows the first exception.
 template <typename Body>
 void parallelFor(int n, Body&& body, int minChunk = 4096) {
@@ -21,7 +30,6 @@ void parallelFor(int n, Body&& body, int minChunk = 4096) {
     body(0, n);
     return;
   }
-  std::vector<std::thread> threads;
   std::vector<std::exception_ptr> errors(workers);
   const int chunk = (n + workers - 1) / workers;
   auto run = [&](int w) {
@@ -32,10 +40,15 @@ void parallelFor(int n, Body&& body, int minChunk = 4096) {
       errors[w] = std::current_exception();
     }
   };
-  // The caller takes the first chunk itself: one thread start fewer (~30 us here) per loop.
-  for (int w = 1; w < workers; ++w) threads.emplace_back(run, w);
-  run(0);
-  for (auto& t : threads) t.join();
+  // A thread start and join costs about 60 us on this machine's VM, a tenth of a small mesh's
+  // field pass over its dozen loops: the pool's workers are woken instead.
+  auto job = [](void* context, int w) { (*static_cast<decltype(run)*>(context))(w); };
+  if (!detail::runOnWorkerPool(workers, job, &run)) {
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(run, w);
+    run(0);
+    for (auto& t : threads) t.join();
+  }
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
 }
