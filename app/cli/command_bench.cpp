@@ -228,11 +228,13 @@ nlohmann::json runLoadRows(const BenchArgs& args, ChildSpawner& spawner, Samples
     std::vector<double> info, reader;
     VtkReaderRun anchor;
     for (int i = 0; i < n; ++i) {
+      warmPageCache(file);  // both timed reads start from a warm cache, as the issue measures
       const ChildRun run = spawner.run({cli, "info", file});
       if (run.exitCode != 0)
         throw CliError(
             1, "bench: meshwire-cli info " + file + " exited with " + std::to_string(run.exitCode));
       info.push_back(run.wallMs);
+      warmPageCache(file);
       anchor = timeVtkReader(file);
       reader.push_back(anchor.ms);
     }
