@@ -94,17 +94,20 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
   // times. On a scan-sized mesh they compute each ring's normals as they go (the same bits):
   // the array was 116 MB at 4.8M faces and the peak of a scan's open. Below that size the
   // array is cheap and computing once is faster (at 38k vertices 1.4 -> 3.5 ms for the noise
-  // estimate alone without it), so it is kept for the pass and dropped after.
+  // estimate alone without it), so the first stage that runs builds it for this pass; an empty
+  // span tells the stages to compute ring normals themselves.
   const bool wantBlur = stage >= FieldStage::Blur, wantCosts = stage >= FieldStage::Costs;
-  const bool costWillRun = wantCosts && (!costValid_ || !blurValid_ || !curvatureValid_);
   PhaseTimer phases;
   HugePageVector<Vec3> normals;
-  if (mesh_.triangleCount() <= kFaceNormalArrayMaxFaces && (!curvatureValid_ || costWillRun)) {
-    normals = faceNormalArray(mesh_);
-    phases.mark("fields: face normals");
-  }
+  auto faceNormals = [&]() -> std::span<const Vec3> {
+    if (normals.empty() && mesh_.triangleCount() <= kFaceNormalArrayMaxFaces) {
+      normals = faceNormalArray(mesh_);
+      phases.mark("fields: face normals");
+    }
+    return normals;
+  };
   if (!curvatureValid_) {  // never with an imposed ac: that one stays valid
-    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, normals);
+    fields_.ac = approximateCurvature(mesh_, options_.curvature.kind, faceNormals());
     phases.mark("fields: curvature");
     fields_.snapGuide = snapGuideField(mesh_, fields_.ac);
     phases.mark("fields: snap guide");
@@ -138,7 +141,7 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
   }
   if (!costValid_) {
     storeCosts(fields_,
-               computeEdgeCosts(mesh_, fields_.bac, options_.cost, normals, fields_.colorEdge),
+               computeEdgeCosts(mesh_, fields_.bac, options_.cost, faceNormals(), fields_.colorEdge),
                options_.cost);
     phases.mark("fields: costs");
     ++costRuns_;

@@ -42,22 +42,35 @@ inline void sortSmall(int* begin, int* end) {
   }
 }
 
-// Calls blockSum(vBegin, vEnd) for every block, blocks handed out one at a time across the
-// workers, and adds the blocks' sums in block order. blockSum returns the in-order sum of
-// upperEdgeLengthSum over [vBegin, vEnd).
-template <typename BlockSum>
-double sumEdgeLengthsInBlocks(int vertexCount, BlockSum&& blockSum) {
-  const int blocks = (vertexCount + kEdgeLengthBlock - 1) / kEdgeLengthBlock;
-  std::vector<double> sums(static_cast<size_t>(blocks), 0.0);
+inline int vertexBlockCount(int vertexCount) {
+  return (vertexCount + kEdgeLengthBlock - 1) / kEdgeLengthBlock;
+}
+
+// Calls body(block, vBegin, vEnd) for every block of kEdgeLengthBlock vertices, the blocks
+// handed out one at a time across the workers (a core another process takes for a while delays
+// its current block only, not a fixed half of the mesh); no block is started once stop() holds.
+// The caller keeps each block's results by its index and adds them in block order.
+template <typename Body, typename Stop>
+void forEachVertexBlock(int vertexCount, Body&& body, Stop&& stop) {
+  const int blocks = vertexBlockCount(vertexCount);
   std::atomic<int> next{0};
   parallelFor(
       workerCount(),
       [&](int, int) {
-        for (int b = next++; b < blocks; b = next++)
-          sums[b] =
-              blockSum(b * kEdgeLengthBlock, std::min(vertexCount, (b + 1) * kEdgeLengthBlock));
+        for (int b = next++; b < blocks && !stop(); b = next++)
+          body(b, b * kEdgeLengthBlock, std::min(vertexCount, (b + 1) * kEdgeLengthBlock));
       },
       1);
+}
+
+// The blocks' sums, each blockSum(vBegin, vEnd) (the in-order sum of upperEdgeLengthSum over
+// [vBegin, vEnd)), added in block order.
+template <typename BlockSum>
+double sumEdgeLengthsInBlocks(int vertexCount, BlockSum&& blockSum) {
+  std::vector<double> sums(static_cast<size_t>(vertexBlockCount(vertexCount)), 0.0);
+  forEachVertexBlock(
+      vertexCount, [&](int b, int vBegin, int vEnd) { sums[b] = blockSum(vBegin, vEnd); },
+      [] { return false; });
   double total = 0.0;
   for (const double s : sums) total += s;
   return total;

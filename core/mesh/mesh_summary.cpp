@@ -20,7 +20,7 @@ namespace meshwire::core {
 namespace {
 
 // What one block of vertices contributes, summed in block order afterwards.
-struct ChunkFigures {
+struct BlockFigures {
   double lengthSum = 0.0;  // edge_length_sum.h's order within the block
   int directedEdges = 0;
   int boundaryEdges = 0;
@@ -156,47 +156,39 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
   // A manifold edge whose two faces run along it in the same direction means orientation
   // would flip faces (and reorder rings): then only the full build gives the figures.
   std::atomic<bool> inconsistent{false};
-  const int chunks = (n + kEdgeLengthBlock - 1) / kEdgeLengthBlock;
-  std::vector<ChunkFigures> figures(static_cast<size_t>(chunks));
-  // Blocks are handed out one at a time: a core that another process takes for a while
-  // delays its current block only, not a fixed half of the mesh.
-  std::atomic<int> nextChunk{0};
-  parallelFor(
-      workerCount(),
-      [&](int, int) {
+  std::vector<BlockFigures> figures(static_cast<size_t>(vertexBlockCount(n)));
+  forEachVertexBlock(
+      n,
+      [&](int block, int vBegin, int vEnd) {
         NeighbourTally tally;
         std::vector<int> upper;
-        for (int c = nextChunk++; c < chunks && !inconsistent.load(std::memory_order_relaxed);
-             c = nextChunk++) {
-          ChunkFigures& out = figures[c];
-          const int vBegin = c * kEdgeLengthBlock, vEnd = std::min(n, vBegin + kEdgeLengthBlock);
-          for (int v = vBegin; v < vEnd; ++v) {
-            const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
-            if (count == 0) continue;
-            tally.build(v, triangles, vfFaces.data() + begin, count);
-            out.directedEdges += static_cast<int>(tally.neighbours.size());
-            upper.clear();
-            for (const NeighbourTally::Neighbour& x : tally.neighbours) {
-              if (x.vertex < v) continue;  // counted at x
-              const int faces = x.asA + x.asB;
-              if (faces == 1) ++out.boundaryEdges;
-              if (faces > 2) ++out.nonManifoldEdges;
-              if (faces == 2 && x.asA != 1) inconsistent.store(true, std::memory_order_relaxed);
-              upper.push_back(x.vertex);
-              unite(v, x.vertex);
-            }
-            sortSmall(upper.data(), upper.data() + upper.size());
-            out.lengthSum +=
-                upperEdgeLengthSum(points, v, upper.data(), static_cast<int>(upper.size()));
+        BlockFigures& out = figures[block];
+        for (int v = vBegin; v < vEnd; ++v) {
+          const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
+          if (count == 0) continue;
+          tally.build(v, triangles, vfFaces.data() + begin, count);
+          out.directedEdges += static_cast<int>(tally.neighbours.size());
+          upper.clear();
+          for (const NeighbourTally::Neighbour& x : tally.neighbours) {
+            if (x.vertex < v) continue;  // counted at x
+            const int faces = x.asA + x.asB;
+            if (faces == 1) ++out.boundaryEdges;
+            if (faces > 2) ++out.nonManifoldEdges;
+            if (faces == 2 && x.asA != 1) inconsistent.store(true, std::memory_order_relaxed);
+            upper.push_back(x.vertex);
+            unite(v, x.vertex);
           }
+          sortSmall(upper.data(), upper.data() + upper.size());
+          out.lengthSum +=
+              upperEdgeLengthSum(points, v, upper.data(), static_cast<int>(upper.size()));
         }
       },
-      1);
+      [&] { return inconsistent.load(std::memory_order_relaxed); });
   // Summed in block order: the rounding of Mesh's own sum (edge_length_sum.h).
   double lengthSum = 0.0;
   int directedEdges = 0;
   MeshSummary s;
-  for (const ChunkFigures& chunk : figures) {
+  for (const BlockFigures& chunk : figures) {
     lengthSum += chunk.lengthSum;
     directedEdges += chunk.directedEdges;
     s.boundaryEdges += chunk.boundaryEdges;
@@ -217,6 +209,7 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
   s.edges = directedEdges / 2;
   s.meanEdgeLength = directedEdges > 0 ? lengthSum / (directedEdges / 2) : 0.0;
   // A root is its set's smallest vertex (parentOf[root] == root once every union is done).
+  const int chunks = vertexBlockCount(n);
   std::vector<std::pair<int, int>> counts(static_cast<size_t>(chunks));
   parallelFor(
       chunks,
