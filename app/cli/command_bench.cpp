@@ -474,19 +474,42 @@ nlohmann::json runBench(const BenchArgs& args) {
     Stopwatch clock;
     vtkSmartPointer<vtkPolyData> data = vtk::toPolyData(mesh);
     timings["vtk_copy"] = clock.ms();
+    // The target ratios pair each anchor run with a core run just before it: this machine's
+    // speed drifts by a third over the tens of seconds between a stage's own runs and its
+    // anchor's, and a ratio of medians taken that far apart measured the drift. The core run
+    // timed is the second of two, warm as the anchor's runs are warm from each other.
+    std::vector<double> fieldsBeside;
+    auto timeFields = [&] {
+      core::MeshFields paired(mesh, fieldOptions);
+      if (fieldOptions.cost.colorWeight > 0.0) paired.setVertexColors(loaded->vertexColors);
+      Stopwatch clock;
+      paired.update();
+      return clock.ms();
+    };
     ms.clear();
-    for (int i = 0; i < n; ++i) ms.push_back(timeVtkCurvatures(data, true));
+    for (int i = 0; i < n; ++i) {
+      timeFields();
+      fieldsBeside.push_back(timeFields());
+      ms.push_back(timeVtkCurvatures(data, true));
+    }
     anchors["vtkCurvatures_mean"] = samples.add("vtkCurvatures_mean", ms);
+    timings["fields_beside_vtk"] = samples.add("fields_beside_vtk", fieldsBeside);
     ms.clear();
     for (int i = 0; i < n; ++i) ms.push_back(timeVtkCurvatures(data, false));
     anchors["vtkCurvatures_gauss"] = samples.add("vtkCurvatures_gauss", ms);
 
     // VTK weighs edges by length: compare its tree with the core's length-only tree.
-    std::vector<double> cold, warm, pointToPoint;
+    std::vector<double> cold, warm, pointToPoint, treeBeside;
     const int coldRuns = std::min(n, 3);  // each cold run rebuilds VTK's std::map adjacency
     double vtkPathLength = 0.0;
     for (int i = 0; i < coldRuns; ++i) {
       const bool first = i == 0;
+      for (int warmUp = 0; warmUp < 2; ++warmUp) {  // VTK's warm run follows its cold one
+        Stopwatch clock;
+        tree.reset(weights, walk.a);
+        tree.growAll();
+        if (warmUp == 1) treeBeside.push_back(clock.ms());
+      }
       VtkDijkstraRun run = runVtkDijkstra(data, walk.a, walk.b, first);
       cold.push_back(run.fullColdMs);
       warm.push_back(run.fullWarmMs);
@@ -503,6 +526,7 @@ nlohmann::json runBench(const BenchArgs& args) {
       }
     }
     anchors["vtkDijkstra_full"] = samples.add("vtkDijkstra_full", warm);
+    timings["full_tree_beside_vtk"] = samples.add("full_tree_beside_vtk", treeBeside);
     anchors["vtkDijkstra_full_cold"] = samples.add("vtkDijkstra_full_cold", cold);
     anchors["vtkDijkstra_point_to_point"] = samples.add("vtkDijkstra_point_to_point", pointToPoint);
     checks["vtk_point_to_point_length"] = vtkPathLength;
@@ -533,15 +557,17 @@ nlohmann::json runBench(const BenchArgs& args) {
   auto ratio = [&](const nlohmann::json& a, const nlohmann::json& b) {
     return b.get<double>() > 0 ? a.get<double>() / b.get<double>() : 0.0;
   };
-  ratios["fields_vs_vtkCurvatures_mean"] = ratio(timings["fields"], anchors["vtkCurvatures_mean"]);
+  ratios["fields_vs_vtkCurvatures_mean"] =
+      ratio(timings["fields_beside_vtk"], anchors["vtkCurvatures_mean"]);
   ratios["fields_vs_vtkCurvatures_gauss"] =
       ratio(timings["fields"], anchors["vtkCurvatures_gauss"]);
   if (timings.contains("fields_colors"))
     ratios["fields_colors_vs_vtkCurvatures_mean"] =
         ratio(timings["fields_colors"], anchors["vtkCurvatures_mean"]);
-  ratios["full_tree_vs_vtkDijkstra"] = ratio(timings["full_tree"], anchors["vtkDijkstra_full"]);
+  ratios["full_tree_vs_vtkDijkstra"] =
+      ratio(timings["full_tree_beside_vtk"], anchors["vtkDijkstra_full"]);
   ratios["full_tree_vs_vtkDijkstra_cold"] =
-      ratio(timings["full_tree"], anchors["vtkDijkstra_full_cold"]);
+      ratio(timings["full_tree_beside_vtk"], anchors["vtkDijkstra_full_cold"]);
   ratios["full_tree_vs_boost"] = ratio(timings["full_tree"], anchors["boost_dijkstra_full"]);
   if (anchors.contains("pick_bruteforce"))
     ratios["pick_vs_bruteforce"] = ratio(timings["pick_median"], anchors["pick_bruteforce"]);

@@ -113,18 +113,20 @@ def rows_for(r):
         rows.append(("GUI open peak RSS", f"{g['peak_rss_bytes'] / 2**20:,.0f} MiB ({gb:.0f} B/vertex)",
                      "-", "-", "-", "<= 400 B/vertex (issue 13)" if level == 3 else "-",
                      verdict(gb <= 400) if level == 3 else "-"))
+    # The VTK ratios pair each anchor run with a core run just before it (command_bench.cpp).
     f_mean = q["fields_vs_vtkCurvatures_mean"]
-    add("fields", t["fields"], "vtkCurvatures mean", a["vtkCurvatures_mean"], f_mean,
-        "<= 0.5x (issues 2, 6)", f_mean <= 0.5)
+    add("fields", t.get("fields_beside_vtk", t["fields"]), "vtkCurvatures mean",
+        a["vtkCurvatures_mean"], f_mean, "<= 0.5x (issues 2, 6)", f_mean <= 0.5)
     add("fields", t["fields"], "vtkCurvatures Gauss", a["vtkCurvatures_gauss"],
         q["fields_vs_vtkCurvatures_gauss"])
     b = q["full_tree_vs_boost"]
     add("full tree", t["full_tree"], "BGL dijkstra_shortest_paths (CSR, float)",
         a["boost_dijkstra_full"], b, "<= 0.5x (issue 6)", b <= 0.5)
     w = q["full_tree_vs_vtkDijkstra"]
-    add("full tree", t["full_tree"], "vtkDijkstraGraphGeodesicPath warm", a["vtkDijkstra_full"],
+    tree_beside = t.get("full_tree_beside_vtk", t["full_tree"])
+    add("full tree", tree_beside, "vtkDijkstraGraphGeodesicPath warm", a["vtkDijkstra_full"],
         w, "<= 0.1x (issues 3, 6)", w <= 0.1)
-    add("full tree", t["full_tree"], "vtkDijkstraGraphGeodesicPath cold (with adjacency)",
+    add("full tree", tree_beside, "vtkDijkstraGraphGeodesicPath cold (with adjacency)",
         a["vtkDijkstra_full_cold"], q["full_tree_vs_vtkDijkstra_cold"])
     add("point to point", "-", "vtkDijkstraGraphGeodesicPath warm, walk ends",
         a["vtkDijkstra_point_to_point"])
@@ -336,12 +338,16 @@ def write_markdown(results, meta, path, plot_name):
               "merging; vtkXMLPolyDataReader) on the same file, warm page cache; medians of the "
               "repeats.",
               "- **fields**: `core::MeshFields(mesh).update()` with the default options (AC normal, "
-              "normalized blur, default cost), a new `MeshFields` per run.",
+              "normalized blur, default cost), a new `MeshFields` per run. Against vtkCurvatures "
+              "each anchor run is paired with a fields run just before it, and the row shows the "
+              "median of those (this machine's speed drifts over the seconds between a stage and "
+              "its anchor).",
               "- **full tree**: `core::ShortestPathTree` `reset` + `growAll` from the walk's first vertex "
               "on `fields.weight`. BGL: `dijkstra_shortest_paths` on a `compressed_sparse_row_graph` "
               "(32-bit ids) with the same float weights and source (graph built once, not timed). "
               "VTK: `vtkDijkstraGraphGeodesicPath` with `StopWhenEndReached` off on edge lengths "
-              "(its own weights); warm = second run reusing its adjacency, cold = new filter.",
+              "(its own weights); warm = second run reusing its adjacency, cold = new filter; as "
+              "for the fields, each VTK run is paired with a core full tree just before it.",
               "- **livewire hover / livelane update**: a `core::LivePath` started at the walk's first "
               "vertex, `hover()` timed at each vertex of the walk (the length-only path between two "
               "far-apart vertices from a fixed seed, walked back and forth to at least 200 moves); "
