@@ -302,11 +302,12 @@ nlohmann::json runBench(const BenchArgs& args) {
     ms.push_back(clock.ms());
   }
   timings["fields"] = samples.add("fields", ms);
+  // The colour term at the given weight (1 if none), on the mesh's own stroke.
+  core::FieldOptions colorOptions = fieldOptions;
+  if (!(colorOptions.cost.colorWeight > 0.0)) colorOptions.cost.colorWeight = 1.0;
+  const std::vector<std::array<uint8_t, 3>> stroke =
+      args.colors ? core::paintPlaneStroke(mesh, args.seed) : std::vector<std::array<uint8_t, 3>>{};
   if (args.colors) {
-    // The colour term at the given weight (1 if none), on the mesh's own stroke.
-    core::FieldOptions colorOptions = fieldOptions;
-    if (!(colorOptions.cost.colorWeight > 0.0)) colorOptions.cost.colorWeight = 1.0;
-    const std::vector<std::array<uint8_t, 3>> stroke = core::paintPlaneStroke(mesh, args.seed);
     ms.clear();
     for (int i = 0; i < n; ++i) {
       fields.reset();
@@ -478,22 +479,29 @@ nlohmann::json runBench(const BenchArgs& args) {
     // speed drifts by a third over the tens of seconds between a stage's own runs and its
     // anchor's, and a ratio of medians taken that far apart measured the drift. The core run
     // timed is the second of two, warm as the anchor's runs are warm from each other.
-    std::vector<double> fieldsBeside;
-    auto timeFields = [&] {
-      core::MeshFields paired(mesh, fieldOptions);
-      if (fieldOptions.cost.colorWeight > 0.0) paired.setVertexColors(loaded->vertexColors);
+    std::vector<double> fieldsBeside, colorsBeside;
+    auto timeFields = [&](const core::FieldOptions& options,
+                          const std::vector<std::array<uint8_t, 3>>& colors) {
+      core::MeshFields paired(mesh, options);
+      if (options.cost.colorWeight > 0.0) paired.setVertexColors(colors);
       Stopwatch clock;
       paired.update();
       return clock.ms();
     };
     ms.clear();
     for (int i = 0; i < n; ++i) {
-      timeFields();
-      fieldsBeside.push_back(timeFields());
+      timeFields(fieldOptions, loaded->vertexColors);
+      fieldsBeside.push_back(timeFields(fieldOptions, loaded->vertexColors));
+      if (args.colors) {
+        timeFields(colorOptions, stroke);
+        colorsBeside.push_back(timeFields(colorOptions, stroke));
+      }
       ms.push_back(timeVtkCurvatures(data, true));
     }
     anchors["vtkCurvatures_mean"] = samples.add("vtkCurvatures_mean", ms);
     timings["fields_beside_vtk"] = samples.add("fields_beside_vtk", fieldsBeside);
+    if (args.colors)
+      timings["fields_colors_beside_vtk"] = samples.add("fields_colors_beside_vtk", colorsBeside);
     ms.clear();
     for (int i = 0; i < n; ++i) ms.push_back(timeVtkCurvatures(data, false));
     anchors["vtkCurvatures_gauss"] = samples.add("vtkCurvatures_gauss", ms);
@@ -563,7 +571,7 @@ nlohmann::json runBench(const BenchArgs& args) {
       ratio(timings["fields"], anchors["vtkCurvatures_gauss"]);
   if (timings.contains("fields_colors"))
     ratios["fields_colors_vs_vtkCurvatures_mean"] =
-        ratio(timings["fields_colors"], anchors["vtkCurvatures_mean"]);
+        ratio(timings["fields_colors_beside_vtk"], anchors["vtkCurvatures_mean"]);
   ratios["full_tree_vs_vtkDijkstra"] =
       ratio(timings["full_tree_beside_vtk"], anchors["vtkDijkstra_full"]);
   ratios["full_tree_vs_vtkDijkstra_cold"] =

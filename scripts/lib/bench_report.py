@@ -117,6 +117,11 @@ def rows_for(r):
     f_mean = q["fields_vs_vtkCurvatures_mean"]
     add("fields", t.get("fields_beside_vtk", t["fields"]), "vtkCurvatures mean",
         a["vtkCurvatures_mean"], f_mean, "<= 0.5x (issues 2, 6)", f_mean <= 0.5)
+    if "fields_colors_vs_vtkCurvatures_mean" in q:
+        c_mean = q["fields_colors_vs_vtkCurvatures_mean"]
+        add("fields, colour term on (generated stroke)", t["fields_colors_beside_vtk"],
+            "vtkCurvatures mean", a["vtkCurvatures_mean"], c_mean, "<= 0.5x (issue 12)",
+            c_mean <= 0.5)
     add("fields", t["fields"], "vtkCurvatures Gauss", a["vtkCurvatures_gauss"],
         q["fields_vs_vtkCurvatures_gauss"])
     b = q["full_tree_vs_boost"]
@@ -341,7 +346,8 @@ def write_markdown(results, meta, path, plot_name):
               "normalized blur, default cost), a new `MeshFields` per run. Against vtkCurvatures "
               "each anchor run is paired with a fields run just before it, and the row shows the "
               "median of those (this machine's speed drifts over the seconds between a stage and "
-              "its anchor).",
+              "its anchor). **fields, colour term on**: the same with `--color-weight 1` on a "
+              "generated painted stroke (`bench --colors`, `core::paintPlaneStroke`).",
               "- **full tree**: `core::ShortestPathTree` `reset` + `growAll` from the walk's first vertex "
               "on `fields.weight`. BGL: `dijkstra_shortest_paths` on a `compressed_sparse_row_graph` "
               "(32-bit ids) with the same float weights and source (graph built once, not timed). "
