@@ -143,7 +143,7 @@ class OffParser {
       if (k < 3)
         fail("face " + std::to_string(f) + " has " + std::to_string(k) +
              " vertices (at least 3 needed)");
-      if (static_cast<long long>(tokens.size()) < k + 1)
+      if (k > static_cast<long long>(tokens.size()) - 1)  // not k + 1: k may be LLONG_MAX
         fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(k) +
              " vertices");
       polygon.clear();
