@@ -156,6 +156,13 @@ class EdgeWeightDensity final : public CostDensity {
     return 1.0 / (g * g) + lambda_;
   }
 
+  // Smooth clamps g to at most gHi, and 1 / g^2 + lambda falls monotonically in g (also in
+  // floating point), so no rho in the triangle is below this.
+  double rhoLowerBound(const DensityPatch& patch) const override {
+    if (interpolation_ != DensityInterpolation::Smooth || !(patch.gHi > 0.0)) return 0.0;
+    return 1.0 / (patch.gHi * patch.gHi) + lambda_;
+  }
+
   bool pieceDerivatives(const DensityPatch& patch, const Eigen::Vector3d& a,
                         const Eigen::Vector3d& da, const Eigen::Vector3d& b,
                         const Eigen::Vector3d& db, double inverseL,

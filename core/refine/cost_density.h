@@ -64,6 +64,10 @@ class CostDensity {
   virtual double rho(const DensityPatch& patch, const Eigen::Vector3d& barycentric,
                      const Vec3& direction) const = 0;
   virtual bool directed() const { return false; }
+  // A value rho never falls below anywhere in the patch's triangle, for any direction (0 when
+  // the density has no such bound): the Steiner search skips a piece whose cost could not
+  // improve its end even at this density.
+  virtual double rhoLowerBound(const DensityPatch& /*patch*/) const { return 0.0; }
   // F and its derivatives in closed form, with pieceCost's three-point Gauss-Legendre rule;
   // false where the density has no closed form or the piece is too short for it (the caller
   // then uses finite differences).

@@ -45,8 +45,19 @@ std::vector<int> PathRefiner::shortestNodePath(int source, int target,
   // Relaxes every node of band triangle lt from u (barycentric bu, position pu there).
   auto relax = [&](int u, double d, int lt, const Eigen::Vector3d& bu, const Vec3& pu) {
     const DensityPatch& p = patch(lt);
+    // No piece in lt costs less than its length times this: most relaxations fail, and a
+    // piece that cannot beat its end's distance even at the bound is skipped before the
+    // square root and rho. The margin (1e-12 of the end's distance, far above rounding) keeps
+    // every skipped piece one whose full cost would not have improved: the same search.
+    const double bound = inverseL_ * density_.rhoLowerBound(p);
     auto visit = [&](int w, const Eigen::Vector3d& bw, const Vec3& pw) {
       if (w == u || done_[w]) return;
+      const double known = dist_[w];
+      if (known <= d) return;  // rho > 0: no piece lowers d
+      if (bound > 0.0 && known < std::numeric_limits<double>::infinity()) {
+        const double gap = known - d + 1e-12 * known;
+        if ((pw - pu).squaredNorm() * (bound * bound) >= gap * gap) return;
+      }
       double c;
       if (midpoint) {
         const Vec3 delta = pw - pu;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/fields/mesh_fields.h"
@@ -228,6 +229,47 @@ TEST(CostDensity, PieceDerivativesMatchFiniteDifferences) {
       ++checked;
     }
   EXPECT_GT(checked, 10);
+}
+
+// The Steiner search skips pieces by rhoLowerBound: rho must never fall below it anywhere in
+// the triangle, and the bound must be tight where g reaches its clamp (a crease surface).
+TEST(CostDensity, RhoNeverFallsBelowItsLowerBound) {
+  Mesh flat = plane(8, 0.2);
+  MeshGeometry g;
+  for (VertexId v = 0; v < flat.vertexCount(); ++v) {
+    const Vec3 p = flat.point(v);
+    g.points.emplace_back(p.x(), p.y(), 0.3 * std::abs(p.x() - 0.5) + 0.1 * p.y() * p.y());
+  }
+  for (int t = 0; t < flat.triangleCount(); ++t) g.triangles.push_back(flat.triangle(t));
+  const Mesh mesh(std::move(g));
+  MeshFields fields(mesh);
+  const auto density = makeCostDensity(mesh, fields.update(), CostOptions{});
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int tight = 0;
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    DensityPatch patch;
+    density->fill(t, patch);
+    const double bound = density->rhoLowerBound(patch);
+    ASSERT_GT(bound, 0.0);
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 200; ++k) {
+      Eigen::Vector3d b(unit(random), unit(random), unit(random));
+      if (k < 3) b = Eigen::Vector3d::Unit(k);  // the corners too
+      b /= b.sum();
+      const double rho = density->rho(patch, b, Vec3::UnitX());
+      EXPECT_GE(rho, bound) << "triangle " << t;
+      least = std::min(least, rho);
+    }
+    if (least <= 1.01 * bound) ++tight;
+  }
+  // Where g reaches its clamp (the crease's triangles: 11 of 128 here) rho meets the bound.
+  EXPECT_GE(tight, 8);
+  // Densities without a bound say 0, which skips nothing.
+  DensityPatch patch;
+  const auto uniform = makeUniformDensity(mesh);
+  uniform->fill(0, patch);
+  EXPECT_EQ(uniform->rhoLowerBound(patch), 0.0);
 }
 
 TEST(CostDensity, LengthModeIsUniform) {
