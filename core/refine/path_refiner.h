@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -144,6 +145,7 @@ class PathRefiner {
   std::vector<double> dist_;
   std::vector<int> parent_, parentTri_;
   std::vector<uint8_t> done_;
+  std::vector<std::pair<double, int>> heap_;  // the search's frontier, kept between searches
 };
 
 // A whole feature: segments[i] runs from seeds[i] to seeds[i + 1] (closed: the last one back

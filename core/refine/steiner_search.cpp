@@ -2,7 +2,8 @@
 // Maheshwari & Sack 2001): node ids over the band, pieces costed as relaxed (nothing stored).
 #include <algorithm>
 #include <limits>
-#include <queue>
+#include <functional>
+#include <utility>
 
 #include "core/refine/path_refiner.h"
 
@@ -38,10 +39,16 @@ std::vector<int> PathRefiner::shortestNodePath(int source, int target,
   parentTri_.assign(n, -1);
   done_.assign(n, 0);
   const bool midpoint = options_.graphQuadrature == 1;
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  // A min-heap of (distance, node) in a vector kept between searches (no allocation per
+  // segment); popped in that total order, as a priority_queue would.
+  const auto later = std::greater<std::pair<double, int>>();
+  heap_.clear();
+  auto push = [&](double c, int w) {
+    heap_.push_back({c, w});
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  };
   dist_[source] = 0.0;
-  heap.push({0.0, source});
+  push(0.0, source);
   // Relaxes every node of band triangle lt from u (barycentric bu, position pu there).
   auto relax = [&](int u, double d, int lt, const Eigen::Vector3d& bu, const Vec3& pu) {
     const DensityPatch& p = patch(lt);
@@ -71,7 +78,7 @@ std::vector<int> PathRefiner::shortestNodePath(int source, int target,
         dist_[w] = c;
         parent_[w] = u;
         parentTri_[w] = lt;
-        heap.push({c, w});
+        push(c, w);
       }
     };
     const size_t base = static_cast<size_t>(lt) * stride;
@@ -81,9 +88,10 @@ std::vector<int> PathRefiner::shortestNodePath(int source, int target,
       if (freeUsed_[slot] && freeTriangle_[slot] == triangles_[lt])
         visit(freeId(slot), free_[slot].barycentric, free_[slot].position);
   };
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const auto [d, u] = heap_.back();
+    heap_.pop_back();
     if (done_[u]) continue;
     done_[u] = 1;
     if (u == target) break;
