@@ -187,10 +187,9 @@ TEST(CostDensity, EdgeExactIntegratesEveryEdgeToItsWeight) {
     }
 }
 
-// The straightening's Newton step uses the closed-form derivatives of a piece's cost: they
-// must be those of pieceCost itself (central differences of it, on a curved surface with a
-// crease so that g varies and its clamp is hit).
-TEST(CostDensity, PieceDerivativesMatchFiniteDifferences) {
+// A jittered plane bent into a crease along x = 0.5 and curved along y: g varies over it and
+// reaches its clamp on the crease.
+Mesh creasedSurface() {
   Mesh flat = plane(8, 0.2);
   MeshGeometry g;
   for (VertexId v = 0; v < flat.vertexCount(); ++v) {
@@ -198,7 +197,14 @@ TEST(CostDensity, PieceDerivativesMatchFiniteDifferences) {
     g.points.emplace_back(p.x(), p.y(), 0.3 * std::abs(p.x() - 0.5) + 0.1 * p.y() * p.y());
   }
   for (int t = 0; t < flat.triangleCount(); ++t) g.triangles.push_back(flat.triangle(t));
-  const Mesh mesh(std::move(g));
+  return Mesh(std::move(g));
+}
+
+// The straightening's Newton step uses the closed-form derivatives of a piece's cost: they
+// must be those of pieceCost itself (central differences of it, on a curved surface with a
+// crease so that g varies and its clamp is hit).
+TEST(CostDensity, PieceDerivativesMatchFiniteDifferences) {
+  const Mesh mesh = creasedSurface();
   MeshFields fields(mesh);
   const FieldSet& set = fields.update();
   const double inverseL = 1.0 / mesh.meanEdgeLength();
@@ -234,14 +240,7 @@ TEST(CostDensity, PieceDerivativesMatchFiniteDifferences) {
 // The Steiner search skips pieces by rhoLowerBound: rho must never fall below it anywhere in
 // the triangle, and the bound must be tight where g reaches its clamp (a crease surface).
 TEST(CostDensity, RhoNeverFallsBelowItsLowerBound) {
-  Mesh flat = plane(8, 0.2);
-  MeshGeometry g;
-  for (VertexId v = 0; v < flat.vertexCount(); ++v) {
-    const Vec3 p = flat.point(v);
-    g.points.emplace_back(p.x(), p.y(), 0.3 * std::abs(p.x() - 0.5) + 0.1 * p.y() * p.y());
-  }
-  for (int t = 0; t < flat.triangleCount(); ++t) g.triangles.push_back(flat.triangle(t));
-  const Mesh mesh(std::move(g));
+  const Mesh mesh = creasedSurface();
   MeshFields fields(mesh);
   const auto density = makeCostDensity(mesh, fields.update(), CostOptions{});
   std::mt19937 random(5);
