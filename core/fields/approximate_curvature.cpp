@@ -274,7 +274,8 @@ std::vector<float> edgeDihedralTerm(const Mesh& mesh, Normals faceNormals) {
           const int next = i + 1;
           EdgeId e = first + (next < valence ? next : next % valence);
           if (mesh.edgeTarget(e) != b) e = mesh.findEdge(v, b);
-          term[e] = static_cast<float>(faceTerm(normals[i], normals[next < k ? next : 0], orientable));
+          term[e] =
+              static_cast<float>(faceTerm(normals[i], normals[next < k ? next : 0], orientable));
         }
         continue;
       }

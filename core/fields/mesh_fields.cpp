@@ -140,9 +140,10 @@ const FieldSet& MeshFields::update(FieldStage stage, const ProgressCallback& pro
     costValid_ = false;
   }
   if (!costValid_) {
-    storeCosts(fields_,
-               computeEdgeCosts(mesh_, fields_.bac, options_.cost, faceNormals(), fields_.colorEdge),
-               options_.cost);
+    storeCosts(
+        fields_,
+        computeEdgeCosts(mesh_, fields_.bac, options_.cost, faceNormals(), fields_.colorEdge),
+        options_.cost);
     phases.mark("fields: costs");
     ++costRuns_;
     costValid_ = true;

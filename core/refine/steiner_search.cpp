@@ -1,8 +1,8 @@
 // The Steiner graph of a band and Dijkstra in it (ALGORITHMS.md section 8, step 2; Lanthier,
 // Maheshwari & Sack 2001): node ids over the band, pieces costed as relaxed (nothing stored).
 #include <algorithm>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <utility>
 
 #include "core/refine/path_refiner.h"
