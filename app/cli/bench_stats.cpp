@@ -43,19 +43,16 @@ double median(std::vector<double> values) {
   return 0.5 * (lower + upper);
 }
 
-int64_t warmPageCache(const std::string& path) {
+void warmPageCache(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return 0;
+  if (fd < 0) return;
   std::vector<char> buffer(size_t{1} << 20);
-  int64_t total = 0;
   for (;;) {
     const ssize_t got = ::read(fd, buffer.data(), buffer.size());
     if (got < 0 && errno == EINTR) continue;
     if (got <= 0) break;
-    total += got;
   }
   ::close(fd);
-  return total;
 }
 
 double quantile(std::vector<double> values, double p) {

@@ -24,8 +24,8 @@ bool resetPeakRss();
 // Reads the whole file and throws the bytes away, so the next timed read finds it in the page
 // cache. This machine's kernel runs DAMON's pageout scheme, which drops a file's cached pages
 // between the repeats of a load row (fincore showed the 175 MiB VTP gone): a timed run then
-// read from disk and the row's ratio measured the disk. Returns the bytes read.
-int64_t warmPageCache(const std::string& path);
+// read from disk and the row's ratio measured the disk.
+void warmPageCache(const std::string& path);
 
 struct ChildRun {
   int exitCode = -1;        // the child's exit status, or 128 + signal

@@ -209,24 +209,20 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
   s.edges = directedEdges / 2;
   s.meanEdgeLength = directedEdges > 0 ? lengthSum / (directedEdges / 2) : 0.0;
   // A root is its set's smallest vertex (parentOf[root] == root once every union is done).
-  const int chunks = vertexBlockCount(n);
-  std::vector<std::pair<int, int>> counts(static_cast<size_t>(chunks));
-  parallelFor(
-      chunks,
-      [&](int cb, int ce) {
-        for (int c = cb; c < ce; ++c) {
-          int roots = 0, isolated = 0;
-          const int vEnd = std::min(n, (c + 1) * kEdgeLengthBlock);
-          for (int v = c * kEdgeLengthBlock; v < vEnd; ++v) {
-            if (vfOffsets[v + 1] == vfOffsets[v])
-              ++isolated;
-            else if (parentOf[v] == v)
-              ++roots;
-          }
-          counts[c] = {roots, isolated};
+  std::vector<std::pair<int, int>> counts(static_cast<size_t>(vertexBlockCount(n)));
+  forEachVertexBlock(
+      n,
+      [&](int block, int vBegin, int vEnd) {
+        int roots = 0, isolated = 0;
+        for (int v = vBegin; v < vEnd; ++v) {
+          if (vfOffsets[v + 1] == vfOffsets[v])
+            ++isolated;
+          else if (parentOf[v] == v)
+            ++roots;
         }
+        counts[block] = {roots, isolated};
       },
-      1);
+      [] { return false; });
   for (const auto& [roots, isolated] : counts) {
     s.components += roots;
     s.isolatedVertices += isolated;
