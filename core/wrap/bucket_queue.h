@@ -33,7 +33,21 @@ class BucketQueue {
   size_t bucketCount() const { return used_; }
   bool empty(size_t bucket) const { return bucket >= used_ || buckets_[bucket].head < 0; }
 
+  // The common case inline (the bucket exists and its tail chunk has room): one push per
+  // relaxation is the search's most frequent call.
   void push(size_t bucket, QueuedVertex entry) {
+    if (bucket < used_) {
+      const Bucket& b = buckets_[bucket];
+      if (b.tail >= 0 && size_[b.tail] < kChunk) {
+        entries_[static_cast<size_t>(b.tail) * kChunk + size_[b.tail]++] = entry;
+        return;
+      }
+    }
+    pushSlow(bucket, entry);
+  }
+
+ private:
+  [[gnu::noinline]] void pushSlow(size_t bucket, QueuedVertex entry) {
     if (bucket >= used_) {
       if (bucket >= buckets_.size()) buckets_.resize(bucket + 1 + buckets_.size() / 2);
       used_ = bucket + 1;
@@ -50,6 +64,7 @@ class BucketQueue {
     entries_[static_cast<size_t>(b.tail) * kChunk + size_[b.tail]++] = entry;
   }
 
+ public:
   // Calls visit(entry) for every entry of the bucket, in push order. visit may push, to this
   // bucket too: those entries form a new list, left for the next drain. Within a chunk,
   // far(entry) runs kFar entries before visit(entry) and near(entry) kNear before it: a

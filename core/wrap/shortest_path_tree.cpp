@@ -3,6 +3,7 @@
 #include "core/wrap/shortest_path_tree.h"
 
 #include <algorithm>
+#include <bit>
 #include <string>
 
 #include "core/mesh/errors.h"
@@ -117,6 +118,12 @@ float ShortestPathTree::bucketWidth() {
   return width_;
 }
 
+namespace {
+// Distances are finite or +inf and never negative, where a float's bits order as its value:
+// integer compares spare the search the unordered-compare branches of float ones.
+uint32_t bitsOf(float d) { return std::bit_cast<uint32_t>(d); }
+}  // namespace
+
 template <bool kWindowed>
 void ShortestPathTree::relaxInBuckets() {
   const int* offsets = mesh_.edgeOffsets().data();
@@ -138,7 +145,8 @@ void ShortestPathTree::relaxInBuckets() {
           [&](const QueuedVertex& queued) {
             const VertexId u = queued.v;
             Node& nu = nodes[u];
-            if (nu.dist != queued.dist) return;  // stale: queued again with a smaller distance
+            // Stale: queued again since with a smaller distance.
+            if (bitsOf(nu.dist) != bitsOf(queued.dist)) return;
             if (nu.mark != settled) {
               nu.mark = settled;
               settled_.push_back(u);
@@ -148,15 +156,18 @@ void ShortestPathTree::relaxInBuckets() {
               const VertexId v = targets[e];
               Node& nv = nodes[v];
               const float dv = du + w[e];
+              const uint32_t dvBits = bitsOf(dv);
               if (nv.mark >= reached) {
-                if (dv > nv.dist) continue;
-                if (dv == nv.dist) {
+                const uint32_t nvBits = bitsOf(nv.dist);
+                if (dvBits > nvBits) continue;
+                if (dvBits == nvBits) {
                   // A tie: Dijkstra keeps the predecessor it settles first, the one of smallest
                   // (distance, id). A zero step (du == dv) keeps the parent it has: on a plateau
                   // of equal distances that keeps the tree acyclic. The source has no parent.
                   const VertexId p = nv.parent;
-                  if (du == dv || p < 0 || du > nodes[p].dist || (du == nodes[p].dist && u > p))
-                    continue;
+                  if (p < 0) continue;
+                  const uint32_t duBits = bitsOf(du), dpBits = bitsOf(nodes[p].dist);
+                  if (duBits == dvBits || duBits > dpBits || (duBits == dpBits && u > p)) continue;
                   nv.parent = u;
                   continue;
                 }
