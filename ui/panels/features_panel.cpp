@@ -42,11 +42,12 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   region_->setToolTip(tr("Alt+click inside a closed feature selects its region"));
   // Two rows keep the dock narrow, so the view keeps its width.
   auto* buttons = new QGridLayout;
+  // Two columns keep the dock narrow, so the 3D view keeps the window's width.
   buttons->addWidget(delete_, 0, 0);
   buttons->addWidget(reroute_, 0, 1);
-  buttons->addWidget(rerouteAll_, 0, 2);
-  buttons->addWidget(measurements_, 1, 0);
-  buttons->addWidget(region_, 1, 1);
+  buttons->addWidget(rerouteAll_, 1, 0);
+  buttons->addWidget(measurements_, 1, 1);
+  buttons->addWidget(region_, 2, 0, 1, 2);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(table_);

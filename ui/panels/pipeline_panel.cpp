@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -54,13 +55,14 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   sigmaRow->addWidget(sigmaOverride_);
   sigmaRow->addWidget(sigma_);
   form->addRow(tr("Sigma"), sigmaRow);
-  // Table 1, editable: sigma for neighbourhoods of k <= 7, <= 16, <= 36 and more vertices.
-  auto* tableRow = new QHBoxLayout;
+  // Table 1, editable: sigma for neighbourhoods of k <= 7, <= 16, <= 36 and more vertices,
+  // two by two: four in a row made this the panel's widest row and squeezed the 3D view.
+  auto* tableRow = new QGridLayout;
   const char* ranges[4] = {"k<=7", "k<=16", "k<=36", "k>36"};
   for (int i = 0; i < 4; ++i) {
     sigmaTable_[i] = spin(0.001, 1000.0, 0.05, 3);
     sigmaTable_[i]->setToolTip(tr("Table 1 sigma for %1").arg(ranges[i]));
-    tableRow->addWidget(sigmaTable_[i]);
+    tableRow->addWidget(sigmaTable_[i], i / 2, i % 2);
   }
   form->addRow(tr("Table 1"), tableRow);
   threshold_ = spin(0.0, 1.0, 0.05, 3);

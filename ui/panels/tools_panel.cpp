@@ -29,7 +29,7 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
   hops_->setRange(1, 20);
   hops_->setKeyboardTracking(false);
   form->addRow(tr("Hops"), hops_);
-  keepSign_ = new QCheckBox(tr("keep the first seed's kind (groove or ridge)"));
+  keepSign_ = new QCheckBox(tr("as the first seed (groove, ridge)"));
   keepSign_->setToolTip(
       tr("Later seeds of a feature snap to vertices of its first seed's curvature sign "
          "(meshwire-cli trace --snap-keep-sign)"));
@@ -50,7 +50,7 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
   for (auto m : {core::SmoothMode::None, core::SmoothMode::BSpline, core::SmoothMode::SeedSpline})
     smoothing_->addItem(QString::fromStdString(core::smoothModeName(m)), static_cast<int>(m));
   form->addRow(tr("Smoothing"), smoothing_);
-  refine_ = new QCheckBox(tr("refine off the edges (trace --refine feature)"));
+  refine_ = new QCheckBox(tr("cross triangles (--refine)"));
   refine_->setToolTip(
       tr("Committed lines cross triangles along the feature's cost minimum "
          "(ALGORITHMS.md section 8) instead of following mesh edges"));

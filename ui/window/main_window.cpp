@@ -28,6 +28,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUrl>
+#include <algorithm>
 #include <exception>
 
 #include "core/mesh/phase_timer.h"
@@ -134,7 +135,22 @@ void MainWindow::buildDocks() {
       addPanelDock(tr("Log"), QStringLiteral("logDock"), logPanel_, Qt::BottomDockWidgetArea);
   // The view gets the height; the log is a strip a few lines tall.
   resizeDocks({logDock_}, {130}, Qt::Vertical);
-  resizeDocks({pipelineDock_, featuresDock_}, {260, 220}, Qt::Horizontal);
+}
+
+// The side docks' widths are set once the window has its size and the panels their content
+// (set after construction): as wide as their content needs, at most a quarter and a fifth of
+// the window, so the 3D view keeps more than half of it.
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (docksFitted_) return;
+  docksFitted_ = true;
+  auto fit = [](QDockWidget* dock, int most) {
+    const QWidget* content = dock->widget();
+    const int wanted = content ? content->minimumSizeHint().width() : 0;
+    return std::max(std::min(wanted, most), std::min(160, most));
+  };
+  resizeDocks({pipelineDock_, featuresDock_},
+              {fit(pipelineDock_, width() / 4), fit(featuresDock_, width() / 5)}, Qt::Horizontal);
 }
 
 QDockWidget* MainWindow::addPanelDock(const QString& title, const QString& objectName,

@@ -96,10 +96,12 @@ class MainWindow : public QMainWindow {
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void buildMenus();
   void buildDocks();
+  bool docksFitted_ = false;
   QDockWidget* addPanelDock(const QString& title, const QString& objectName, QWidget* content,
                             Qt::DockWidgetArea area);
   void addRecentFile(const QString& path);
