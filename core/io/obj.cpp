@@ -13,6 +13,28 @@
 #include "core/mesh/errors.h"
 
 namespace meshwire::core::io {
+namespace {
+
+// One logical OBJ line: a line whose last non-blank character is a backslash continues on the
+// next one (the format's line continuation). `lineNo` counts physical lines; the logical
+// line is reported by the number of its first.
+bool readLogicalLine(std::istream& in, std::string& line, int& lineNo, int& firstLine) {
+  if (!std::getline(in, line)) return false;
+  firstLine = ++lineNo;
+  std::string more;
+  while (true) {
+    size_t end = line.find_last_not_of(" \t\r");
+    if (end == std::string::npos || line[end] != '\\' || line.find('#') < end) return true;
+    line.resize(end);
+    line += ' ';
+    if (!std::getline(in, more)) return true;
+    ++lineNo;
+    line += more;
+  }
+}
+
+}  // namespace
+
 FileGeometry readObj(const std::string& path) {
   checkReadableFile(path);
   std::ifstream in(path, std::ios::binary);
@@ -32,10 +54,10 @@ FileGeometry readObj(const std::string& path) {
   geometry.points.reserve(static_cast<size_t>(vertexLines));
   std::vector<std::string_view> words;
   std::vector<int> polygon;
-  int lineNo = 0;
+  int lineNo = 0, firstLine = 0;
   bool allColoured = true;
   auto fail = [&](const std::string& what) -> void {
-    throw InvalidMesh(path + ":" + std::to_string(lineNo) + ": " + what);
+    throw InvalidMesh(path + ":" + std::to_string(firstLine) + ": " + what);
   };
   auto parseDouble = [&](std::string_view word) {
     double value = 0;
@@ -44,8 +66,7 @@ FileGeometry readObj(const std::string& path) {
       fail("expected a number, found '" + std::string(word.substr(0, 40)) + "'");
     return value;
   };
-  while (std::getline(in, line)) {
-    ++lineNo;
+  while (readLogicalLine(in, line, lineNo, firstLine)) {
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     splitWords(line, words);
     if (words.empty()) continue;

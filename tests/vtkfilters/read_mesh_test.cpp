@@ -300,6 +300,27 @@ TEST(ReadMesh, ObjNegativeIndicesQuadsAndSlashes) {
   EXPECT_EQ(loaded.mesh.triangleCount(), 2);
 }
 
+// A backslash at the end of a line continues it (the format's line continuation), CRLF
+// included; a backslash inside a comment does not. Errors name the logical line's first line.
+TEST(ReadMesh, ObjLineContinuation) {
+  const std::string path = test::writeFile(
+      "continued.obj",
+      "v 0 0 0\nv 1 \\\r\n 0 0\nv 1 1 0 # not continued \\\nv 0 1 0\nf 1 2 \\\n  3 4\n");
+  const auto loaded = vtk::readMesh(path);
+  ASSERT_EQ(loaded.mesh.vertexCount(), 4);
+  EXPECT_EQ(loaded.mesh.point(*loaded.toVertex(1)), Vec3(1, 0, 0));
+  EXPECT_EQ(loaded.mesh.triangleCount(), 2);
+  const std::string bad =
+      test::writeFile("continued-bad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 \\\n 2 x\n");
+  try {
+    vtk::readMesh(bad);
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InvalidMesh& e) {
+    EXPECT_NE(std::string(e.what()).find(":4: bad vertex reference 'x'"), std::string::npos)
+        << e.what();
+  }
+}
+
 // ---- bad input: each case names the file and the element or line ----
 
 struct BadCase {
