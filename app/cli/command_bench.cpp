@@ -503,8 +503,14 @@ nlohmann::json runBench(const BenchArgs& args) {
     if (args.colors)
       timings["fields_colors_beside_vtk"] = samples.add("fields_colors_beside_vtk", colorsBeside);
     ms.clear();
-    for (int i = 0; i < n; ++i) ms.push_back(timeVtkCurvatures(data, false));
+    std::vector<double> fieldsBesideGauss;
+    for (int i = 0; i < n; ++i) {
+      timeFields(fieldOptions, loaded->vertexColors);
+      fieldsBesideGauss.push_back(timeFields(fieldOptions, loaded->vertexColors));
+      ms.push_back(timeVtkCurvatures(data, false));
+    }
     anchors["vtkCurvatures_gauss"] = samples.add("vtkCurvatures_gauss", ms);
+    timings["fields_beside_gauss"] = samples.add("fields_beside_gauss", fieldsBesideGauss);
 
     // VTK weighs edges by length: compare its tree with the core's length-only tree.
     std::vector<double> cold, warm, pointToPoint, treeBeside;
@@ -568,7 +574,7 @@ nlohmann::json runBench(const BenchArgs& args) {
   ratios["fields_vs_vtkCurvatures_mean"] =
       ratio(timings["fields_beside_vtk"], anchors["vtkCurvatures_mean"]);
   ratios["fields_vs_vtkCurvatures_gauss"] =
-      ratio(timings["fields"], anchors["vtkCurvatures_gauss"]);
+      ratio(timings["fields_beside_gauss"], anchors["vtkCurvatures_gauss"]);
   if (timings.contains("fields_colors"))
     ratios["fields_colors_vs_vtkCurvatures_mean"] =
         ratio(timings["fields_colors_beside_vtk"], anchors["vtkCurvatures_mean"]);

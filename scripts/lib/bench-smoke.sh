@@ -35,8 +35,8 @@ def need(obj, keys, where):
             errors.append(f"{where}.{k} = {v!r}")
 need(r, ["vertices", "triangles", "peak_rss_bytes", "bytes_per_vertex",
          "trace_scissors_peak_rss_bytes"], "bench")
-need(r["timings_ms"], ["load", "fields", "full_tree", "fields_beside_vtk", "full_tree_beside_vtk",
-                       "livewire_hover_median",
+need(r["timings_ms"], ["load", "fields", "full_tree", "fields_beside_vtk", "fields_beside_gauss",
+                       "full_tree_beside_vtk", "livewire_hover_median",
                        "livelane_update_median", "snap_median", "pick_median"], "timings_ms")
 need(r["anchors_ms"], ["vtkCurvatures_mean", "vtkCurvatures_gauss", "vtkDijkstra_full",
                        "vtkDijkstra_full_cold", "vtkDijkstra_point_to_point",

@@ -122,7 +122,7 @@ def rows_for(r):
         add("fields, colour term on (generated stroke)", t["fields_colors_beside_vtk"],
             "vtkCurvatures mean", a["vtkCurvatures_mean"], c_mean, "<= 0.5x (issue 12)",
             c_mean <= 0.5)
-    add("fields", t["fields"], "vtkCurvatures Gauss", a["vtkCurvatures_gauss"],
+    add("fields", t.get("fields_beside_gauss", t["fields"]), "vtkCurvatures Gauss", a["vtkCurvatures_gauss"],
         q["fields_vs_vtkCurvatures_gauss"])
     b = q["full_tree_vs_boost"]
     add("full tree", t["full_tree"], "BGL dijkstra_shortest_paths (CSR, float)",
