@@ -278,6 +278,8 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
         RingFanIndex fan;
         for (int chunk = cb; chunk < ce; ++chunk) {
           const int vBegin = std::min(n, chunk * chunkSize), vEnd = std::min(n, vBegin + chunkSize);
+          // Counted in locals, stored once: neighbouring chunks' counters share a cache line.
+          int chunkBoundary = 0, chunkNonManifold = 0;
           for (int v = vBegin; v < vEnd; ++v) {
             const int begin = ringOffsets_[v], count = ringOffsets_[v + 1] - begin;
             faces.assign(ringFaces_.begin() + begin, ringFaces_.begin() + begin + count);
@@ -347,11 +349,13 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
               const int faces = fan.facesOn(*x);
               edgeFaceCounts_[x - edgeTargets_.data()] = static_cast<uint8_t>(std::min(faces, 255));
               if (v < *x) {
-                if (faces == 1) ++boundaryEdges[chunk];
-                if (faces > 2) ++nonManifoldEdges[chunk];
+                if (faces == 1) ++chunkBoundary;
+                if (faces > 2) ++chunkNonManifold;
               }
             }
           }
+          boundaryEdges[chunk] = chunkBoundary;
+          nonManifoldEdges[chunk] = chunkNonManifold;
         }
       },
       1);

@@ -39,8 +39,7 @@ class NeighbourTally {
     int asB;  // faces (v, *, x): edge x -> v runs along the face
   };
 
-  // Tallies v's neighbours from its faces[0, count), into `neighbours` (in increasing order
-  // for a closed fan, in no fixed order otherwise).
+  // Tallies v's neighbours from its faces[0, count), into `neighbours` (in no fixed order).
   void build(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
     aOf_.resize(count);
     bOf_.resize(count);
@@ -70,16 +69,21 @@ class NeighbourTally {
   }
 
   // The common case on a scan, a closed consistently oriented fan: every neighbour follows v
-  // in one face and precedes it in another, so the sorted a's equal the sorted b's and none
-  // repeats. Two sorts of six ids instead of the pairwise counts; false if the fan is not so.
+  // in one face and precedes it in another, so each a occurs once among the a's and once
+  // among the b's (the b's are then the a's permuted). Counted pairwise, with no sort and no
+  // copy: rings hold about six faces. False if the fan is not so.
   bool tallyClosedFan(int count) {
-    sortedA_.assign(aOf_.begin(), aOf_.end());
-    sortedB_.assign(bOf_.begin(), bOf_.end());
-    sortSmall(sortedA_.data(), sortedA_.data() + count);
-    sortSmall(sortedB_.data(), sortedB_.data() + count);
-    for (int i = 0; i < count; ++i)
-      if (sortedA_[i] != sortedB_[i] || (i > 0 && sortedA_[i] == sortedA_[i - 1])) return false;
-    for (int i = 0; i < count; ++i) neighbours.push_back({sortedA_[i], 1, 1});
+    const int* a = aOf_.data();
+    const int* b = bOf_.data();
+    for (int i = 0; i < count; ++i) {
+      int inA = 0, inB = 0;
+      for (int j = 0; j < count; ++j) {
+        inA += a[j] == a[i];
+        inB += b[j] == a[i];
+      }
+      if (inA != 1 || inB != 1) return false;
+    }
+    for (int i = 0; i < count; ++i) neighbours.push_back({a[i], 1, 1});
     return true;
   }
 
@@ -109,7 +113,7 @@ class NeighbourTally {
     }
   }
 
-  std::vector<int> aOf_, bOf_, sortedA_, sortedB_;
+  std::vector<int> aOf_, bOf_;
   std::vector<uint64_t> keys_;
 };
 
@@ -162,7 +166,9 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
       [&](int block, int vBegin, int vEnd) {
         NeighbourTally tally;
         std::vector<int> upper;
-        BlockFigures& out = figures[block];
+        // Tallied in a local and stored once: sums kept in the shared array were reloaded
+        // after every vertex's stores (a third of the pass's time).
+        BlockFigures out;
         for (int v = vBegin; v < vEnd; ++v) {
           const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;
           if (count == 0) continue;
@@ -182,6 +188,7 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
           out.lengthSum +=
               upperEdgeLengthSum(points, v, upper.data(), static_cast<int>(upper.size()));
         }
+        figures[block] = out;
       },
       [&] { return inconsistent.load(std::memory_order_relaxed); });
   // Summed in block order: the rounding of Mesh's own sum (edge_length_sum.h).
