@@ -163,6 +163,11 @@ def rows_for(r):
             "<= 1 ms at 4.8M triangles (issue 6)", pk <= 1.0)
     else:
         add("pick median", pk, "vtkCellPicker brute force", brute, q.get("pick_vs_bruteforce"))
+    if "refine_200_edges" in t:
+        # Refinement is local: its time follows the feature, not the mesh (issue 11).
+        rf = t["refine_200_edges"]
+        add("refine the walk's first 200 edges", rf,
+            target="<= 5 ms (issue 11)" if level >= 2 else "-", ok=rf <= 5.0 if level >= 2 else None)
     bpv = r["bytes_per_vertex"]
     rows.append(("bench peak RSS, core part", f"{r['peak_rss_bytes'] / 2**20:,.0f} MiB "
                  f"({bpv:.0f} B/vertex)", "-", "-", "-", "-", "-"))
