@@ -1,6 +1,10 @@
 // MeshSession: the mesh, its content hash and its one field cache.
 #include "ui/document/mesh_session.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <vector>
@@ -13,6 +17,9 @@ namespace meshwire::ui {
 namespace {
 
 std::string fileHash(const std::string& path) {
+  // Only a saved session needs the hash: at the lowest priority it waits for idle cores
+  // instead of taking a tenth of a second of CPU from the open's mesh build and fields.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};
   uint64_t h = 1469598103934665603ULL;
