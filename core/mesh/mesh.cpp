@@ -195,6 +195,16 @@ void Mesh::buildAcrossAndValences(const std::vector<int>& vfOffsets,
 // across the edges come from buildAcrossAndValences; the search is one serial pass over them.
 std::vector<uint8_t> Mesh::orientFaces(const std::vector<uint32_t>& across) {
   const int faceCount = triangleCount();
+  // Scans and most files come consistently oriented: no manifold edge is run the same way by
+  // both its faces. Then the search below flips nothing and finds every component orientable,
+  // so it is skipped: serial, it took a tenth of a second at 2.4M vertices with a core idle.
+  const int entries = static_cast<int>(across.size());
+  if (parallelFindFirst(entries, [&](int i) { return across[i] != kNoFace && (across[i] & 1); }) ==
+      entries) {
+    std::vector<uint8_t> all;
+    assignLarge(all, static_cast<size_t>(faceCount), uint8_t{1});
+    return all;
+  }
   std::vector<uint8_t> orientable;
   std::vector<int> faceComponent;
   assignLarge(faceComponent, static_cast<size_t>(faceCount), -1);
