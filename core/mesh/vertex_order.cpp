@@ -23,12 +23,14 @@ uint64_t spreadBits(uint64_t x) {
   return x;
 }
 
-// (Morton key, index) of every point, sorted: each worker sorts a slice, then the slices are
-// merged pairwise (the same order as one sort: the pairs are distinct).
+// (Morton key, index) of every point, sorted. A counting sort by the key's top 16 bits (on
+// every core, the key computed again where it is placed rather than kept in a second array),
+// then each bucket sorted on its own: the order of one sort of the pairs (they are distinct).
+// The merge of the 2.4M bunny's points took 99-112 ms sorting halves and merging them, 69-77
+// ms so. A cloud that fills one bucket (a far outlier) sorts it on one core.
 std::vector<std::pair<uint64_t, int>> sortedMortonKeys(const std::vector<Vec3>& points) {
   const int n = static_cast<int>(points.size());
   std::vector<std::pair<uint64_t, int>> keys;
-  assignLarge(keys, points.size());
   if (n == 0) return keys;
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) {
@@ -37,28 +39,30 @@ std::vector<std::pair<uint64_t, int>> sortedMortonKeys(const std::vector<Vec3>& 
   }
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   const double scale = double((1 << 21) - 1) / extent;
-  parallelFor(n, [&](int b, int e) {
-    for (int i = b; i < e; ++i) {
-      const Vec3 q = (points[i] - lo) * scale;
-      keys[i] = {spreadBits(uint64_t(q.x())) | spreadBits(uint64_t(q.y())) << 1 |
-                     spreadBits(uint64_t(q.z())) << 2,
-                 i};
-    }
-  });
-  const int parts = std::max(1, std::min(workerCount(), n / 65536));
-  std::vector<int> bounds(static_cast<size_t>(parts) + 1);
-  for (int p = 0; p <= parts; ++p) bounds[p] = static_cast<int>(int64_t{n} * p / parts);
+  auto keyOf = [&](int i) {
+    const Vec3 q = (points[i] - lo) * scale;
+    return spreadBits(uint64_t(q.x())) | spreadBits(uint64_t(q.y())) << 1 |
+           spreadBits(uint64_t(q.z())) << 2;
+  };
+  constexpr int kTopBits = 16, kShift = 63 - kTopBits;
+  const std::vector<int> offsets = stableBucketSort(
+      n, 1 << kTopBits, [&](int i, auto&& emit) { emit(static_cast<int>(keyOf(i) >> kShift)); },
+      [&](size_t total) { assignLarge(keys, total); },
+      [&](int i, int slot) {
+        keys[slot] = {keyOf(i), i};
+      });
+  // Buckets in runs of about equal size, one run a task: a mesh fills few of the buckets.
+  const int runs = std::max(1, std::min(4 * workerCount(), n / 65536));
+  std::vector<int> runStart(static_cast<size_t>(runs) + 1, 1 << kTopBits);
+  for (int b = 0, r = 0; b <= (1 << kTopBits) && r <= runs; ++b)
+    while (r <= runs && int64_t{offsets[b]} * runs >= int64_t{n} * r) runStart[r++] = b;
   parallelFor(
-      parts,
-      [&](int b, int e) {
-        for (int p = b; p < e; ++p)
-          std::sort(keys.begin() + bounds[p], keys.begin() + bounds[p + 1]);
+      runs,
+      [&](int rb, int re) {
+        for (int b = runStart[rb]; b < runStart[re]; ++b)
+          std::sort(keys.begin() + offsets[b], keys.begin() + offsets[b + 1]);
       },
       1);
-  for (int width = 1; width < parts; width *= 2)
-    for (int p = 0; p + width < parts; p += 2 * width)
-      std::inplace_merge(keys.begin() + bounds[p], keys.begin() + bounds[p + width],
-                         keys.begin() + bounds[std::min(parts, p + 2 * width)]);
   return keys;
 }
 
@@ -76,7 +80,7 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
 }
 
 MergedOrder mergeInMortonOrder(const std::vector<Vec3>& points) {
-  const std::vector<std::pair<uint64_t, int>> keys = sortedMortonKeys(points);
+  std::vector<std::pair<uint64_t, int>> keys = sortedMortonKeys(points);
   const size_t n = points.size();
   MergedOrder out;
   assignLarge(out.vertexOfPoint, n);
@@ -132,6 +136,9 @@ MergedOrder mergeInMortonOrder(const std::vector<Vec3>& points) {
       }
     }
   }
+  // The keys go before the points are allocated, so the points can take their pages: on this
+  // VM a load's untouched pages cost it more time than its sorting (README, Performance).
+  std::vector<std::pair<uint64_t, int>>().swap(keys);
   firstOfVertex.resize(static_cast<size_t>(vertices));
   assignLarge(out.points, static_cast<size_t>(vertices));
   assignLarge(out.firstPointOfVertex, static_cast<size_t>(vertices));
