@@ -145,11 +145,14 @@ void GridCellLocator::loadCell(vtkIdType cellId, vtkGenericCell* cell) const {
 }
 
 void GridCellLocator::binRange(const double bounds[6], int lo[3], int hi[3]) const {
+  // Clamped before the cast (which then truncates a non-negative value, as floor would): no
+  // floor call, and no undefined cast of a far point's huge bin index.
   for (int i = 0; i < 3; ++i) {
-    const double a = (bounds[2 * i] - binTol_ - origin_[i]) / binSize_[i];
-    const double b = (bounds[2 * i + 1] + binTol_ - origin_[i]) / binSize_[i];
-    lo[i] = std::clamp(static_cast<int>(std::floor(a)), 0, divisions_[i] - 1);
-    hi[i] = std::clamp(static_cast<int>(std::floor(b)), 0, divisions_[i] - 1);
+    const double last = divisions_[i] - 1;
+    const double a = (bounds[2 * i] - binTol_ - origin_[i]) * inverseBinSize_[i];
+    const double b = (bounds[2 * i + 1] + binTol_ - origin_[i]) * inverseBinSize_[i];
+    lo[i] = static_cast<int>(std::clamp(a, 0.0, last));
+    hi[i] = static_cast<int>(std::clamp(b, 0.0, last));
   }
 }
 
@@ -182,6 +185,7 @@ void GridCellLocator::build() {
     const double e = flat ? largest * 1e-6 : extent[i];
     origin_[i] = bounds[2 * i] - (flat ? e / 2 : 0.0);
     binSize_[i] = e / divisions_[i];
+    inverseBinSize_[i] = 1.0 / binSize_[i];
   }
   binTol_ = 0.01 * std::sqrt(binSize_[0] * binSize_[0] + binSize_[1] * binSize_[1] +
                              binSize_[2] * binSize_[2]);

@@ -64,6 +64,8 @@ class GridCellLocator : public vtkAbstractCellLocator {
 
   double origin_[3]{};
   double binSize_[3]{1.0, 1.0, 1.0};
+  double inverseBinSize_[3]{1.0, 1.0,
+                            1.0};  // multiplied, not divided: the build bins 4.8M cells twice
   double binTol_ = 0.0;
   int divisions_[3]{1, 1, 1};
   std::vector<int64_t> binStart_;  // bins + 1 entries into cells_
