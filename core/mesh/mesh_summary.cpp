@@ -166,8 +166,9 @@ MeshSummary summarizeMesh(MeshGeometry geometry) {
       [&](int block, int vBegin, int vEnd) {
         NeighbourTally tally;
         std::vector<int> upper;
-        // Tallied in a local and stored once: sums kept in the shared array were reloaded
-        // after every vertex's stores (a third of the pass's time).
+        // Tallied in a local and stored once: the blocks are handed out one at a time, so the
+        // two threads work on neighbouring blocks, whose entries share a cache line (written
+        // there for every vertex, the pass took twice as long).
         BlockFigures out;
         for (int v = vBegin; v < vEnd; ++v) {
           const int begin = vfOffsets[v], count = vfOffsets[v + 1] - begin;

@@ -46,25 +46,6 @@ class BucketQueue {
     pushSlow(bucket, entry);
   }
 
- private:
-  [[gnu::noinline]] void pushSlow(size_t bucket, QueuedVertex entry) {
-    if (bucket >= used_) {
-      if (bucket >= buckets_.size()) buckets_.resize(bucket + 1 + buckets_.size() / 2);
-      used_ = bucket + 1;
-    }
-    Bucket& b = buckets_[bucket];
-    if (b.tail < 0 || size_[b.tail] == kChunk) {
-      const int c = takeChunk();
-      if (b.tail < 0)
-        b.head = c;
-      else
-        next_[b.tail] = c;
-      b.tail = c;
-    }
-    entries_[static_cast<size_t>(b.tail) * kChunk + size_[b.tail]++] = entry;
-  }
-
- public:
   // Calls visit(entry) for every entry of the bucket, in push order. visit may push, to this
   // bucket too: those entries form a new list, left for the next drain. Within a chunk,
   // far(entry) runs kFar entries before visit(entry) and near(entry) kNear before it: a
@@ -92,6 +73,24 @@ class BucketQueue {
   }
 
  private:
+  // A push that opens a bucket or a chunk, out of line so push itself stays small.
+  [[gnu::noinline]] void pushSlow(size_t bucket, QueuedVertex entry) {
+    if (bucket >= used_) {
+      if (bucket >= buckets_.size()) buckets_.resize(bucket + 1 + buckets_.size() / 2);
+      used_ = bucket + 1;
+    }
+    Bucket& b = buckets_[bucket];
+    if (b.tail < 0 || size_[b.tail] == kChunk) {
+      const int c = takeChunk();
+      if (b.tail < 0)
+        b.head = c;
+      else
+        next_[b.tail] = c;
+      b.tail = c;
+    }
+    entries_[static_cast<size_t>(b.tail) * kChunk + size_[b.tail]++] = entry;
+  }
+
   struct Bucket {
     int head = -1;
     int tail = -1;
