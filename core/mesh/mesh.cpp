@@ -297,6 +297,18 @@ void Mesh::buildRings(std::vector<int>&& vfOffsets, std::vector<int>&& vfFaces) 
             VertexId* const ring = edgeTargets_.data() + edgeOffsets_[v];
             VertexId* ringEnd = ring;
             fan.build(v, triangles_, faces.data(), count);
+            if (fan.closedFanOrder(order)) {
+              // The walk below on such a fan: the neighbours are the faces' a's in ring order,
+              // every face linked to the next, every edge on two faces (a third of the build).
+              for (int t = 0; t < count; ++t) {
+                ring[t] = fan.a(order[t]);
+                ringFaces_[begin + t] = faces[order[t]];
+                ringLinked_[begin + t] = 1;
+              }
+              std::fill(edgeFaceCounts_.data() + edgeOffsets_[v],
+                        edgeFaceCounts_.data() + edgeOffsets_[v] + count, uint8_t{2});
+              continue;
+            }
             bool nonManifold = false, boundary = false;
             used.assign(count, 0);
             order.clear();

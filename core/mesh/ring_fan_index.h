@@ -49,6 +49,34 @@ class RingFanIndex {
   // such face index, -1 if none.
   int withA(int key, int& first) const { return matches(aOf_, byA_, key, first); }
   int withB(int key, int& first) const { return matches(bOf_, byB_, key, first); }
+  // Whether the ring is one closed, consistently oriented fan with distinct corners (every
+  // interior vertex of a scan): each a is the a of one face and the b of another, and
+  // following each face to the one whose a is its b goes round all of them. `order` is then
+  // that walk from face 0, the order the general ring walk finds too.
+  bool closedFanOrder(std::vector<int>& order) const {
+    const int k = count();
+    if (k < 3 || !small_) return false;
+    const int* a = aOf_.data();
+    const int* b = bOf_.data();
+    for (int i = 0; i < k; ++i) {
+      int inA = 0, inB = 0;
+      for (int j = 0; j < k; ++j) {
+        inA += a[j] == a[i];
+        inB += b[j] == a[i];
+      }
+      if (inA != 1 || inB != 1) return false;
+    }
+    // The b's are now the a's permuted: every face has exactly one successor.
+    order.clear();
+    int i = 0;
+    do {
+      order.push_back(i);
+      int next = 0;
+      while (a[next] != b[i]) ++next;
+      i = next;
+    } while (i != 0);
+    return static_cast<int>(order.size()) == k;  // shorter: fans joined at v (non-manifold)
+  }
   // How many ring faces have x as a corner: the faces on edge v -> x.
   int facesOn(int x) const {
     int faces = 0;
