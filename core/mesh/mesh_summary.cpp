@@ -69,21 +69,10 @@ class NeighbourTally {
   }
 
   // The common case on a scan, a closed consistently oriented fan: every neighbour follows v
-  // in one face and precedes it in another, so each a occurs once among the a's and once
-  // among the b's (the b's are then the a's permuted). Counted pairwise, with no sort and no
-  // copy: rings hold about six faces. False if the fan is not so.
+  // in one face and precedes it in another. False if the fan is not so.
   bool tallyClosedFan(int count) {
-    const int* a = aOf_.data();
-    const int* b = bOf_.data();
-    for (int i = 0; i < count; ++i) {
-      int inA = 0, inB = 0;
-      for (int j = 0; j < count; ++j) {
-        inA += a[j] == a[i];
-        inB += b[j] == a[i];
-      }
-      if (inA != 1 || inB != 1) return false;
-    }
-    for (int i = 0; i < count; ++i) neighbours.push_back({a[i], 1, 1});
+    if (!cornersCloseAFan(aOf_.data(), bOf_.data(), count)) return false;
+    for (int i = 0; i < count; ++i) neighbours.push_back({aOf_[i], 1, 1});
     return true;
   }
 

@@ -15,6 +15,21 @@ inline int cornerOf(const Triangle& t, int v) {
   return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
 }
 
+// Whether faces (v, a[i], b[i]), i < k, make one closed, consistently oriented fan's corners:
+// each a occurs once among the a's and once among the b's (the b's are then the a's
+// permuted). Counted pairwise, with no sort and no copy: rings of scans hold about six faces.
+inline bool cornersCloseAFan(const int* a, const int* b, int k) {
+  for (int i = 0; i < k; ++i) {
+    int inA = 0, inB = 0;
+    for (int j = 0; j < k; ++j) {
+      inA += a[j] == a[i];
+      inB += b[j] == a[i];
+    }
+    if (inA != 1 || inB != 1) return false;
+  }
+  return true;
+}
+
 // One thread's scratch, reused vertex after vertex: every face i of the ring runs v -> a(i) ->
 // b(i). Rings of scans hold about six faces, where a linear scan beats sorting them; larger
 // ones (fans of a cone's apex) are looked up in sorted copies.
@@ -58,15 +73,8 @@ class RingFanIndex {
     if (k < 3 || !small_) return false;
     const int* a = aOf_.data();
     const int* b = bOf_.data();
-    for (int i = 0; i < k; ++i) {
-      int inA = 0, inB = 0;
-      for (int j = 0; j < k; ++j) {
-        inA += a[j] == a[i];
-        inB += b[j] == a[i];
-      }
-      if (inA != 1 || inB != 1) return false;
-    }
-    // The b's are now the a's permuted: every face has exactly one successor.
+    if (!cornersCloseAFan(a, b, k)) return false;
+    // The b's are the a's permuted: every face has exactly one successor.
     order.clear();
     int i = 0;
     do {
