@@ -40,9 +40,8 @@ FeaturesPanel::FeaturesPanel(Document* document, QWidget* parent)
   colorByBac_->setToolTip(tr("Colour each committed line by the blurred curvature along it"));
   region_ = new QPushButton(tr("Export region..."));
   region_->setToolTip(tr("Alt+click inside a closed feature selects its region"));
-  // Two rows keep the dock narrow, so the view keeps its width.
-  auto* buttons = new QGridLayout;
   // Two columns keep the dock narrow, so the 3D view keeps the window's width.
+  auto* buttons = new QGridLayout;
   buttons->addWidget(delete_, 0, 0);
   buttons->addWidget(reroute_, 0, 1);
   buttons->addWidget(rerouteAll_, 1, 0);
