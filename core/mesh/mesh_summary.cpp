@@ -41,14 +41,7 @@ class NeighbourTally {
 
   // Tallies v's neighbours from its faces[0, count), into `neighbours` (in no fixed order).
   void build(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
-    aOf_.resize(count);
-    bOf_.resize(count);
-    for (int i = 0; i < count; ++i) {
-      const Triangle& t = triangles[faces[i]];
-      const int c = cornerOf(t, v);
-      aOf_[i] = t[(c + 1) % 3];
-      bOf_[i] = t[(c + 2) % 3];
-    }
+    fanCorners(v, triangles, faces, count, aOf_, bOf_);
     neighbours.clear();
     if (count <= kPairwise) {
       if (!tallyClosedFan(count)) tallyPairwise(count);

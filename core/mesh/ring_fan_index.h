@@ -15,6 +15,19 @@ inline int cornerOf(const Triangle& t, int v) {
   return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
 }
 
+// The corners that follow v in each of faces[0, count): face i runs v -> a[i] -> b[i].
+inline void fanCorners(int v, const std::vector<Triangle>& triangles, const int* faces, int count,
+                       std::vector<int>& a, std::vector<int>& b) {
+  a.resize(count);
+  b.resize(count);
+  for (int i = 0; i < count; ++i) {
+    const Triangle& t = triangles[faces[i]];
+    const int c = cornerOf(t, v);
+    a[i] = t[(c + 1) % 3];
+    b[i] = t[(c + 2) % 3];
+  }
+}
+
 // Whether faces (v, a[i], b[i]), i < k, make one closed, consistently oriented fan's corners:
 // each a occurs once among the a's and once among the b's (the b's are then the a's
 // permuted). Counted pairwise, with no sort and no copy: rings of scans hold about six faces.
@@ -37,14 +50,7 @@ class RingFanIndex {
  public:
   // faces[0, count) are the triangles around v.
   void build(int v, const std::vector<Triangle>& triangles, const int* faces, int count) {
-    aOf_.resize(count);
-    bOf_.resize(count);
-    for (int i = 0; i < count; ++i) {
-      const Triangle& t = triangles[faces[i]];
-      const int c = cornerOf(t, v);
-      aOf_[i] = t[(c + 1) % 3];
-      bOf_[i] = t[(c + 2) % 3];
-    }
+    fanCorners(v, triangles, faces, count, aOf_, bOf_);
     small_ = count <= 16;
     if (small_) return;
     byA_.resize(count);
