@@ -79,13 +79,18 @@ nlohmann::json runOpenBench(ui::AppController& controller, const QString& path,
     out["error"] = "a bench vertex is out of range";
     return out;
   }
+  const double beforeSeed = since();
   doc.hover(*seed);
   if (!doc.placeSeed()) {
     out["error"] = "placing the seed failed: " + doc.lastError();
     return out;
   }
+  const double seedPlaced = since();
   const ui::Hover& hover = doc.hover(*target);
   const double firstHover = since();
+  // The seed's part (its hover and the shortest-path tree it grows) and the hover's own.
+  out["seed_ms"] = seedPlaced - beforeSeed;
+  out["hover_ms"] = firstHover - seedPlaced;
   out["first_hover_ms"] = firstHover;
   out["open_to_first_hover_ms"] = firstHover - beforeOpen;
   out["path_vertices"] = hover.livePath.size();

@@ -329,6 +329,14 @@ def write_markdown(results, meta, path, plot_name):
                   f"{m['core_peak_rss_bytes'] / 2**20:.0f} MiB "
                   f"({m['core_attributable_bytes_per_vertex']:.0f} B/vertex above the baseline), "
                   f"with the VTK anchors {m['process_peak_rss_bytes'] / 2**20:.0f} MiB."]
+        gui = r.get("gui_open")
+        if gui and "hover_ms" in gui:
+            lines += ["", "GUI open, medians from process start: read and shown "
+                      f"{gui['opened_ms']:,.0f} ms, first frame {gui['first_frame_ms']:,.0f} ms, "
+                      f"fields and locator ready {gui['fields_ready_ms']:,.0f} ms, then the seed "
+                      f"{gui['seed_ms']:,.0f} ms and the first hover {gui['hover_ms']:,.0f} ms "
+                      "(livewire grows the seed's tree up to the hovered vertex); CPU time of "
+                      f"every thread to the first hover {gui.get('cpu_to_first_hover_ms', 0):,.0f} ms."]
     g = growth_rows(results)
     if g:
         lines += ["", "## Growth", "",
@@ -392,6 +400,11 @@ def merge_gui_open(target, runs):
     for key in ("open_to_first_hover_ms", "first_frame_ms", "fields_ready_ms", "peak_rss_bytes",
                 "peak_rss_bytes_per_vertex"):
         gui[key] = statistics.median(s[key] for s in samples)
+    # Where the time goes (the runs' own clock from process start): read and shown, the first
+    # frame, the fields, the first hover's tree.
+    for key in ("opened_ms", "seed_ms", "hover_ms"):
+        if all(key in s for s in samples):
+            gui[key] = statistics.median(s[key] for s in samples)
     # The CPU time (every thread): what the wall time would be on two quiet cores, roughly.
     if all("cpu_to_first_hover_ms" in s for s in samples):
         gui["cpu_to_first_hover_ms"] = statistics.median(s["cpu_to_first_hover_ms"] for s in samples)
