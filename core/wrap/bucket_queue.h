@@ -46,6 +46,15 @@ class BucketQueue {
     pushSlow(bucket, entry);
   }
 
+  // Calls f(entry) for every entry still queued in the buckets after `bucket`, leaving them
+  // queued (a search stopped there hands its frontier on).
+  template <typename F>
+  void forEachAfter(size_t bucket, F&& f) const {
+    for (size_t b = bucket + 1; b < used_; ++b)
+      for (int c = buckets_[b].head; c >= 0; c = next_[c])
+        for (int i = 0; i < size_[c]; ++i) f(entries_[static_cast<size_t>(c) * kChunk + i]);
+  }
+
   // Calls visit(entry) for every entry of the bucket, in push order. visit may push, to this
   // bucket too: those entries form a new list, left for the next drain. Within a chunk,
   // far(entry) runs kFar entries before visit(entry) and near(entry) kNear before it: a

@@ -11,7 +11,10 @@
 namespace meshwire::core {
 
 ShortestPathTree::ShortestPathTree(const Mesh& mesh)
-    : mesh_(mesh), nodes_(static_cast<size_t>(mesh.vertexCount()), Node{kInfinity, 0u, -1}) {}
+    : mesh_(mesh),
+      nodes_(static_cast<size_t>(mesh.vertexCount()), Node{kInfinity, 0u, -1}),
+      bucketSwitch_(
+          std::max<size_t>(size_t{1} << 16, static_cast<size_t>(mesh.vertexCount()) / 32)) {}
 
 void ShortestPathTree::reset(std::span<const float> weights, VertexId source,
                              std::optional<SphereWindow> window) {
@@ -21,21 +24,26 @@ void ShortestPathTree::reset(std::span<const float> weights, VertexId source,
     throw InvalidArgument("shortest path weights: " + std::to_string(weights.size()) +
                           " values for " + std::to_string(mesh_.directedEdgeCount()) +
                           " directed edges");
+  weights_ = weights;
+  window_ = window;
+  source_ = source;
+  switched_ = false;
+  restartFromSource();
+}
+
+void ShortestPathTree::restartFromSource() {
   if (generation_ >= 0x7ffffffeu) {
     // Stamps would wrap: the one O(V) clear every two billion searches.
     for (Node& n : nodes_) n.mark = 0;
     generation_ = 0;
   }
   ++generation_;
-  weights_ = weights;
-  window_ = window;
-  source_ = source;
   heap_.clear();
   settled_.clear();
   lastPath_.clear();
   pathQueries_ = 0;
-  nodes_[source] = Node{0.0f, reachedMark(), -1};
-  heap_.push(0.0f, source);
+  nodes_[source_] = Node{0.0f, reachedMark(), -1};
+  heap_.push(0.0f, source_);
 }
 
 bool ShortestPathTree::insideWindow(VertexId v) const {
@@ -60,7 +68,7 @@ bool ShortestPathTree::entersOnFirstReach(VertexId v) const {
 }
 
 template <bool kWindowed>
-void ShortestPathTree::grow(VertexId target) {
+void ShortestPathTree::grow(VertexId target, size_t settleLimit) {
   const int* offsets = mesh_.edgeOffsets().data();
   const VertexId* targets = mesh_.edgeTargets().data();
   const float* w = weights_.data();
@@ -85,7 +93,7 @@ void ShortestPathTree::grow(VertexId target) {
       nv = Node{dv, reached, u};
       heap_.push(dv, v);
     }
-    if (u == target) return;
+    if (u == target || settled_.size() >= settleLimit) return;
   }
 }
 
@@ -125,7 +133,7 @@ uint32_t bitsOf(float d) { return std::bit_cast<uint32_t>(d); }
 }  // namespace
 
 template <bool kWindowed>
-void ShortestPathTree::relaxInBuckets() {
+void ShortestPathTree::relaxInBuckets(VertexId target) {
   const int* offsets = mesh_.edgeOffsets().data();
   const VertexId* targets = mesh_.edgeTargets().data();
   const float* w = weights_.data();
@@ -138,7 +146,20 @@ void ShortestPathTree::relaxInBuckets() {
   buckets_.clear();
   heap_.clear();  // the source's entry: the buckets take over
   buckets_.push(0, {source_, 0.0f});
+  drainedEarly_.clear();
+  size_t targetBucket = SIZE_MAX;
+  // settled_'s size when buckets current - 2, current - 1 and current began.
+  size_t twoBack = 0, oneBack = 0, now = 0;
   for (size_t current = 0; current < buckets_.bucketCount(); ++current) {
+    twoBack = oneBack;
+    oneBack = now;
+    now = settled_.size();
+    // Two whole buckets past the target's, every vertex drained before them is final (the
+    // frontier lies at least a bucket further); those two are checked in stopInBuckets.
+    if (targetBucket != SIZE_MAX && current >= targetBucket + 3) {
+      stopInBuckets(current - 1, twoBack);
+      return;
+    }
     while (!buckets_.empty(current)) {
       buckets_.drain(
           current,
@@ -150,6 +171,12 @@ void ShortestPathTree::relaxInBuckets() {
             if (nu.mark != settled) {
               nu.mark = settled;
               settled_.push_back(u);
+              if (target >= 0) {
+                if (u == target && targetBucket == SIZE_MAX) targetBucket = current;
+                // Queued nearer than its distance (the clamp below): not final when stopped.
+                if (queued.dist * inverseWidth >= static_cast<float>(current + 2))
+                  drainedEarly_.push_back(u);
+              }
             }
             const float du = queued.dist;
             for (int e = offsets[u], end = offsets[u + 1]; e < end; ++e) {
@@ -202,6 +229,60 @@ void ShortestPathTree::relaxInBuckets() {
   }
 }
 
+// The bounded bucketed search stops after bucket `current`: the entries queued beyond it
+// are Dijkstra's frontier. Every vertex settled at a distance below the frontier's least is
+// final (any later relaxation starts at the frontier, and weights are non-negative); the
+// others, at most the last two buckets' and the early drains, go back to the frontier.
+void ShortestPathTree::stopInBuckets(size_t current, size_t tailStart) {
+  const uint32_t reached = reachedMark(), settled = settledMark();
+  uint32_t leastBits = bitsOf(kInfinity);
+  buckets_.forEachAfter(current, [&](const QueuedVertex& q) {
+    Node& n = nodes_[q.v];
+    if (bitsOf(n.dist) != bitsOf(q.dist)) return;  // stale
+    heap_.push(q.dist, q.v);
+    leastBits = std::min(leastBits, bitsOf(q.dist));
+  });
+  auto unsettle = [&](VertexId v) {
+    Node& n = nodes_[v];
+    if (n.mark != settled || bitsOf(n.dist) < leastBits) return false;
+    n.mark = reached;
+    heap_.push(n.dist, v);  // a second entry if it was queued too: Dijkstra skips the stale one
+    return true;
+  };
+  bool early = false;
+  for (VertexId v : drainedEarly_) early = unsettle(v) || early;
+  size_t keep = tailStart;
+  for (size_t i = tailStart; i < settled_.size(); ++i)
+    if (nodes_[settled_[i]].mark == settled && !unsettle(settled_[i]))
+      settled_[keep++] = settled_[i];
+  settled_.resize(keep);
+  if (early)
+    settled_.erase(std::remove_if(settled_.begin(), settled_.end(),
+                                  [&](VertexId v) { return nodes_[v].mark != settled; }),
+                   settled_.end());
+}
+
+bool ShortestPathTree::weightsPositive() const {
+  for (float w : weights_)
+    if (!(w > 0.0f)) return false;
+  return true;
+}
+
+template <bool kWindowed>
+void ShortestPathTree::growToward(VertexId target) {
+  if (!switched_ && bucketSwitch_ > 0) {
+    grow<kWindowed>(target, settled_.size() + bucketSwitch_);
+    if (isSettled(target) || heap_.empty()) return;
+    switched_ = true;
+    if (weightsPositive()) {
+      restartFromSource();
+      relaxInBuckets<kWindowed>(target);
+      if (isSettled(target)) return;  // else Dijkstra goes on from the frontier it left
+    }
+  }
+  grow<kWindowed>(target);
+}
+
 void ShortestPathTree::growAll() {
   if (source_ < 0) return;
   // Fresh from reset(): no prefix order to keep, so the faster search builds the whole tree.
@@ -221,9 +302,9 @@ bool ShortestPathTree::growUntilSettled(VertexId target) {
   if (source_ < 0 || target < 0 || target >= mesh_.vertexCount()) return false;
   if (isSettled(target)) return true;
   if (window_)
-    grow<true>(target);
+    growToward<true>(target);
   else
-    grow<false>(target);
+    growToward<false>(target);
   return isSettled(target);
 }
 

@@ -2,6 +2,7 @@
 // full trees (scissors), on-the-fly growth that resumes (livewire), sphere windows (livelane).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -57,7 +58,17 @@ class ShortestPathTree {
   void growAll();
   // Settles vertices until `target` is settled or nothing is left; returns isSettled(target).
   // Resumes where the previous call stopped; costs nothing if the target is already settled.
+  // Dijkstra first; a search from a fresh reset() that settles bucketSwitch() vertices
+  // without reaching the target starts again as the bucketed search, bounded to the
+  // target's distance (a far first hover: about 2.4x faster on the 2.4M bunny), and resumes
+  // as Dijkstra from its frontier after that. Only where every weight is positive: there the
+  // two searches give the same distances and parents, so the switch changes no path (on
+  // zero-weight plateaus they may not, and Dijkstra keeps the search).
   bool growUntilSettled(VertexId target);
+  // Vertices Dijkstra settles in one search before it switches (0: never). Default: the
+  // larger of 65,536 and a 32nd of the mesh, which small meshes never reach.
+  void setBucketSwitch(size_t settledVertices) { bucketSwitch_ = settledVertices; }
+  size_t bucketSwitch() const { return bucketSwitch_; }
 
   VertexId source() const { return source_; }
   bool hasSource() const { return source_ >= 0; }
@@ -86,10 +97,19 @@ class ShortestPathTree {
   };
   uint32_t reachedMark() const { return 2 * generation_; }
   uint32_t settledMark() const { return 2 * generation_ + 1; }
+  // Dijkstra until `target` is settled, the heap is empty or `settleLimit` vertices are.
   template <bool kWindowed>
-  void grow(VertexId target);
+  void grow(VertexId target, size_t settleLimit = SIZE_MAX);
   template <bool kWindowed>
-  void relaxInBuckets();
+  void growToward(VertexId target);
+  // Delta-stepping from the source; with a target, it stops two buckets after the target's
+  // and hands the frontier to the heap (stopInBuckets).
+  template <bool kWindowed>
+  void relaxInBuckets(VertexId target = -1);
+  void stopInBuckets(size_t current, size_t tailStart);
+  bool weightsPositive() const;
+  // A new search from the source with new stamps (reset's and the bucket switch's start).
+  void restartFromSource();
   // Whether a vertex reached for the first time may enter the search (window, blocked).
   template <bool kWindowed>
   bool entersOnFirstReach(VertexId v) const;
@@ -122,6 +142,11 @@ class ShortestPathTree {
   std::span<const uint8_t> blocked_;
   VertexId source_ = -1;
   uint32_t generation_ = 0;
+  size_t bucketSwitch_;
+  bool switched_ = false;  // this search has tried the bucket switch (reset() clears it)
+  // Vertices the bounded bucketed search drained at a distance beyond their bucket (a far
+  // entry clamped nearer): they may not be final where it stops.
+  std::vector<VertexId> drainedEarly_;
 };
 
 }  // namespace meshwire::core

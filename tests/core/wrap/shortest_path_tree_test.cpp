@@ -312,3 +312,142 @@ TEST(ShortestPathTree, RepeatedPathQueriesEqualTheParentWalk) {
 
 }  // namespace
 }  // namespace meshwire::core
+
+namespace meshwire::core {
+namespace {
+
+// Every vertex settled by both trees has the same distance (bit for bit) and parent, and
+// `switched` settled at least what `dijkstra` did.
+void expectAgreeingPrefix(const ShortestPathTree& switched, const ShortestPathTree& dijkstra) {
+  const Mesh& mesh = switched.mesh();
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    if (!dijkstra.isSettled(v)) continue;
+    ASSERT_TRUE(switched.isSettled(v)) << "vertex " << v;
+    ASSERT_EQ(switched.distance(v), dijkstra.distance(v)) << "vertex " << v;
+    ASSERT_EQ(switched.parent(v), dijkstra.parent(v)) << "vertex " << v;
+  }
+  int settled = 0;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) settled += switched.isSettled(v);
+  EXPECT_EQ(static_cast<int>(switched.settledVertices().size()), settled);
+}
+
+// A livewire session on one tree: far and near hovers, then the whole tree. The tree that
+// switches to the bounded bucketed search after `after` settled vertices answers every
+// hover as Dijkstra alone does, and its prefix stays Dijkstra's tree where both settled.
+void expectSwitchChangesNothing(const Mesh& mesh, std::span<const float> w, VertexId source,
+                                size_t after, std::optional<SphereWindow> window = std::nullopt,
+                                std::span<const uint8_t> blocked = {}, bool growsFurther = true) {
+  ShortestPathTree switched(mesh), dijkstra(mesh);
+  switched.setBucketSwitch(after);
+  dijkstra.setBucketSwitch(0);
+  switched.setBlocked(blocked);
+  dijkstra.setBlocked(blocked);
+  switched.reset(w, source, window);
+  dijkstra.reset(w, source, window);
+  std::mt19937 rng(static_cast<uint32_t>(source) + 1);
+  std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
+  bool grewFurther = false;
+  for (int k = 0; k < 40; ++k) {
+    const VertexId t = vertex(rng);
+    const bool found = dijkstra.growUntilSettled(t);
+    ASSERT_EQ(switched.growUntilSettled(t), found) << "hover " << k;
+    if (found) {
+      ASSERT_EQ(switched.pathTo(t), dijkstra.pathTo(t)) << "hover " << k;
+      ASSERT_EQ(switched.distance(t), dijkstra.distance(t)) << "hover " << k;
+    }
+    grewFurther =
+        grewFurther || switched.settledVertices().size() > dijkstra.settledVertices().size();
+    expectAgreeingPrefix(switched, dijkstra);
+  }
+  // The bounded search settles beyond the target (Dijkstra stops at it): it ran. In a small
+  // window it may take in the whole window before it stops.
+  if (growsFurther) EXPECT_TRUE(grewFurther) << "the bucketed search never ran";
+  switched.growAll();
+  dijkstra.growAll();
+  expectSameTree(switched, dijkstra);
+}
+
+TEST(ShortestPathTree, BucketSwitchGivesDijkstrasPathsOnTheMolarsCosts) {
+  const Mesh mesh(generateMolar({.resolution = 60}).geometry);
+  MeshFields fields(mesh);
+  const FieldSet& set = fields.update();
+  for (VertexId source : {0, 1830, mesh.vertexCount() - 1}) {
+    SCOPED_TRACE(source);
+    expectSwitchChangesNothing(mesh, set.weight, source, 50);
+  }
+}
+
+// Small integer weights: many equal distances, so the tie rule (the predecessor of smallest
+// (distance, id)) decides most parents in both searches.
+TEST(ShortestPathTree, BucketSwitchKeepsTheTieRule) {
+  const Mesh mesh(grid(40, 40, true));
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> small(1, 3);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = static_cast<float>(small(rng));
+  for (VertexId source : {0, 820, 1680}) {
+    SCOPED_TRACE(source);
+    expectSwitchChangesNothing(mesh, w, source, 30);
+  }
+}
+
+// Weights of 10^7 are queued far nearer than their distance (the bucket array's clamp): such
+// vertices are drained early and must go back to the frontier where the search stops.
+TEST(ShortestPathTree, BucketSwitchWithFarOutlierWeights) {
+  const Mesh mesh(test::icosphere(1.0, 4));
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> small(1, 3);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (size_t e = 0; e < w.size(); ++e)
+    w[e] = e % 3 == 1 && e % 11 == 5 ? 1.0e7f : static_cast<float>(small(rng));
+  for (VertexId source : {0, 77, 2000}) {
+    SCOPED_TRACE(source);
+    expectSwitchChangesNothing(mesh, w, source, 40);
+  }
+}
+
+TEST(ShortestPathTree, BucketSwitchInsideWindowAndAroundBlockedVertices) {
+  Mesh mesh(grid(30, 30, true));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.1f, 3.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = u(rng);
+  std::vector<uint8_t> blocked(mesh.vertexCount(), 0);
+  for (int j = 0; j < 25; ++j) blocked[31 * j + 15] = 1;
+  const VertexId s = 31 * 10 + 5;
+  expectSwitchChangesNothing(mesh, w, s, 20, SphereWindow{mesh.point(s), 12.0}, blocked, false);
+  expectSwitchChangesNothing(mesh, w, s, 20, std::nullopt, blocked);
+}
+
+// With a zero weight anywhere the search stays Dijkstra (on plateaus the bucketed search
+// may choose other parents): the whole tree is Dijkstra's, parent for parent.
+TEST(ShortestPathTree, NoBucketSwitchWithZeroWeights) {
+  const Mesh mesh(test::icosphere(1.0, 3));
+  std::mt19937 rng(13);
+  std::uniform_int_distribution<int> small(0, 2);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = static_cast<float>(small(rng));
+  ShortestPathTree switched(mesh), dijkstra(mesh);
+  switched.setBucketSwitch(10);
+  dijkstra.setBucketSwitch(0);
+  switched.reset(w, 0);
+  dijkstra.reset(w, 0);
+  const VertexId far = mesh.vertexCount() - 1;
+  ASSERT_TRUE(switched.growUntilSettled(far));
+  ASSERT_TRUE(dijkstra.growUntilSettled(far));
+  ASSERT_EQ(
+      std::vector<VertexId>(switched.settledVertices().begin(), switched.settledVertices().end()),
+      std::vector<VertexId>(dijkstra.settledVertices().begin(), dijkstra.settledVertices().end()));
+  switched.growAll();
+  dijkstra.growAll();
+  expectSameTree(switched, dijkstra);
+}
+
+// The default: a 32nd of the mesh, at least 65,536, which a mesh below that never reaches.
+TEST(ShortestPathTree, BucketSwitchDefault) {
+  const Mesh small(grid(10, 10, true));
+  EXPECT_EQ(ShortestPathTree(small).bucketSwitch(), size_t{1} << 16);
+}
+
+}  // namespace
+}  // namespace meshwire::core
