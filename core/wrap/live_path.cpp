@@ -564,6 +564,9 @@ void LivePath::rebindWeights(std::span<const float> weights) {
   if (static_cast<int>(weights.size()) != mesh_.directedEdgeCount())
     throw InvalidArgument("live path: weights of the wrong size");
   weights_ = weights;  // the same array may hold new values: kept trees are stale
+  for (ShortestPathTree* tree :
+       {&liveTree_, routeTree_.get(), keptTrees_[0].get(), keptTrees_[1].get()})
+    if (tree) tree->forgetWeights();
   forgetKeptTrees();
   rootLiveTree();
 }

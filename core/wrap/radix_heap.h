@@ -2,14 +2,14 @@
 // patterns of non-negative float distances, popping in (distance, vertex id) order.
 #pragma once
 
-#include "core/mesh/mesh_types.h"
-
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "core/mesh/mesh_types.h"
 
 namespace meshwire::core {
 
@@ -40,6 +40,12 @@ class RadixHeap {
     }
     ++size_;
   }
+  // Calls f(distance, v) for every entry, in no order (the heap is left as it is).
+  template <typename F>
+  void forEach(F&& f) const {
+    for (const auto& bucket : buckets_)
+      for (const auto& [key, v] : bucket) f(std::bit_cast<float>(key), v);
+  }
   // Pops the entry of smallest (distance, id); the heap must not be empty.
   std::pair<float, VertexId> pop() {
     auto& zero = buckets_[0];
@@ -62,7 +68,8 @@ class RadixHeap {
     for (const auto& entry : source) buckets_[bucketOf(entry.first)].push_back(entry);
     source.clear();
     auto& zero = buckets_[0];
-    std::sort(zero.begin(), zero.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::sort(zero.begin(), zero.end(),
+              [](const auto& a, const auto& b) { return a.second > b.second; });
   }
 
   std::array<std::vector<std::pair<uint32_t, VertexId>>, 33> buckets_;

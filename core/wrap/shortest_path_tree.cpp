@@ -28,10 +28,6 @@ void ShortestPathTree::reset(std::span<const float> weights, VertexId source,
   window_ = window;
   source_ = source;
   switched_ = false;
-  restartFromSource();
-}
-
-void ShortestPathTree::restartFromSource() {
   if (generation_ >= 0x7ffffffeu) {
     // Stamps would wrap: the one O(V) clear every two billion searches.
     for (Node& n : nodes_) n.mark = 0;
@@ -133,7 +129,7 @@ uint32_t bitsOf(float d) { return std::bit_cast<uint32_t>(d); }
 }  // namespace
 
 template <bool kWindowed>
-void ShortestPathTree::relaxInBuckets(VertexId target) {
+void ShortestPathTree::relaxInBuckets(VertexId target, bool resume) {
   const int* offsets = mesh_.edgeOffsets().data();
   const VertexId* targets = mesh_.edgeTargets().data();
   const float* w = weights_.data();
@@ -144,12 +140,27 @@ void ShortestPathTree::relaxInBuckets(VertexId target) {
   // label-correcting search, and the clamp keeps a huge weight from sizing the bucket array.
   constexpr float kMaxBucketsAhead = 1 << 20;
   buckets_.clear();
-  heap_.clear();  // the source's entry: the buckets take over
-  buckets_.push(0, {source_, 0.0f});
+  auto queue = [&](const QueuedVertex& entry, size_t current) {
+    const float ahead = entry.dist * inverseWidth - static_cast<float>(current);
+    buckets_.push(current + (ahead <= 0.0f              ? size_t{0}
+                             : ahead < kMaxBucketsAhead ? static_cast<size_t>(ahead)
+                                                        : static_cast<size_t>(kMaxBucketsAhead)),
+                  entry);
+  };
+  if (resume) {
+    // Dijkstra's frontier: its settled vertices are final, every reached one is queued with
+    // its distance (stale entries, and those of settled vertices, are dropped here).
+    heap_.forEach([&](float dist, VertexId v) {
+      if (nodes[v].mark == reached && bitsOf(nodes[v].dist) == bitsOf(dist)) queue({v, dist}, 0);
+    });
+  } else {
+    buckets_.push(0, {source_, 0.0f});
+  }
+  heap_.clear();  // the buckets take over
   drainedEarly_.clear();
   size_t targetBucket = SIZE_MAX;
   // settled_'s size when buckets current - 2, current - 1 and current began.
-  size_t twoBack = 0, oneBack = 0, now = 0;
+  size_t twoBack = settled_.size(), oneBack = twoBack, now = twoBack;
   for (size_t current = 0; current < buckets_.bucketCount(); ++current) {
     twoBack = oneBack;
     oneBack = now;
@@ -205,12 +216,7 @@ void ShortestPathTree::relaxInBuckets(VertexId target) {
               }
               nv.dist = dv;
               nv.parent = u;
-              const float ahead = dv * inverseWidth - static_cast<float>(current);
-              buckets_.push(
-                  current + (ahead <= 0.0f              ? size_t{0}
-                             : ahead < kMaxBucketsAhead ? static_cast<size_t>(ahead)
-                                                        : static_cast<size_t>(kMaxBucketsAhead)),
-                  {v, dv});
+              queue({v, dv}, current);
             }
           },
           // The search waits on memory, not arithmetic, beyond the caches: a vertex's node and
@@ -262,10 +268,13 @@ void ShortestPathTree::stopInBuckets(size_t current, size_t tailStart) {
                    settled_.end());
 }
 
-bool ShortestPathTree::weightsPositive() const {
-  for (float w : weights_)
-    if (!(w > 0.0f)) return false;
-  return true;
+bool ShortestPathTree::weightsPositive() {
+  if (weights_.data() != positiveWeights_ || weights_.size() != positiveWeightCount_) {
+    positive_ = std::all_of(weights_.begin(), weights_.end(), [](float w) { return w > 0.0f; });
+    positiveWeights_ = weights_.data();
+    positiveWeightCount_ = weights_.size();
+  }
+  return positive_;
 }
 
 template <bool kWindowed>
@@ -275,8 +284,7 @@ void ShortestPathTree::growToward(VertexId target) {
     if (isSettled(target) || heap_.empty()) return;
     switched_ = true;
     if (weightsPositive()) {
-      restartFromSource();
-      relaxInBuckets<kWindowed>(target);
+      relaxInBuckets<kWindowed>(target, true);
       if (isSettled(target)) return;  // else Dijkstra goes on from the frontier it left
     }
   }

@@ -58,17 +58,21 @@ class ShortestPathTree {
   void growAll();
   // Settles vertices until `target` is settled or nothing is left; returns isSettled(target).
   // Resumes where the previous call stopped; costs nothing if the target is already settled.
-  // Dijkstra first; a search from a fresh reset() that settles bucketSwitch() vertices
-  // without reaching the target starts again as the bucketed search, bounded to the
-  // target's distance (a far first hover: about 2.4x faster on the 2.4M bunny), and resumes
-  // as Dijkstra from its frontier after that. Only where every weight is positive: there the
-  // two searches give the same distances and parents, so the switch changes no path (on
+  // Dijkstra first; once one call has settled bucketSwitch() vertices without reaching the
+  // target, the search goes on from Dijkstra's frontier as the bucketed search, bounded to
+  // the target's distance (a far first hover: 2.8x faster on the 2.4M bunny), and later calls
+  // resume as Dijkstra from its frontier. Only where every weight is positive: there the two
+  // searches give the same distances and parents, so the switch changes no path (on
   // zero-weight plateaus they may not, and Dijkstra keeps the search).
   bool growUntilSettled(VertexId target);
-  // Vertices Dijkstra settles in one search before it switches (0: never). Default: the
-  // larger of 65,536 and a 32nd of the mesh, which small meshes never reach.
+  // Vertices Dijkstra settles in one call before it switches (0: never). Default: the larger
+  // of 65,536 and a 32nd of the mesh (lower thresholds measured no faster on the bench's
+  // walk of near hovers at 2.4M: 458-464 ms in all, 485-493 ms at 16k and 4k).
   void setBucketSwitch(size_t settledVertices) { bucketSwitch_ = settledVertices; }
   size_t bucketSwitch() const { return bucketSwitch_; }
+  // The weight array given to reset() now holds other values (same storage): what the tree
+  // keeps about it (the bucket width, whether every weight is positive) is read again.
+  void forgetWeights() { widthWeights_ = positiveWeights_ = nullptr; }
 
   VertexId source() const { return source_; }
   bool hasSource() const { return source_ >= 0; }
@@ -102,14 +106,13 @@ class ShortestPathTree {
   void grow(VertexId target, size_t settleLimit = SIZE_MAX);
   template <bool kWindowed>
   void growToward(VertexId target);
-  // Delta-stepping from the source; with a target, it stops two buckets after the target's
-  // and hands the frontier to the heap (stopInBuckets).
+  // Delta-stepping from the source, or (`resume`) from the heap's frontier over the settled
+  // vertices; with a target, it stops two buckets after the target's and hands its frontier
+  // back to the heap (stopInBuckets).
   template <bool kWindowed>
-  void relaxInBuckets(VertexId target = -1);
+  void relaxInBuckets(VertexId target = -1, bool resume = false);
   void stopInBuckets(size_t current, size_t tailStart);
-  bool weightsPositive() const;
-  // A new search from the source with new stamps (reset's and the bucket switch's start).
-  void restartFromSource();
+  bool weightsPositive();
   // Whether a vertex reached for the first time may enter the search (window, blocked).
   template <bool kWindowed>
   bool entersOnFirstReach(VertexId v) const;
@@ -144,6 +147,9 @@ class ShortestPathTree {
   uint32_t generation_ = 0;
   size_t bucketSwitch_;
   bool switched_ = false;  // this search has tried the bucket switch (reset() clears it)
+  const float* positiveWeights_ = nullptr;  // the array weightsPositive() read, and its answer
+  size_t positiveWeightCount_ = 0;
+  bool positive_ = false;
   // Vertices the bounded bucketed search drained at a distance beyond their bucket (a far
   // entry clamped nearer): they may not be final where it stops.
   std::vector<VertexId> drainedEarly_;

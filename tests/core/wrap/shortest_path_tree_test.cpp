@@ -361,7 +361,9 @@ void expectSwitchChangesNothing(const Mesh& mesh, std::span<const float> w, Vert
   }
   // The bounded search settles beyond the target (Dijkstra stops at it): it ran. In a small
   // window it may take in the whole window before it stops.
-  if (growsFurther) EXPECT_TRUE(grewFurther) << "the bucketed search never ran";
+  if (growsFurther) {
+    EXPECT_TRUE(grewFurther) << "the bucketed search never ran";
+  }
   switched.growAll();
   dijkstra.growAll();
   expectSameTree(switched, dijkstra);
@@ -406,6 +408,21 @@ TEST(ShortestPathTree, BucketSwitchWithFarOutlierWeights) {
   }
 }
 
+// Weights spread over six decades: light edges re-scanned inside a bucket, heavy ones queued
+// many buckets ahead, at several switch points.
+TEST(ShortestPathTree, BucketSwitchWithWeightsOverSixDecades) {
+  const Mesh mesh(test::icosphere(1.0, 4));
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<float> exponent(-3.0f, 3.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = std::pow(10.0f, exponent(rng));
+  for (size_t after : {1, 7, 100, 1000})
+    for (VertexId source : {5, 1234}) {
+      SCOPED_TRACE(testing::Message() << "switch after " << after << ", source " << source);
+      expectSwitchChangesNothing(mesh, w, source, after);
+    }
+}
+
 TEST(ShortestPathTree, BucketSwitchInsideWindowAndAroundBlockedVertices) {
   Mesh mesh(grid(30, 30, true));
   std::mt19937 rng(5);
@@ -441,6 +458,30 @@ TEST(ShortestPathTree, NoBucketSwitchWithZeroWeights) {
   switched.growAll();
   dijkstra.growAll();
   expectSameTree(switched, dijkstra);
+}
+
+// Weights rewritten in place (new fields in the same storage): after forgetWeights() the tree
+// reads them again, so zeros written since keep the search Dijkstra's.
+TEST(ShortestPathTree, ForgetWeightsReadsRewrittenWeightsAgain) {
+  const Mesh mesh(test::icosphere(1.0, 3));
+  std::vector<float> w(mesh.directedEdgeCount(), 1.0f);
+  ShortestPathTree tree(mesh), dijkstra(mesh);
+  tree.setBucketSwitch(10);
+  dijkstra.setBucketSwitch(0);
+  const VertexId far = mesh.vertexCount() - 1;
+  tree.reset(w, 0);
+  ASSERT_TRUE(tree.growUntilSettled(far));  // switched: every weight was positive
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> small(0, 2);
+  for (float& x : w) x = static_cast<float>(small(rng));
+  tree.forgetWeights();
+  tree.reset(w, 0);
+  dijkstra.reset(w, 0);
+  ASSERT_TRUE(tree.growUntilSettled(far));
+  ASSERT_TRUE(dijkstra.growUntilSettled(far));
+  EXPECT_EQ(
+      std::vector<VertexId>(tree.settledVertices().begin(), tree.settledVertices().end()),
+      std::vector<VertexId>(dijkstra.settledVertices().begin(), dijkstra.settledVertices().end()));
 }
 
 // The default: a 32nd of the mesh, at least 65,536, which a mesh below that never reaches.
