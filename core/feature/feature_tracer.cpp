@@ -21,7 +21,15 @@ FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRe
                              const TriangleClosestPoint* surface)
     : mesh_(mesh), fields_(fields), request_(std::move(request)), surface_(surface) {}
 
+FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
+                             SurfaceSource surface)
+    : mesh_(mesh),
+      fields_(fields),
+      request_(std::move(request)),
+      surfaceSource_(std::move(surface)) {}
+
 const TriangleClosestPoint& FeatureTracer::surface() {
+  if (!surface_ && surfaceSource_) surface_ = &surfaceSource_();
   if (!surface_) {
     ownSurface_ = std::make_unique<TriangleClosestPoint>(mesh_);
     surface_ = ownSurface_.get();

@@ -2,6 +2,7 @@
 // post-processing (3.4.3) in the order the CLI, the VTK feature-path filter and the GUI share.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -55,10 +56,16 @@ struct TracedFeature {
 // Holds what is built once per mesh (the closest-point hierarchy) across features.
 class FeatureTracer {
  public:
-  // `surface`: a closest-point hierarchy of this mesh to reuse (the GUI session's), else one is
-  // built when smoothing first needs it.
+  // `surface`: a closest-point hierarchy of this mesh to reuse, else one is built when
+  // smoothing first needs it.
   FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
                 const TriangleClosestPoint* surface = nullptr);
+  // `surface` is asked for the hierarchy when smoothing first needs it (the GUI session's,
+  // built on first use: half a second at 603k vertices that a feature without smoothing,
+  // the default, never pays).
+  using SurfaceSource = std::function<const TriangleClosestPoint&()>;
+  FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
+                SurfaceSource surface);
 
   // `vertices`: seeds in order, or the livelane cursor walk when request.cursorMode.
   // trace.found is false (with the reason) when no path exists; throws InvalidArgument on
@@ -91,6 +98,7 @@ class FeatureTracer {
   FeatureRequest request_;
   std::unique_ptr<TriangleClosestPoint> ownSurface_;
   const TriangleClosestPoint* surface_ = nullptr;
+  SurfaceSource surfaceSource_;
   std::unique_ptr<CostDensity> density_;
 };
 

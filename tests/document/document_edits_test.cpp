@@ -52,6 +52,20 @@ class DocumentEdits : public ::testing::Test {
   std::vector<VertexId> seeds_;
 };
 
+// The closest-point hierarchy (half a second at 603k vertices) is built for smoothing only:
+// a refined feature without smoothing, the default, does not wait for it.
+TEST_F(DocumentEdits, CurvesBuildTheSurfaceHierarchyOnlyToSmooth) {
+  traced();
+  ASSERT_NE(document_.featureCurve(0), nullptr);
+  ASSERT_TRUE(document_.featureCurve(0)->refined.has_value());
+  EXPECT_FALSE(document_.session().surfaceBuilt());
+  ui::ToolSettings tools = document_.toolSettings();
+  tools.smoothing = core::SmoothMode::BSpline;
+  document_.setToolSettings(tools);
+  ASSERT_TRUE(document_.smoothedCurve(0).has_value());
+  EXPECT_TRUE(document_.session().surfaceBuilt());
+}
+
 TEST_F(DocumentEdits, CloseWithTwoSeedsIsCoresLoop) {
   ASSERT_TRUE(
       test::traceInDocument(document_, WrapMethod::Livewire, false, true, {seeds_[0], seeds_[2]}));

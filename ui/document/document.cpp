@@ -215,7 +215,10 @@ const core::TracedFeature* Document::featureCurve(int index) const {
     request.smooth.sampleSpacing = tools.sampleSpacing;
     request.refine.mode = tools.refine;
     request.cost = fieldOptions().cost;
-    tracer_ = std::make_unique<core::FeatureTracer>(mesh(), fields(), request, &session_.surface());
+    // The session's closest-point hierarchy, built only if a smoothed curve asks for it.
+    tracer_ = std::make_unique<core::FeatureTracer>(
+        mesh(), fields(), request,
+        [this]() -> const core::TriangleClosestPoint& { return session_.surface(); });
   }
   cache.feature = feature.core();
   cache.valid = true;

@@ -50,6 +50,7 @@ class MeshSession {
   std::shared_ptr<core::MeshFields> sharedFields() const { return meshFields_; }
   // Built at first use, once per mesh.
   const core::TriangleClosestPoint& surface() const;
+  bool surfaceBuilt() const { return surface_ != nullptr; }
 
  private:
   std::shared_ptr<core::LoadedMesh> mesh_;
