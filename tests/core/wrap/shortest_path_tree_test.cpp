@@ -34,6 +34,25 @@ std::vector<float> laneWeights(const Mesh& mesh) {
   });
 }
 
+// Integer weights drawn uniformly from [lo, hi] (ties everywhere; zeros when lo is 0).
+std::vector<float> integerWeights(const Mesh& mesh, uint32_t seed, int lo, int hi) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> draw(lo, hi);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = static_cast<float>(draw(rng));
+  return w;
+}
+
+// Weights of 1-3 with rare ones of 10^7, off the stride (3) of the sample that sets the bucket
+// width, so the width stays about 1 and they land 10^7 buckets ahead (the sums stay exact
+// below 2^24).
+std::vector<float> farOutlierWeights(const Mesh& mesh) {
+  std::vector<float> w = integerWeights(mesh, 11, 1, 3);
+  for (size_t e = 0; e < w.size(); ++e)
+    if (e % 3 == 1 && e % 11 == 5) w[e] = 1.0e7f;
+  return w;
+}
+
 TEST(ShortestPathTree, HandComputedLanePaths) {
   Mesh mesh(grid(4, 4));
   auto w = laneWeights(mesh);
@@ -198,16 +217,11 @@ TEST(ShortestPathTree, WholeTreeEqualsDijkstraOnTheMolarsCosts) {
   }
 }
 
-// Rare weights of 10^7 put entries far beyond the bucket array and exercise its clamp: they
-// sit off the stride (3 here) of the sample that sets the bucket width, so the width stays
-// about 1 and they land 10^7 buckets ahead. The sums stay exact below 2^24.
+// Rare weights of 10^7 (farOutlierWeights) put entries far beyond the bucket array and
+// exercise its clamp.
 TEST(ShortestPathTree, WholeTreeEqualsDijkstraWithFarOutlierWeights) {
   const Mesh mesh(test::icosphere(1.0, 4));
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<int> small(1, 3);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (size_t e = 0; e < w.size(); ++e)
-    w[e] = e % 3 == 1 && e % 11 == 5 ? 1.0e7f : static_cast<float>(small(rng));
+  const std::vector<float> w = farOutlierWeights(mesh);
   ShortestPathTree buckets(mesh), dijkstra(mesh);
   for (VertexId source : {0, 77, 2000}) {
     SCOPED_TRACE(source);
@@ -222,10 +236,7 @@ TEST(ShortestPathTree, WholeTreeEqualsDijkstraWithFarOutlierWeights) {
 // the parents form a shortest-path tree (tight and acyclic) there.
 TEST(ShortestPathTree, WholeTreeOnZeroWeightPlateausIsAShortestPathTree) {
   const Mesh mesh(test::icosphere(1.0, 3));
-  std::mt19937 rng(13);
-  std::uniform_int_distribution<int> small(0, 2);  // a third of the edges weigh nothing
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (float& x : w) x = static_cast<float>(small(rng));
+  const std::vector<float> w = integerWeights(mesh, 13, 0, 2);  // a third weigh nothing
   ShortestPathTree buckets(mesh), dijkstra(mesh);
   for (VertexId source : {0, 77, 500}) {
     SCOPED_TRACE(source);
@@ -245,76 +256,6 @@ TEST(ShortestPathTree, WholeTreeOnZeroWeightPlateausIsAShortestPathTree) {
     }
   }
 }
-
-TEST(ShortestPathTree, WholeTreeEqualsDijkstraInsideWindowAndAroundBlockedVertices) {
-  Mesh mesh(grid(30, 30, true));
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(0.1f, 3.0f);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (float& x : w) x = u(rng);
-  std::vector<uint8_t> blocked(mesh.vertexCount(), 0);
-  for (int j = 0; j < 25; ++j) blocked[31 * j + 15] = 1;  // a wall with a gap at the top
-  const VertexId s = 31 * 10 + 5;
-  const SphereWindow window{mesh.point(s), 12.0};
-  ShortestPathTree buckets(mesh), dijkstra(mesh);
-  buckets.setBlocked(blocked);
-  dijkstra.setBlocked(blocked);
-  buckets.reset(w, s, window);
-  buckets.growAll();
-  growByDijkstra(dijkstra, w, s, window);
-  expectSameTree(buckets, dijkstra);
-  EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));  // on the wall
-  EXPECT_FALSE(buckets.isSettled(31 * 10 + 20));  // beyond the wall: the gap is outside
-  buckets.reset(w, s);
-  buckets.growAll();
-  EXPECT_TRUE(buckets.isSettled(31 * 10 + 20));  // unwindowed, round the wall's end
-  EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));
-}
-
-// pathTo reuses the previous path's prefix; every answer must still be the parent walk.
-TEST(ShortestPathTree, RepeatedPathQueriesEqualTheParentWalk) {
-  const Mesh mesh(grid(25, 25, true));
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<float> u(0.5f, 2.0f);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (float& x : w) x = u(rng);
-  auto parentWalk = [](const ShortestPathTree& tree, VertexId v) {
-    std::vector<VertexId> path;
-    for (VertexId x = v; x >= 0; x = tree.parent(x)) path.insert(path.begin(), x);
-    return path;
-  };
-  ShortestPathTree tree(mesh);
-  std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
-  for (VertexId source : {0, 300, 675}) {
-    tree.reset(w, source);
-    tree.growAll();
-    // A walk of neighbouring cursors (shared prefixes), then random jumps, then repeats.
-    VertexId cursor = vertex(rng);
-    for (int k = 0; k < 300; ++k) {
-      if (k % 50 == 49) {
-        cursor = vertex(rng);
-      } else {
-        const auto ring = mesh.neighbors(cursor);
-        cursor = ring[k % ring.size()];
-      }
-      ASSERT_EQ(tree.pathTo(cursor), parentWalk(tree, cursor)) << "query " << k;
-      ASSERT_EQ(tree.pathTo(cursor), parentWalk(tree, cursor)) << "repeat " << k;
-    }
-    EXPECT_EQ(tree.pathTo(source), std::vector<VertexId>{source});
-  }
-  // A resumed search answers from its growing prefix, and a reset forgets the old tree.
-  tree.reset(w, 600);
-  for (VertexId t : {601, 550, 4, 601, 100}) {
-    ASSERT_TRUE(tree.growUntilSettled(t));
-    ASSERT_EQ(tree.pathTo(t), parentWalk(tree, t));
-  }
-}
-
-}  // namespace
-}  // namespace meshwire::core
-
-namespace meshwire::core {
-namespace {
 
 // Every vertex settled by both trees has the same distance (bit for bit) and parent, and
 // `switched` settled at least what `dijkstra` did.
@@ -369,6 +310,74 @@ void expectSwitchChangesNothing(const Mesh& mesh, std::span<const float> w, Vert
   expectSameTree(switched, dijkstra);
 }
 
+TEST(ShortestPathTree, WholeTreeEqualsDijkstraInsideWindowAndAroundBlockedVertices) {
+  Mesh mesh(grid(30, 30, true));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.1f, 3.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = u(rng);
+  std::vector<uint8_t> blocked(mesh.vertexCount(), 0);
+  for (int j = 0; j < 25; ++j) blocked[31 * j + 15] = 1;  // a wall with a gap at the top
+  const VertexId s = 31 * 10 + 5;
+  const SphereWindow window{mesh.point(s), 12.0};
+  ShortestPathTree buckets(mesh), dijkstra(mesh);
+  buckets.setBlocked(blocked);
+  dijkstra.setBlocked(blocked);
+  buckets.reset(w, s, window);
+  buckets.growAll();
+  growByDijkstra(dijkstra, w, s, window);
+  expectSameTree(buckets, dijkstra);
+  EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));  // on the wall
+  EXPECT_FALSE(buckets.isSettled(31 * 10 + 20));  // beyond the wall: the gap is outside
+  buckets.reset(w, s);
+  buckets.growAll();
+  EXPECT_TRUE(buckets.isSettled(31 * 10 + 20));  // unwindowed, round the wall's end
+  EXPECT_FALSE(buckets.isSettled(31 * 10 + 15));
+  // The bucket switch of growUntilSettled, in the window (which it may take in whole before
+  // it stops) and without it.
+  expectSwitchChangesNothing(mesh, w, s, 20, window, blocked, false);
+  expectSwitchChangesNothing(mesh, w, s, 20, std::nullopt, blocked);
+}
+
+// pathTo reuses the previous path's prefix; every answer must still be the parent walk.
+TEST(ShortestPathTree, RepeatedPathQueriesEqualTheParentWalk) {
+  const Mesh mesh(grid(25, 25, true));
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(0.5f, 2.0f);
+  std::vector<float> w(mesh.directedEdgeCount());
+  for (float& x : w) x = u(rng);
+  auto parentWalk = [](const ShortestPathTree& tree, VertexId v) {
+    std::vector<VertexId> path;
+    for (VertexId x = v; x >= 0; x = tree.parent(x)) path.insert(path.begin(), x);
+    return path;
+  };
+  ShortestPathTree tree(mesh);
+  std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
+  for (VertexId source : {0, 300, 675}) {
+    tree.reset(w, source);
+    tree.growAll();
+    // A walk of neighbouring cursors (shared prefixes), then random jumps, then repeats.
+    VertexId cursor = vertex(rng);
+    for (int k = 0; k < 300; ++k) {
+      if (k % 50 == 49) {
+        cursor = vertex(rng);
+      } else {
+        const auto ring = mesh.neighbors(cursor);
+        cursor = ring[k % ring.size()];
+      }
+      ASSERT_EQ(tree.pathTo(cursor), parentWalk(tree, cursor)) << "query " << k;
+      ASSERT_EQ(tree.pathTo(cursor), parentWalk(tree, cursor)) << "repeat " << k;
+    }
+    EXPECT_EQ(tree.pathTo(source), std::vector<VertexId>{source});
+  }
+  // A resumed search answers from its growing prefix, and a reset forgets the old tree.
+  tree.reset(w, 600);
+  for (VertexId t : {601, 550, 4, 601, 100}) {
+    ASSERT_TRUE(tree.growUntilSettled(t));
+    ASSERT_EQ(tree.pathTo(t), parentWalk(tree, t));
+  }
+}
+
 TEST(ShortestPathTree, BucketSwitchGivesDijkstrasPathsOnTheMolarsCosts) {
   const Mesh mesh(generateMolar({.resolution = 60}).geometry);
   MeshFields fields(mesh);
@@ -383,10 +392,7 @@ TEST(ShortestPathTree, BucketSwitchGivesDijkstrasPathsOnTheMolarsCosts) {
 // (distance, id)) decides most parents in both searches.
 TEST(ShortestPathTree, BucketSwitchKeepsTheTieRule) {
   const Mesh mesh(grid(40, 40, true));
-  std::mt19937 rng(23);
-  std::uniform_int_distribution<int> small(1, 3);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (float& x : w) x = static_cast<float>(small(rng));
+  const std::vector<float> w = integerWeights(mesh, 23, 1, 3);
   for (VertexId source : {0, 820, 1680}) {
     SCOPED_TRACE(source);
     expectSwitchChangesNothing(mesh, w, source, 30);
@@ -397,11 +403,7 @@ TEST(ShortestPathTree, BucketSwitchKeepsTheTieRule) {
 // vertices are drained early and must go back to the frontier where the search stops.
 TEST(ShortestPathTree, BucketSwitchWithFarOutlierWeights) {
   const Mesh mesh(test::icosphere(1.0, 4));
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<int> small(1, 3);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (size_t e = 0; e < w.size(); ++e)
-    w[e] = e % 3 == 1 && e % 11 == 5 ? 1.0e7f : static_cast<float>(small(rng));
+  const std::vector<float> w = farOutlierWeights(mesh);
   for (VertexId source : {0, 77, 2000}) {
     SCOPED_TRACE(source);
     expectSwitchChangesNothing(mesh, w, source, 40);
@@ -423,27 +425,11 @@ TEST(ShortestPathTree, BucketSwitchWithWeightsOverSixDecades) {
     }
 }
 
-TEST(ShortestPathTree, BucketSwitchInsideWindowAndAroundBlockedVertices) {
-  Mesh mesh(grid(30, 30, true));
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(0.1f, 3.0f);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (float& x : w) x = u(rng);
-  std::vector<uint8_t> blocked(mesh.vertexCount(), 0);
-  for (int j = 0; j < 25; ++j) blocked[31 * j + 15] = 1;
-  const VertexId s = 31 * 10 + 5;
-  expectSwitchChangesNothing(mesh, w, s, 20, SphereWindow{mesh.point(s), 12.0}, blocked, false);
-  expectSwitchChangesNothing(mesh, w, s, 20, std::nullopt, blocked);
-}
-
 // With a zero weight anywhere the search stays Dijkstra (on plateaus the bucketed search
 // may choose other parents): the whole tree is Dijkstra's, parent for parent.
 TEST(ShortestPathTree, NoBucketSwitchWithZeroWeights) {
   const Mesh mesh(test::icosphere(1.0, 3));
-  std::mt19937 rng(13);
-  std::uniform_int_distribution<int> small(0, 2);
-  std::vector<float> w(mesh.directedEdgeCount());
-  for (float& x : w) x = static_cast<float>(small(rng));
+  const std::vector<float> w = integerWeights(mesh, 13, 0, 2);
   ShortestPathTree switched(mesh), dijkstra(mesh);
   switched.setBucketSwitch(10);
   dijkstra.setBucketSwitch(0);
