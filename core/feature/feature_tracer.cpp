@@ -19,7 +19,10 @@ double msSince(std::chrono::steady_clock::time_point start) {
 
 FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
                              const TriangleClosestPoint* surface)
-    : mesh_(mesh), fields_(fields), request_(std::move(request)), surface_(surface) {}
+    : FeatureTracer(
+          mesh, fields, std::move(request),
+          surface ? SurfaceSource([surface]() -> const TriangleClosestPoint& { return *surface; })
+                  : SurfaceSource()) {}
 
 FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRequest request,
                              SurfaceSource surface)
@@ -29,8 +32,10 @@ FeatureTracer::FeatureTracer(const Mesh& mesh, const FieldSet& fields, FeatureRe
       surfaceSource_(std::move(surface)) {}
 
 const TriangleClosestPoint& FeatureTracer::surface() {
-  if (!surface_ && surfaceSource_) surface_ = &surfaceSource_();
-  if (!surface_) {
+  if (surface_) return *surface_;
+  if (surfaceSource_) {
+    surface_ = &surfaceSource_();
+  } else {
     ownSurface_ = std::make_unique<TriangleClosestPoint>(mesh_);
     surface_ = ownSurface_.get();
   }

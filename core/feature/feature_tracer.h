@@ -97,8 +97,8 @@ class FeatureTracer {
   const FieldSet& fields_;
   FeatureRequest request_;
   std::unique_ptr<TriangleClosestPoint> ownSurface_;
-  const TriangleClosestPoint* surface_ = nullptr;
   SurfaceSource surfaceSource_;
+  const TriangleClosestPoint* surface_ = nullptr;  // once asked for: the source's or our own
   std::unique_ptr<CostDensity> density_;
 };
 

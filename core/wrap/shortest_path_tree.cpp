@@ -100,8 +100,15 @@ void ShortestPathTree::grow(VertexId target, size_t settleLimit) {
 // light edges few (8.6k re-scans, 1.06M pushes: Dijkstra's own count is 1.05M). A sixteenth
 // of the mean (about the same width on the bunny, whose 10th percentile is 1/18 of the mean)
 // bounds the bucket headers at 8 times the former count when most weights are tiny.
+ShortestPathTree::WeightFacts& ShortestPathTree::weightFacts() {
+  if (weights_.data() != facts_.data || weights_.size() != facts_.count)
+    facts_ = WeightFacts{weights_.data(), weights_.size(), std::nullopt, std::nullopt};
+  return facts_;
+}
+
 float ShortestPathTree::bucketWidth() {
-  if (weights_.data() == widthWeights_ && weights_.size() == widthWeightCount_) return width_;
+  WeightFacts& facts = weightFacts();
+  if (facts.width) return *facts.width;
   const size_t stride = std::max<size_t>(1, weights_.size() / 4096);
   sample_.clear();
   double sum = 0.0;
@@ -116,10 +123,8 @@ float ShortestPathTree::bucketWidth() {
     std::nth_element(sample_.begin(), at, sample_.end());
     width = std::max<double>(*at, sum / static_cast<double>(sample_.size()) / 16.0);
   }
-  width_ = width > 1e-30 && width < 1e30 ? static_cast<float>(width) : 1.0f;
-  widthWeights_ = weights_.data();
-  widthWeightCount_ = weights_.size();
-  return width_;
+  facts.width = width > 1e-30 && width < 1e30 ? static_cast<float>(width) : 1.0f;
+  return *facts.width;
 }
 
 namespace {
@@ -269,12 +274,11 @@ void ShortestPathTree::stopInBuckets(size_t current, size_t tailStart) {
 }
 
 bool ShortestPathTree::weightsPositive() {
-  if (weights_.data() != positiveWeights_ || weights_.size() != positiveWeightCount_) {
-    positive_ = std::all_of(weights_.begin(), weights_.end(), [](float w) { return w > 0.0f; });
-    positiveWeights_ = weights_.data();
-    positiveWeightCount_ = weights_.size();
-  }
-  return positive_;
+  WeightFacts& facts = weightFacts();
+  if (!facts.positive)
+    facts.positive =
+        std::all_of(weights_.begin(), weights_.end(), [](float w) { return w > 0.0f; });
+  return *facts.positive;
 }
 
 template <bool kWindowed>

@@ -72,7 +72,7 @@ class ShortestPathTree {
   size_t bucketSwitch() const { return bucketSwitch_; }
   // The weight array given to reset() now holds other values (same storage): what the tree
   // keeps about it (the bucket width, whether every weight is positive) is read again.
-  void forgetWeights() { widthWeights_ = positiveWeights_ = nullptr; }
+  void forgetWeights() { facts_ = WeightFacts{}; }
 
   VertexId source() const { return source_; }
   bool hasSource() const { return source_ >= 0; }
@@ -127,8 +127,6 @@ class ShortestPathTree {
   std::vector<VertexId> settled_;
   // Delta-stepping's buckets, by absolute index floor(distance / width).
   BucketQueue buckets_;
-  // The bucket width belongs to one weight array: a stale width only costs time, never
-  // correctness, so it is recomputed only when the array itself changes.
   // pathTo's memory of the last path: pathPosition_[x] is x's index in lastPath_ when
   // lastPath_ holds x there (entries are checked, never cleared). Allocated at the second
   // query on one tree, so one-off paths (the CLI's trace) do not pay 4 bytes a vertex.
@@ -136,9 +134,17 @@ class ShortestPathTree {
   mutable std::vector<uint32_t> pathPosition_;
   mutable std::vector<VertexId> climb_;
   mutable int pathQueries_ = 0;
-  const float* widthWeights_ = nullptr;
-  size_t widthWeightCount_ = 0;
-  float width_ = 1.0f;
+  // What the tree has read off one weight array, each when first needed: the bucket width
+  // (stale, it would only cost time) and whether every weight is positive (the bucket
+  // switch's condition). Dropped when reset() gets another array, or by forgetWeights().
+  struct WeightFacts {
+    const float* data = nullptr;
+    size_t count = 0;
+    std::optional<float> width;
+    std::optional<bool> positive;
+  };
+  WeightFacts& weightFacts();
+  WeightFacts facts_;
   std::vector<float> sample_;
   std::span<const float> weights_;
   std::optional<SphereWindow> window_;
@@ -147,9 +153,6 @@ class ShortestPathTree {
   uint32_t generation_ = 0;
   size_t bucketSwitch_;
   bool switched_ = false;  // this search has tried the bucket switch (reset() clears it)
-  const float* positiveWeights_ = nullptr;  // the array weightsPositive() read, and its answer
-  size_t positiveWeightCount_ = 0;
-  bool positive_ = false;
   // Vertices the bounded bucketed search drained at a distance beyond their bucket (a far
   // entry clamped nearer): they may not be final where it stops.
   std::vector<VertexId> drainedEarly_;
