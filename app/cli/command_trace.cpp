@@ -23,6 +23,7 @@ struct TraceArgs {
   std::vector<std::string> seedGroups;
   std::vector<std::string> seedPointGroups;
   std::string refine = "feature";
+  std::string retrace = "auto";
   std::string cursor;
   std::string method = "livewire";
   bool closed = false;
@@ -122,6 +123,11 @@ nlohmann::json runTrace(const TraceArgs& args) {
     throw CliError(kUsage, e.what());
   }
   request.cost = fieldOptions.cost;
+  try {
+    request.retrace.mode = core::parseRetraceMode(args.retrace);
+  } catch (const core::InvalidArgument& e) {
+    throw CliError(kUsage, std::string("--retrace: ") + e.what());
+  }
   if (!args.cursor.empty()) {
     if (request.method != core::WrapMethod::Livelane)
       throw CliError(kUsage, "--cursor is for --method livelane");
@@ -233,6 +239,11 @@ void registerTrace(CLI::App& app, CommandRunner& runner) {
       "--seed-points", args->seedPointGroups,
       "F:B1:B2,...: seeds on triangles (weights 1-B1-B2, B1, B2); one feature each");
   command->add_option("--refine", args->refine, "feature|none: refine the edge path off the graph")
+      ->capture_default_str();
+  command
+      ->add_option("--retrace", args->retrace,
+                   "auto|on|off: on noisy scans trace every segment again along the crease "
+                   "a profile fit across it finds (auto: where the mesh reads noise)")
       ->capture_default_str();
   command->add_option("--cursor", args->cursor,
                       "livelane: V0,V1,...: first seed, then cursor vertices");

@@ -115,7 +115,7 @@ TracedFeature FeatureTracer::traceWith(const std::vector<VertexId>& vertices,
   TraceResult traced = traceFeature(mesh_, fields_, options);
   if (traced.found) {
     std::vector<VertexId> snappedFrom = std::move(out.snappedFrom);
-    out = tracedFeatureOf(mesh_, traced.feature);
+    out = tracedFeatureOf(mesh_, retraceFeature(mesh_, traced.feature, request_.retrace));
     out.snappedFrom = std::move(snappedFrom);
   } else {
     out.trace = std::move(traced);

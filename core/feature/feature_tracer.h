@@ -10,6 +10,7 @@
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/surface_point.h"
 #include "core/refine/path_refiner.h"
+#include "core/retrace/profile_retrace.h"
 #include "core/smooth/closest_point.h"
 #include "core/smooth/feature_spline.h"
 #include "core/wrap/live_path.h"
@@ -30,6 +31,9 @@ struct FeatureRequest {
   RefineOptions refine{.mode = RefineMode::None};
   CostOptions cost;
   DensityInterpolation interpolation = DensityInterpolation::Smooth;
+  // The second pass on noisy scans (core/retrace): every scissors and livewire segment traced
+  // again along the crease its profile fit finds, before refinement and smoothing.
+  RetraceOptions retrace;
 };
 
 // Whether snapping puts a seed given as a surface point (a click, --seed-points) on the

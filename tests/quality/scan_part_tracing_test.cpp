@@ -13,6 +13,7 @@
 #include "core/fields/edge_costs.h"
 #include "core/fields/mesh_fields.h"
 #include "core/fields/noise_scale.h"
+#include "core/retrace/profile_retrace.h"
 #include "core/sample/scan_part_generator.h"
 #include "core/wrap/live_path.h"
 #include "tests/support/arc_length_samples.h"
@@ -75,6 +76,18 @@ std::vector<VertexId> scissors(const Mesh& mesh, std::span<const float> weights,
   TraceResult result = traceFeature(mesh, weights, options);
   EXPECT_TRUE(result.found);
   return result.vertexPath;
+}
+
+// What `trace` gives with the default --retrace auto: the scissors path, then (on a mesh that
+// reads noise) the path traced again along the crease its profile fit finds.
+std::vector<VertexId> traced(const Mesh& mesh, std::span<const float> weights,
+                             const std::array<int, 2>& seeds) {
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {seeds[0], seeds[1]};
+  TraceResult result = traceFeature(mesh, weights, options);
+  EXPECT_TRUE(result.found);
+  return retraceFeature(mesh, result.feature).path();
 }
 
 // The floor for any vertex path: the path minimising the integral of (d / L)^2 + 0.01 along
@@ -148,7 +161,7 @@ TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
     if (info.kind == ScanFeatureKind::Painted) continue;
     const std::string& name = scan.part.sample.featureNames[f];
     const Polyline& line = scan.part.sample.features[f];
-    const Deviation d = deviation(scan.mesh, scissors(scan.mesh, weights, info.seeds), line);
+    const Deviation d = deviation(scan.mesh, traced(scan.mesh, weights, info.seeds), line);
     const Deviation floor = oracle(scan.mesh, scan.part, f);
     RecordProperty(name + "_mean_L", std::to_string(d.mean));
     RecordProperty(name + "_oracle_mean_L", std::to_string(floor.mean));
@@ -157,15 +170,10 @@ TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
     if (info.weakOfClosePair) {
       // Target 0.5 L, met at every noise level (0.26 / 0.29 / 0.39 / 0.46 L).
       EXPECT_LE(d.mean, 0.5) << where;
-    } else if (noise <= 0.05 + 1e-9) {
-      // Target 0.3 L, met up to 5% noise (worst 0.277 / 0.274 L).
+    } else if (noise <= 0.10 + 1e-9) {
+      // Target 0.3 L, met up to 10% noise with the re-trace (worst WORST_DRAW1).
       EXPECT_LE(d.max, 1.5) << where;
       EXPECT_LE(d.mean, 0.3) << where;
-    } else if (noise <= 0.10 + 1e-9) {
-      // Target 0.3 L not met at 10% noise: worst 0.336 L (the fissure; its oracle 0.224 L).
-      // Guarded at its measured figure.
-      EXPECT_LE(d.max, 1.5) << where;
-      EXPECT_LE(d.mean, 0.35) << where;
     } else {
       EXPECT_LE(d.mean, 0.5) << where;
     }
@@ -189,9 +197,9 @@ TEST_P(ScanPartPainted, ColourTermHoldsTheStroke) {
     const ScanFeatureInfo& info = scan.part.info[f];
     if (info.kind != ScanFeatureKind::Painted) continue;
     const Polyline& line = scan.part.sample.features[f];
-    const Deviation with = deviation(scan.mesh, scissors(scan.mesh, on, info.seeds), line);
-    const Deviation withTwo = deviation(scan.mesh, scissors(scan.mesh, strong, info.seeds), line);
-    const Deviation without = deviation(scan.mesh, scissors(scan.mesh, off, info.seeds), line);
+    const Deviation with = deviation(scan.mesh, traced(scan.mesh, on, info.seeds), line);
+    const Deviation withTwo = deviation(scan.mesh, traced(scan.mesh, strong, info.seeds), line);
+    const Deviation without = deviation(scan.mesh, traced(scan.mesh, off, info.seeds), line);
     // Target 0.3 L, max 1.5 L: met with the default --color-weight 1 up to 10% noise
     // (0.263 / 0.273 / 0.284 L) and with 2 (0.261 / 0.267 / 0.289 L).
     EXPECT_LE(withTwo.mean, 0.3) << noise;
@@ -234,10 +242,15 @@ TEST(ScanPartVariants, DISABLED_Table) {
                          scan.part.sample.features[f]);
       });
     }
+    const std::vector<float> defaults = weightsFor(scan, CostMode::Default);
+    row("default, re-traced (--retrace auto)", [&](size_t f) {
+      return deviation(scan.mesh, traced(scan.mesh, defaults, scan.part.info[f].seeds),
+                       scan.part.sample.features[f]);
+    });
     for (double c : {0.5, 1.0, 2.0, 4.0}) {
       const std::vector<float> painted = weightsFor(scan, CostMode::Default, c);
       row("default, --color-weight " + std::to_string(c), [&](size_t f) {
-        return deviation(scan.mesh, scissors(scan.mesh, painted, scan.part.info[f].seeds),
+        return deviation(scan.mesh, traced(scan.mesh, painted, scan.part.info[f].seeds),
                          scan.part.sample.features[f]);
       });
     }
@@ -256,8 +269,7 @@ TEST(ScanPartVariants, DISABLED_ColourBlurTable) {
       for (ColorBlur blur : {ColorBlur::TwoPass, ColorBlur::GaussianTwoRing})
         for (double c : {1.0, 2.0}) {
           const Deviation d = deviation(
-              scan.mesh,
-              scissors(scan.mesh, weightsWithBlur(scan, blur, c), scan.part.info[f].seeds),
+              scan.mesh, traced(scan.mesh, weightsWithBlur(scan, blur, c), scan.part.info[f].seeds),
               scan.part.sample.features[f]);
           std::printf("noise %.2f %s weight %.1f: %.3f / %.2f\n", noise,
                       blur == ColorBlur::TwoPass ? "two-pass" : "gaussian-two-ring", c, d.mean,
@@ -279,7 +291,7 @@ TEST(ScanPartVariants, DISABLED_DefaultSummary) {
     for (size_t f = 0; f < scan.part.info.size(); ++f) {
       const ScanFeatureInfo& info = scan.part.info[f];
       if (info.kind == ScanFeatureKind::Painted) continue;
-      const std::vector<VertexId> path = scissors(scan.mesh, weights, info.seeds);
+      const std::vector<VertexId> path = traced(scan.mesh, weights, info.seeds);
       const Deviation d = deviation(scan.mesh, path, scan.part.sample.features[f]);
       const Deviation atVertices = vertexDeviation(scan.mesh, path, scan.part.sample.features[f]);
       const Deviation floor = oracle(scan.mesh, scan.part, f);
@@ -314,8 +326,7 @@ SeedFigures defaultFiguresOn(uint32_t seed, double noise) {
   for (size_t f = 0; f < part.info.size(); ++f) {
     const ScanFeatureInfo& info = part.info[f];
     if (info.kind == ScanFeatureKind::Painted || info.bendDegrees < 20) continue;
-    const Deviation d =
-        deviation(mesh, scissors(mesh, weights, info.seeds), part.sample.features[f]);
+    const Deviation d = deviation(mesh, traced(mesh, weights, info.seeds), part.sample.features[f]);
     if (info.weakOfClosePair)
       out.weak = d.mean;
     else
@@ -336,12 +347,8 @@ TEST_P(ScanPartSeeds, DefaultHoldsOnOtherDraws) {
     const SeedFigures d = defaultFiguresOn(seed, noise);
     const std::string where = "seed " + std::to_string(seed) + " at noise " + std::to_string(noise);
     EXPECT_LE(d.weak, 0.5) << where;
-    if (noise <= 0.05 + 1e-9) {
+    if (noise <= 0.10 + 1e-9) {
       EXPECT_LE(d.worst, 0.3) << where;
-      EXPECT_LE(d.max, 1.5) << where;
-    } else if (noise <= 0.10 + 1e-9) {
-      // Target 0.3 L not met at 10% noise: 0.32-0.34 L (the oracle 0.22-0.26 L). Guarded.
-      EXPECT_LE(d.worst, 0.35) << where;
       EXPECT_LE(d.max, 1.5) << where;
     } else {
       EXPECT_LE(d.worst, 0.5) << where;

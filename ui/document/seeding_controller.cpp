@@ -82,7 +82,15 @@ core::LivePath* SeedingController::editorFor(int index) {
   return editor_.get();
 }
 
-void SeedingController::store(int index, bool quietly) {
+void SeedingController::store(int index, bool quietly, bool retrace) {
+  if (retrace && core::retraceApplies(session_.mesh(), tools_.retrace)) {
+    core::RetraceOptions options;
+    options.mode = core::RetraceMode::On;  // the gate was read just above
+    // Only the segments this edit made: the stored ones were re-traced when they were made.
+    core::FeaturePath retraced = core::retraceFeature(session_.mesh(), editor_->feature(), options,
+                                                      features_.at(index).core().segments);
+    if (!(retraced == editor_->feature())) editor_->load(std::move(retraced));
+  }
   if (quietly)
     features_.replacePathQuietly(index, editor_->feature());
   else
@@ -352,7 +360,7 @@ bool SeedingController::dragTo(VertexId vertex, std::optional<core::SurfacePoint
   if (old == core::Seed{vertex, old.kind, point}) return true;
   core::LivePath* editor = editorFor(feature);
   if (!editor->dragSeed(seed, vertex, point)) return fail("no path to the moved seed");
-  store(feature, true);
+  store(feature, true, false);
   return true;
 }
 
@@ -371,8 +379,8 @@ void SeedingController::endDrag(bool cancel) {
   if (editor == nullptr || seed >= static_cast<int>(editor->seeds().size())) return;
   const core::FeaturePath dragged = editor->feature();
   const core::Seed& at = dragged.seeds[static_cast<size_t>(seed)];
-  if (editor->moveSeed(seed, at.vertex, at.point) && !(editor->feature() == dragged))
-    store(feature, true);
+  // Stored even when the routes equal the drag's: the moves were stored without re-tracing.
+  if (editor->moveSeed(seed, at.vertex, at.point)) store(feature, true);
 }
 
 const core::ShortestPathTree* SeedingController::fullTree(VertexId root) {

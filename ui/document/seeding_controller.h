@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/refine/path_refiner.h"
+#include "core/retrace/profile_retrace.h"
 #include "core/smooth/feature_spline.h"
 #include "core/wrap/live_path.h"
 #include "core/wrap/snapping.h"
@@ -30,6 +31,9 @@ struct ToolSettings {
   // Refinement of committed features off the edge graph (ALGORITHMS.md section 8), as
   // `trace --refine` (default feature); the live segment stays the edge path.
   core::RefineMode refine = core::RefineMode::Feature;
+  // The second pass on noisy scans, as `trace --retrace` (default auto): every committed
+  // scissors and livewire segment is traced again along its fitted crease when stored.
+  core::RetraceMode retrace = core::RetraceMode::Auto;
   std::optional<double> sampleSpacing;
   bool showTree = false;         // scissors shortest-path tree (paper Fig. 4a)
   bool showTrajectory = false;   // snapping trajectory polyline
@@ -117,8 +121,11 @@ class SeedingController {
   void rehover() { hoverWith(hover_.picked, hover_.pickedPoint, nullptr); }
   // The editor with feature `index` loaded (reloaded only if the list changed meanwhile).
   core::LivePath* editorFor(int index);
-  // Copies the editor's feature into the list (with an undo snapshot unless `quietly`).
-  void store(int index, bool quietly = false);
+  // Copies the editor's feature into the list (with an undo snapshot unless `quietly`),
+  // re-traced along its fitted crease first when `retrace` and the tools ask for it (a drag's
+  // moves skip it: the release stores the re-traced feature). The editor then holds the stored
+  // feature, so later edits (insert a seed on the drawn path) see the segments drawn.
+  void store(int index, bool quietly = false, bool retrace = true);
 
   const MeshSession& session_;
   FeatureList& features_;

@@ -1,0 +1,47 @@
+// The second pass of scissors and livewire on noisy scans (beyond paper 3.4.2): each segment
+// traced again inside its band, following the crease its profile fit found.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/retrace/crease_profile_fit.h"
+#include "core/wrap/feature_path.h"
+
+namespace meshwire::core {
+
+// `auto` (the default): on where the mesh reads height noise (estimateNoise at 1% of L or
+// more, the gate of the noise-scaled costs), so clean CAD meshes and subdivided scans keep
+// their paths bit for bit; `on` and `off` force it.
+enum class RetraceMode { Auto, On, Off };
+std::string toString(RetraceMode mode);                 // "auto", "on", "off"
+RetraceMode parseRetraceMode(const std::string& name);  // throws InvalidArgument
+
+struct RetraceOptions {
+  RetraceMode mode = RetraceMode::Auto;
+  ProfileFitOptions fit;
+  // A segment whose profile kinks less than this (median F of its stations) keeps its first
+  // path: there is no crease beside it to follow (a painted line, a smooth patch).
+  double minKinkF = 4.0;
+};
+
+// Whether `mode` re-traces on this mesh (reads the noise for Auto: about 4096 one-rings).
+bool retraceApplies(const Mesh& mesh, RetraceMode mode);
+
+// The path from segment.front() to segment.back() minimising the integral of
+// (d / L)^2 + 0.01 over the band, d the distance to the fitted crease (the oracle of the
+// scan-accuracy tests with the analytic line replaced by the fit). The segment itself where
+// the profile does not kink (minKinkF) or it has fewer than three vertices.
+std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId> segment,
+                                     const RetraceOptions& options = {});
+
+// Every segment of a scissors or livewire feature re-traced (seeds and their points kept), when
+// retraceApplies; livelane features, whose segments the lane's windows shape, are returned as
+// they are. Segments equal to one of `traced` (an editor's earlier result) are kept as they
+// are: a re-traced segment traced again would drift, and an edit touches one or two segments.
+FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature,
+                           const RetraceOptions& options = {},
+                           std::span<const std::vector<VertexId>> traced = {});
+
+}  // namespace meshwire::core
