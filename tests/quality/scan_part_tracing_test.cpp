@@ -168,10 +168,11 @@ TEST_P(ScanPartDefault, FollowsEveryGeometricLine) {
     if (info.bendDegrees < 20) continue;
     const std::string where = name + " at noise " + std::to_string(noise);
     if (info.weakOfClosePair) {
-      // Target 0.5 L, met at every noise level (0.26 / 0.29 / 0.39 / 0.46 L).
+      // Target 0.5 L, met at every noise level (0.26 / 0.26 / 0.28 / 0.40 L).
       EXPECT_LE(d.mean, 0.5) << where;
     } else if (noise <= 0.10 + 1e-9) {
-      // Target 0.3 L, met up to 10% noise with the re-trace (worst WORST_DRAW1).
+      // Target 0.3 L, met up to 10% noise with the re-trace (worst 0.287 L on draw 1, the fissure;
+      // its oracle 0.228 L).
       EXPECT_LE(d.max, 1.5) << where;
       EXPECT_LE(d.mean, 0.3) << where;
     } else {
@@ -338,9 +339,11 @@ SeedFigures defaultFiguresOn(uint32_t seed, double noise) {
 
 class ScanPartSeeds : public ::testing::TestWithParam<double> {};
 
-// Seeds 2-4 beside seed 1, the targets per noise level. Measured (worst line over the
-// four seeds): 0.285 / 0.286 / 0.338 / 0.439 L at 0 / 5 / 10 / 15% noise, the weak wall at
-// most 0.278 / 0.287 / 0.391 / 0.461 L, the largest max 1.12 / 1.11 / 1.47 L up to 10%.
+// Seeds 2-4 beside seed 1, the targets per noise level, with the re-trace. Measured
+// (worst line over the four seeds): 0.285 / 0.288 / 0.289 / 0.355 L at 0 / 5 / 10 / 15% noise
+// (0.338 / 0.439 L at 10 / 15% without it), the weak wall at most 0.278 / 0.261 / 0.323 /
+// 0.397 L, the largest max 1.12 / 1.00 / 1.09 L up to 10%. Draws 5-8, never tuned on: 0.271 -
+// 0.315 L at 10% (docs/scan-accuracy.md).
 TEST_P(ScanPartSeeds, DefaultHoldsOnOtherDraws) {
   const double noise = GetParam();
   for (uint32_t seed = 2; seed <= 4; ++seed) {

@@ -1,0 +1,169 @@
+// The profile fit and the re-trace of core/retrace on hand-made height fields with a known
+// crease: the fit finds the crease beside a path laid off it, the re-trace follows it under
+// noise, and what has no crease (or no noise, or is livelane) keeps its path.
+#include "core/retrace/profile_retrace.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <unordered_map>
+
+#include "core/mesh/errors.h"
+#include "core/wrap/live_path.h"
+
+namespace meshwire::core {
+namespace {
+
+constexpr int kCols = 90, kRows = 40;  // unit cells, the crease along y = kCreaseY
+constexpr double kCreaseY = 20.0;
+
+// A jittered grid (a quarter cell, random diagonals) with heights height(x, y) plus Gaussian
+// noise of `noise` cells: the crease runs across the triangles, as on a scan.
+Mesh heightField(const std::function<double(double, double)>& height, double noise,
+                 uint32_t seed = 7) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  MeshGeometry g;
+  for (int j = 0; j <= kRows; ++j)
+    for (int i = 0; i <= kCols; ++i) {
+      const bool edge = i == 0 || j == 0 || i == kCols || j == kRows;
+      const double x = i + (edge ? 0.0 : jitter(random)), y = j + (edge ? 0.0 : jitter(random));
+      g.points.emplace_back(x, y, height(x, y) + noise * gauss(random));
+    }
+  auto id = [](int i, int j) { return j * (kCols + 1) + i; };
+  std::bernoulli_distribution diagonal(0.5);
+  for (int j = 0; j < kRows; ++j)
+    for (int i = 0; i < kCols; ++i) {
+      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (diagonal(random)) {
+        g.triangles.push_back({a, b, c});
+        g.triangles.push_back({a, c, d});
+      } else {
+        g.triangles.push_back({a, b, d});
+        g.triangles.push_back({b, c, d});
+      }
+    }
+  return Mesh(std::move(g));
+}
+
+// A valley bending 2 * atan(0.2) (23 degrees) along y = kCreaseY.
+double valley(double, double y) { return 0.2 * std::abs(y - kCreaseY); }
+
+VertexId nearest(const Mesh& mesh, double x, double y) {
+  VertexId best = 0;
+  for (VertexId v = 1; v < mesh.vertexCount(); ++v)
+    if ((mesh.point(v).head<2>() - Eigen::Vector2d(x, y)).norm() <
+        (mesh.point(best).head<2>() - Eigen::Vector2d(x, y)).norm())
+      best = v;
+  return best;
+}
+
+// A scissors path held near the line y = kCreaseY + offset by its weights alone (length times
+// 1 + 50 (distance to that line)^2), from x = 10 to x = 80.
+std::vector<VertexId> pathAlong(const Mesh& mesh, double offset) {
+  std::vector<float> weights(mesh.directedEdgeCount());
+  for (VertexId u = 0; u < mesh.vertexCount(); ++u)
+    for (EdgeId e = mesh.edgeBegin(u); e < mesh.edgeEnd(u); ++e) {
+      const Vec3 mid = 0.5 * (mesh.point(u) + mesh.point(mesh.edgeTarget(e)));
+      const double d = mid.y() - (kCreaseY + offset);
+      weights[e] = static_cast<float>((mesh.point(mesh.edgeTarget(e)) - mesh.point(u)).norm() *
+                                      (1.0 + 50.0 * d * d));
+    }
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {nearest(mesh, 10, kCreaseY + offset), nearest(mesh, 80, kCreaseY + offset)};
+  return traceFeature(mesh, weights, options).vertexPath;
+}
+
+double meanOffCrease(const Mesh& mesh, const std::vector<VertexId>& path) {
+  double sum = 0.0;
+  for (VertexId v : path) sum += std::abs(mesh.point(v).y() - kCreaseY);
+  return sum / static_cast<double>(path.size()) / mesh.meanEdgeLength();
+}
+
+TEST(CreaseProfileFit, FindsAnExactCreaseBesideThePath) {
+  const Mesh mesh = heightField(valley, 0.0);
+  const double L = mesh.meanEdgeLength();
+  const std::vector<VertexId> path = pathAlong(mesh, 0.7 * L);
+  ASSERT_GT(meanOffCrease(mesh, path), 0.5);  // the path is well off the crease
+  const CreaseProfile profile = fitCreaseProfile(mesh, path);
+  ASSERT_EQ(profile.band.size(), profile.distance.size());
+  EXPECT_EQ(profile.fitted, profile.stations);
+  EXPECT_GT(profile.medianKinkF, 100.0);  // an exact kink: the smooth profile leaves a lot
+  // Every band vertex within a cell of the crease, away from the ends: its distance to the
+  // fitted crease is its distance to y = kCreaseY. (Farther out the frame's tilt shows: the
+  // distance is read in the plane of the path's flank, 0.2 steep, not in the xy plane.)
+  int checked = 0;
+  double meanError = 0.0;
+  for (size_t b = 0; b < profile.band.size(); ++b) {
+    const Vec3& p = mesh.point(profile.band[b]);
+    if (p.x() < 20 || p.x() > 70 || std::abs(p.y() - kCreaseY) > 1.0) continue;
+    const double error = std::abs(profile.distance[b] - std::abs(p.y() - kCreaseY)) / L;
+    EXPECT_LT(error, 0.15) << "vertex " << profile.band[b] << " at " << p.transpose();
+    meanError += error;
+    ++checked;
+  }
+  ASSERT_GT(checked, 80);
+  // Without the fit (the crease taken where the path runs) the error would be 0.7 L.
+  EXPECT_LT(meanError / checked, 0.05);
+}
+
+TEST(ProfileRetrace, FollowsTheCreaseUnderNoise) {
+  const Mesh clean = heightField(valley, 0.0);
+  const Mesh noisy = heightField(valley, 0.1 * clean.meanEdgeLength());
+  EXPECT_FALSE(retraceApplies(clean, RetraceMode::Auto));
+  EXPECT_TRUE(retraceApplies(noisy, RetraceMode::Auto));
+  const std::vector<VertexId> path = pathAlong(noisy, 0.8 * noisy.meanEdgeLength());
+  const double before = meanOffCrease(noisy, path);
+  const std::vector<VertexId> after = retraceSegment(noisy, path);
+  EXPECT_GT(before, 0.6);
+  // The best vertex path sits about 0.25 L from a line across the triangles.
+  EXPECT_LT(meanOffCrease(noisy, after), 0.35);
+  EXPECT_EQ(after.front(), path.front());
+  EXPECT_EQ(after.back(), path.back());
+  for (size_t i = 0; i + 1 < after.size(); ++i)
+    EXPECT_GE(noisy.findEdge(after[i], after[i + 1]), 0) << "not an edge path at " << i;
+}
+
+TEST(ProfileRetrace, KeepsAPathWithNoCreaseBesideIt) {
+  // A smooth dome with noise: nothing kinks, so the first path stays exactly.
+  const auto dome = [](double x, double y) {
+    return -0.002 * ((x - 45) * (x - 45) + (y - 20) * (y - 20));
+  };
+  const Mesh mesh = heightField(dome, 0.1);
+  const std::vector<VertexId> path = pathAlong(mesh, 0.5);
+  const CreaseProfile profile = fitCreaseProfile(mesh, path);
+  EXPECT_LT(profile.medianKinkF, RetraceOptions{}.minKinkF);
+  EXPECT_EQ(retraceSegment(mesh, path), path);
+}
+
+TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
+  const Mesh mesh = heightField(valley, 0.1);
+  const std::vector<VertexId> path = pathAlong(mesh, 0.8);
+  FeaturePath feature;
+  feature.method = WrapMethod::Scissors;
+  feature.seeds = {Seed{path.front()}, Seed{path.back()}};
+  feature.segments = {path};
+  feature.finished = true;
+  const FeaturePath retraced = retraceFeature(mesh, feature);
+  EXPECT_EQ(retraced.seeds, feature.seeds);
+  EXPECT_EQ(retraced.segments.front(), retraceSegment(mesh, path));
+  EXPECT_NE(retraced.segments.front(), path);
+  // A segment an earlier call made stays; off keeps everything; livelane is its lane's.
+  EXPECT_EQ(retraceFeature(mesh, feature, {}, feature.segments), feature);
+  EXPECT_EQ(retraceFeature(mesh, feature, {.mode = RetraceMode::Off}), feature);
+  FeaturePath lane = feature;
+  lane.method = WrapMethod::Livelane;
+  EXPECT_EQ(retraceFeature(mesh, lane, {.mode = RetraceMode::On}), lane);
+}
+
+TEST(ProfileRetrace, ModeNames) {
+  for (RetraceMode mode : {RetraceMode::Auto, RetraceMode::On, RetraceMode::Off})
+    EXPECT_EQ(parseRetraceMode(toString(mode)), mode);
+  EXPECT_THROW(parseRetraceMode("sometimes"), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace meshwire::core
