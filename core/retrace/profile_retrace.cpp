@@ -89,9 +89,13 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
 FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature, const RetraceOptions& options,
                            std::span<const std::vector<VertexId>> traced) {
   if (feature.method == WrapMethod::Livelane || !retraceApplies(mesh, options.mode)) return feature;
+  const auto tracedBefore = [&](const std::vector<VertexId>& segment) {
+    return std::any_of(traced.begin(), traced.end(), [&](const std::vector<VertexId>& t) {
+      return std::search(t.begin(), t.end(), segment.begin(), segment.end()) != t.end();
+    });
+  };
   for (auto& segment : feature.segments)
-    if (std::find(traced.begin(), traced.end(), segment) == traced.end())
-      segment = retraceSegment(mesh, segment, options);
+    if (!tracedBefore(segment)) segment = retraceSegment(mesh, segment, options);
   return feature;
 }
 

@@ -38,8 +38,9 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
 
 // Every segment of a scissors or livewire feature re-traced (seeds and their points kept), when
 // retraceApplies; livelane features, whose segments the lane's windows shape, are returned as
-// they are. Segments equal to one of `traced` (an editor's earlier result) are kept as they
-// are: a re-traced segment traced again would drift, and an edit touches one or two segments.
+// they are. Segments equal to one of `traced` (an editor's earlier result), or a stretch of one
+// (a seed inserted on it split it), are kept as they are: a re-traced segment traced again
+// would drift, and an edit touches one or two segments.
 FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature,
                            const RetraceOptions& options = {},
                            std::span<const std::vector<VertexId>> traced = {});

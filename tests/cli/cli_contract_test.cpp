@@ -89,10 +89,18 @@ TEST_F(CliContract, ScanPartSampleIsColouredAndTracesWithTheColourTerm) {
   EXPECT_EQ(info.at("vertices"), j.at("vertices"));
   const json truth = json::parse(readBytes(out + ".json"));
   EXPECT_EQ(truth.at("features").size(), 8u);
-  for (const std::string cost : {"default", "edge-bac", "robust", "scaled", "scaled-robust", "aniso"})
-    parseSuccess(runCli({"trace", out, "--seeds", "0,2988", "--cost", cost, "--color-weight", "1"}));
+  for (const std::string cost :
+       {"default", "edge-bac", "robust", "scaled", "scaled-robust", "aniso"})
+    parseSuccess(
+        runCli({"trace", out, "--seeds", "0,2988", "--cost", cost, "--color-weight", "1"}));
   expectFailure(runCli({"trace", out, "--seeds", "0,2988", "--color-weight", "-1"}), 2,
                 "--color-weight");
+  // The second pass: every mode runs, `off` is the first path, a bad name is a usage error.
+  for (const std::string mode : {"auto", "on", "off"})
+    parseSuccess(
+        runCli({"trace", out, "--seeds", "0,2988", "--method", "scissors", "--retrace", mode}));
+  expectFailure(runCli({"trace", out, "--seeds", "0,2988", "--retrace", "sometimes"}), 2,
+                "--retrace");
   expectFailure(runCli({"sample", "molar", "-o", dir_ + "/m.off", "--noise", "0.1"}), 2, "--noise");
   expectFailure(runCli({"sample", "scan-part", "-o", dir_ + "/s.off", "--noise", "2"}), 2, "noise");
 }
@@ -174,8 +182,8 @@ TEST_F(CliContract, UsageErrorsExitTwo) {
       {"trace", block_, "--seeds", "0,x"},       // not an id
       {"trace", block_, "--seeds", "0," + big},  // out of range
       {"trace", block_, "--seeds", "0,1", "--method", "teleport"},
-      {"trace", block_, "--cursor", "0,1"},  // --cursor is for livelane
-      {"trace", block_},                     // no seeds
+      {"trace", block_, "--cursor", "0,1"},             // --cursor is for livelane
+      {"trace", block_},                                // no seeds
       {"trace", block_, "--seeds", "3,3", "--closed"},  // a loop of one vertex
       {"sample", "teapot", "-o", dir_ + "/t.off"},
   };

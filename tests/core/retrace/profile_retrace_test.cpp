@@ -153,6 +153,13 @@ TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
   EXPECT_NE(retraced.segments.front(), path);
   // A segment an earlier call made stays; off keeps everything; livelane is its lane's.
   EXPECT_EQ(retraceFeature(mesh, feature, {}, feature.segments), feature);
+  FeaturePath split = feature;  // a seed inserted on the path: both halves were traced
+  const size_t half = path.size() / 2;
+  split.seeds.insert(split.seeds.begin() + 1, Seed{path[half]});
+  split.segments = {std::vector<VertexId>(path.begin(), path.begin() + half + 1),
+                    std::vector<VertexId>(path.begin() + half, path.end())};
+  EXPECT_EQ(retraceFeature(mesh, split, {}, feature.segments), split);
+  EXPECT_NE(retraceFeature(mesh, split), split);
   EXPECT_EQ(retraceFeature(mesh, feature, {.mode = RetraceMode::Off}), feature);
   FeaturePath lane = feature;
   lane.method = WrapMethod::Livelane;
