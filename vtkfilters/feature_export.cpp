@@ -5,8 +5,8 @@
 #include <unistd.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkFieldData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -67,8 +67,9 @@ void addParameterFieldData(vtkFieldData* fieldData, const core::FieldOptions& op
   addString(fieldData, "param.blur-rings", std::to_string(options.blur.rings));
   addString(fieldData, "param.sigma", options.blur.sigma ? number(*options.blur.sigma) : "table");
   const core::SigmaTable& table = options.blur.sigmaTable;
-  addString(fieldData, "param.sigma-table", number(table[0]) + "," + number(table[1]) + "," +
-                                                number(table[2]) + "," + number(table[3]));
+  addString(
+      fieldData, "param.sigma-table",
+      number(table[0]) + "," + number(table[1]) + "," + number(table[2]) + "," + number(table[3]));
   addString(
       fieldData, "param.weights",
       number(options.cost.wz) + "," + number(options.cost.wd) + "," + number(options.cost.wg));
@@ -85,6 +86,7 @@ void addParameterFieldData(vtkFieldData* fieldData, const ExportParameters& para
             parameters.window ? number(*parameters.window) : number(parameters.windowEdges) + "L");
   addString(fieldData, "param.smooth", parameters.smooth);
   addString(fieldData, "param.refine", parameters.refine);
+  addString(fieldData, "param.retrace", parameters.retrace);
 }
 
 vtkSmartPointer<vtkPolyData> buildFeaturePolyData(const core::Mesh& mesh,

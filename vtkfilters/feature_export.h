@@ -50,8 +50,9 @@ struct ExportParameters {
   // Livelane window: absolute model units if set, else windowEdges * L (--window-edges).
   std::optional<double> window;
   double windowEdges = 8.0;
-  std::string smooth = "none";  // --smooth: none, bspline, seed-spline
-  std::string refine = "none";  // --refine: feature, none
+  std::string smooth = "none";   // --smooth: none, bspline, seed-spline
+  std::string refine = "none";   // --refine: feature, none
+  std::string retrace = "auto";  // --retrace: auto, on, off
 };
 
 // Feature polylines: per feature the raw path (Kind 0), the refined curve (Kind 2) when

@@ -51,6 +51,7 @@ void vtkMeshWireFeaturePathFilter::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "Closed: " << (Closed ? "On" : "Off") << "\n";
   os << indent << "Snap: " << (Snap ? "On" : "Off") << "\n";
   os << indent << "Refine: " << core::toString(static_cast<core::RefineMode>(Refine)) << "\n";
+  os << indent << "Retrace: " << core::toString(static_cast<core::RetraceMode>(Retrace)) << "\n";
   os << indent << "SmoothMode: " << SmoothMode << " ("
      << core::smoothModeName(static_cast<core::SmoothMode>(SmoothMode)) << ")\n";
   os << indent << "SampleSpacing: " << SampleSpacing << "\n";
@@ -95,6 +96,7 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     request.cursorMode = request.method == core::WrapMethod::Livelane;
     request.snap = Snap;
     request.refine.mode = static_cast<core::RefineMode>(Refine);
+    request.retrace.mode = static_cast<core::RetraceMode>(Retrace);
     request.cost = options.cost;
     request.windowRadius = UseAbsoluteWindow ? Window : WindowEdges * mesh.meanEdgeLength();
     request.smooth.mode = static_cast<core::SmoothMode>(SmoothMode);
@@ -129,6 +131,7 @@ int vtkMeshWireFeaturePathFilter::RequestData(vtkInformation*, vtkInformationVec
     parameters.windowEdges = WindowEdges;
     parameters.smooth = core::smoothModeName(request.smooth.mode);
     parameters.refine = core::toString(request.refine.mode);
+    parameters.retrace = core::toString(request.retrace.mode);
     vtkSmartPointer<vtkPolyData> lines =
         buildFeaturePolyData(mesh, fileIds, fields.bac, {feature}, parameters);
     output->ShallowCopy(lines);

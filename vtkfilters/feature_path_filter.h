@@ -42,6 +42,10 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   // feature-cost refinement off the edge graph (ALGORITHMS.md section 8), a Kind 2 cell.
   vtkSetClampMacro(Refine, int, 0, 1);
   vtkGetMacro(Refine, int);
+  // A core::RetraceMode: 0 auto (default, as `trace --retrace auto`: the second pass on meshes
+  // with height noise), 1 on, 2 off.
+  vtkSetClampMacro(Retrace, int, 0, 2);
+  vtkGetMacro(Retrace, int);
   // Snap every seed (livelane: every cursor vertex) first, as `trace --snap` does.
   vtkSetMacro(Snap, bool);
   vtkGetMacro(Snap, bool);
@@ -75,6 +79,7 @@ class vtkMeshWireFeaturePathFilter : public vtkPolyDataAlgorithm {
   bool Closed = false;
   bool Snap = false;
   int Refine = 1;
+  int Retrace = 0;
   int SmoothMode = 0;
   double SampleSpacing = 0.0;
   double WindowEdges = 8.0;

@@ -20,6 +20,7 @@ ExportParameters exportParameters(const core::FieldOptions& fields,
   if (request.windowRadius > 0) parameters.window = request.windowRadius;
   parameters.smooth = core::smoothModeName(request.smooth.mode);
   parameters.refine = core::toString(request.refine.mode);
+  parameters.retrace = core::toString(request.retrace.mode);
   return parameters;
 }
 

@@ -58,7 +58,8 @@ struct Args {
   std::optional<bool> snap;  // --snap / --no-snap: the tools panel's snapping
   bool snapKeepSign = false;
   bool colorLinesByBac = false;
-  std::string refine;  // --refine feature|none: the tools panel's refinement
+  std::string refine;   // --refine feature|none: the tools panel's refinement
+  std::string retrace;  // --retrace auto|on|off: the tools panel's second pass
   int benchDrag = 0;
   int benchHover = 0;
   double zoom = 1.0;
@@ -130,6 +131,10 @@ int run(int argc, char** argv) {
                  "feature (the default) or none: committed lines cross triangles, as "
                  "`meshwire-cli trace --refine`")
       ->check(CLI::IsMember({"feature", "none"}));
+  cli.add_option("--retrace", args.retrace,
+                 "auto (the default), on or off: committed lines traced again along the crease "
+                 "a profile fit finds, as `meshwire-cli trace --retrace`")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   cli.add_flag("--color-lines-by-bac", args.colorLinesByBac,
                "Colour the feature lines by BAC along them (Features panel)");
   cli.add_option("--color-by", args.colorBy,
@@ -239,13 +244,14 @@ int run(int argc, char** argv) {
   }
   controller.waitForFields();
   if (!args.method.empty() || args.snap || args.colorLinesByBac || !args.refine.empty() ||
-      args.snapKeepSign) {
+      !args.retrace.empty() || args.snapKeepSign) {
     try {
       auto tools = controller.document().toolSettings();
       if (!args.method.empty()) tools.method = meshwire::core::parseWrapMethod(args.method);
       if (args.snap) tools.snap = *args.snap;
       if (args.snapKeepSign) tools.snapOptions.keepFeatureSign = true;
       if (!args.refine.empty()) tools.refine = meshwire::core::parseRefineMode(args.refine);
+      if (!args.retrace.empty()) tools.retrace = meshwire::core::parseRetraceMode(args.retrace);
       tools.colorLinesByBac = tools.colorLinesByBac || args.colorLinesByBac;
       controller.document().setToolSettings(tools);
       controller.toolsPanel()->setSettings(tools);

@@ -269,7 +269,7 @@ TEST(FeatureExport, Python3VtkReadsTheExport) {
       "['ArcLength', 'BAC', 'Barycentric', 'FaceId', 'IsSeed', 'MeshVertexId']\n"
       "['MeshWireVersion', 'MethodNames', 'SchemaVersion', 'param.blur', 'param.blur-rings', "
       "'param.color-weight', 'param.cost', 'param.curvature', 'param.length-weight', "
-      "'param.refine', 'param.sigma', "
+      "'param.refine', 'param.retrace', 'param.sigma', "
       "'param.sigma-table', 'param.smooth', 'param.threshold', 'param.weights', 'param.window']\n");
 }
 

@@ -337,6 +337,7 @@ void Document::exportVtp(const std::string& path) const {
   parameters.windowEdges = tools.windowEdges;
   parameters.smooth = core::smoothModeName(tools.smoothing);
   parameters.refine = core::toString(tools.refine);
+  parameters.retrace = core::toString(tools.retrace);
   vtk::writeFeatureExport(path, loadedMesh(), fields(), exported, parameters);
 }
 

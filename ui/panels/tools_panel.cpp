@@ -55,13 +55,20 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
       tr("Committed lines cross triangles along the feature's cost minimum "
          "(ALGORITHMS.md section 8) instead of following mesh edges"));
   form->addRow(tr("Refinement"), refine_);
+  retrace_ = new QComboBox;
+  for (auto m : {core::RetraceMode::Auto, core::RetraceMode::On, core::RetraceMode::Off})
+    retrace_->addItem(QString::fromStdString(core::toString(m)), static_cast<int>(m));
+  retrace_->setToolTip(
+      tr("Committed scissors and livewire segments traced again along the crease a profile "
+         "fit across them finds (--retrace); auto: on meshes with height noise"));
+  form->addRow(tr("Second pass"), retrace_);
   tree_ = new QCheckBox(tr("scissors shortest-path tree"));
   trajectory_ = new QCheckBox(tr("snapping trajectory"));
   form->addRow(tr("Show"), tree_);
   form->addRow(QString(), trajectory_);
   setSettings({});
 
-  for (QComboBox* box : {strategy_, method_, smoothing_})
+  for (QComboBox* box : {strategy_, method_, smoothing_, retrace_})
     connect(box, &QComboBox::currentIndexChanged, this, &ToolsPanel::emitChanged);
   for (QCheckBox* box : {snap_, keepSign_, refine_, tree_, trajectory_})
     connect(box, &QCheckBox::toggled, this, &ToolsPanel::emitChanged);
@@ -82,6 +89,7 @@ void ToolsPanel::setSettings(const ToolSettings& s) {
   windowEdges_->setValue(s.windowEdges);
   smoothing_->setCurrentIndex(smoothing_->findData(static_cast<int>(s.smoothing)));
   refine_->setChecked(s.refine == core::RefineMode::Feature);
+  retrace_->setCurrentIndex(retrace_->findData(static_cast<int>(s.retrace)));
   tree_->setChecked(s.showTree);
   trajectory_->setChecked(s.showTrajectory);
   updateEnabled();
@@ -102,6 +110,7 @@ ToolSettings ToolsPanel::settings() const {
   s.windowEdges = windowEdges_->value();
   s.smoothing = static_cast<core::SmoothMode>(smoothing_->currentData().toInt());
   s.refine = refine_->isChecked() ? core::RefineMode::Feature : core::RefineMode::None;
+  s.retrace = static_cast<core::RetraceMode>(retrace_->currentData().toInt());
   s.showTree = tree_->isChecked();
   s.showTrajectory = trajectory_->isChecked();
   return s;
@@ -116,6 +125,7 @@ void ToolsPanel::updateEnabled() {
   keepSign_->setEnabled(snap_->isChecked() && method != core::WrapMethod::Livelane);
   windowEdges_->setEnabled(method == core::WrapMethod::Livelane);
   tree_->setEnabled(method == core::WrapMethod::Scissors);
+  retrace_->setEnabled(method != core::WrapMethod::Livelane);
 }
 
 void ToolsPanel::emitChanged() {

@@ -41,6 +41,7 @@ class ToolsPanel : public QWidget {
   QDoubleSpinBox* windowEdges_;
   QComboBox* smoothing_;
   QCheckBox* refine_;
+  QComboBox* retrace_;
   QCheckBox* tree_;
   QCheckBox* trajectory_;
   ToolSettings base_;
