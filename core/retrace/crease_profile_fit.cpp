@@ -105,10 +105,13 @@ StationFit fitStation(std::span<const BandVertex* const> window, double along, d
     const double curvature = rss[best - 1] - 2.0 * rss[best] + rss[best + 1];
     if (curvature > 0.0) shift += kShiftStep * 0.5 * (rss[best - 1] - rss[best + 1]) / curvature;
   }
+  const double residualVariance = rss[best] / std::max(1, n - 5);
+  const double kinkF = residualVariance > 0.0 ? (rssSmooth - rss[best]) / residualVariance : 0.0;
+  // A window that cannot be fitted (its vertices on one line across, say) counts as unfitted.
+  if (!std::isfinite(shift) || !std::isfinite(kinkF)) return out;
   out.fitted = true;
   out.shift = shift;
-  const double residualVariance = rss[best] / std::max(1, n - 5);
-  out.kinkF = residualVariance > 0.0 ? (rssSmooth - rss[best]) / residualVariance : 0.0;
+  out.kinkF = kinkF;
   return out;
 }
 

@@ -137,6 +137,11 @@ TEST(ProfileRetrace, KeepsAPathWithNoCreaseBesideIt) {
   const CreaseProfile profile = fitCreaseProfile(mesh, path);
   EXPECT_LT(profile.medianKinkF, RetraceOptions{}.minKinkF);
   EXPECT_EQ(retraceSegment(mesh, path), path);
+  // An exact plane: every fit leaves no residual at all, and the path stays too.
+  const Mesh plane = heightField([](double, double) { return 0.0; }, 0.0);
+  const std::vector<VertexId> flat = pathAlong(plane, 0.5);
+  EXPECT_EQ(fitCreaseProfile(plane, flat).medianKinkF, 0.0);
+  EXPECT_EQ(retraceSegment(plane, flat), flat);
 }
 
 TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
