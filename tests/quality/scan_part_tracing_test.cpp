@@ -68,26 +68,27 @@ Deviation vertexDeviation(const Mesh& mesh, const std::vector<VertexId>& path,
   return d;
 }
 
-std::vector<VertexId> scissors(const Mesh& mesh, std::span<const float> weights,
-                               const std::array<int, 2>& seeds) {
+// The first pass alone: scissors between the two seeds on `weights`.
+FeaturePath scissorsFeature(const Mesh& mesh, std::span<const float> weights,
+                            const std::array<int, 2>& seeds) {
   TraceOptions options;
   options.method = WrapMethod::Scissors;
   options.seeds = {seeds[0], seeds[1]};
   TraceResult result = traceFeature(mesh, weights, options);
   EXPECT_TRUE(result.found);
-  return result.vertexPath;
+  return result.feature;
+}
+
+std::vector<VertexId> scissors(const Mesh& mesh, std::span<const float> weights,
+                               const std::array<int, 2>& seeds) {
+  return scissorsFeature(mesh, weights, seeds).path();
 }
 
 // What `trace` gives with the default --retrace auto: the scissors path, then (on a mesh that
 // reads noise) the path traced again along the crease its profile fit finds.
 std::vector<VertexId> traced(const Mesh& mesh, std::span<const float> weights,
                              const std::array<int, 2>& seeds) {
-  TraceOptions options;
-  options.method = WrapMethod::Scissors;
-  options.seeds = {seeds[0], seeds[1]};
-  TraceResult result = traceFeature(mesh, weights, options);
-  EXPECT_TRUE(result.found);
-  return retraceFeature(mesh, result.feature).path();
+  return retraceFeature(mesh, scissorsFeature(mesh, weights, seeds)).path();
 }
 
 // The floor for any vertex path: the path minimising the integral of (d / L)^2 + 0.01 along
