@@ -14,7 +14,7 @@ meshwire_test(meshwire_tests_core_wrap DIR core/wrap DEPS meshwire_core_wrap mes
 meshwire_test(meshwire_tests_core_smooth DIR core/smooth DEPS meshwire_core_smooth meshwire_core_wrap)
 meshwire_test(meshwire_tests_core_refine DIR core/refine DEPS meshwire_core_refine meshwire_core_wrap meshwire_core_sample)
 meshwire_test(meshwire_tests_core_region DIR core/region DEPS meshwire_core_region meshwire_core_wrap)
-meshwire_test(meshwire_tests_core_retrace DIR core/retrace DEPS meshwire_core_retrace)
+meshwire_test(meshwire_tests_core_retrace DIR core/retrace DEPS meshwire_core_retrace meshwire_core_sample)
 meshwire_test(meshwire_tests_core_measure DIR core/measure DEPS meshwire_core_measure)
 meshwire_test(meshwire_tests_quality DIR quality DEPS meshwire_core)
 if(TARGET meshwire_vtkfilters)

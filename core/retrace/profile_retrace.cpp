@@ -37,7 +37,8 @@ bool retraceApplies(const Mesh& mesh, RetraceMode mode) {
 }
 
 std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId> segment,
-                                     const RetraceOptions& options) {
+                                     const RetraceOptions& options,
+                                     const std::unordered_set<VertexId>& avoid) {
   std::vector<VertexId> original(segment.begin(), segment.end());
   if (segment.size() < 3 || segment.front() == segment.back()) return original;
   const CreaseProfile profile = fitCreaseProfile(mesh, segment, options.fit);
@@ -69,6 +70,7 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
       const auto it = local.find(vv);
       if (it == local.end()) continue;
       const int v = it->second;
+      if (v != target && avoid.count(vv)) continue;
       const double length = (mesh.point(vv) - mesh.point(vu)).norm() / L;
       const double mean = 0.5 * (offTrack[u] + offTrack[v]);
       const double step = length * (mean * mean + 0.01);
@@ -94,8 +96,14 @@ FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature, const RetraceO
       return std::search(t.begin(), t.end(), segment.begin(), segment.end()) != t.end();
     });
   };
-  for (auto& segment : feature.segments)
-    if (!tracedBefore(segment)) segment = retraceSegment(mesh, segment, options);
+  for (size_t i = 0; i < feature.segments.size(); ++i) {
+    std::vector<VertexId>& segment = feature.segments[i];
+    if (tracedBefore(segment)) continue;
+    std::unordered_set<VertexId> avoid;
+    for (size_t j = 0; j < feature.segments.size(); ++j)
+      if (j != i) avoid.insert(feature.segments[j].begin(), feature.segments[j].end());
+    segment = retraceSegment(mesh, segment, options, avoid);
+  }
   return feature;
 }
 

@@ -4,6 +4,7 @@
 
 #include <span>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/retrace/crease_profile_fit.h"
@@ -32,15 +33,19 @@ bool retraceApplies(const Mesh& mesh, RetraceMode mode);
 // The path from segment.front() to segment.back() minimising the integral of
 // (d / L)^2 + 0.01 over the band, d the distance to the fitted crease (the oracle of the
 // scan-accuracy tests with the analytic line replaced by the fit). The segment itself where
-// the profile does not kink (minKinkF) or it has fewer than three vertices.
+// the profile does not kink (minKinkF) or it has fewer than three vertices. Vertices in
+// `avoid` (the feature's other segments) are not entered, except the segment's own two ends;
+// where that leaves no route in the band, the segment itself.
 std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId> segment,
-                                     const RetraceOptions& options = {});
+                                     const RetraceOptions& options = {},
+                                     const std::unordered_set<VertexId>& avoid = {});
 
 // Every segment of a scissors or livewire feature re-traced (seeds and their points kept), when
 // retraceApplies; livelane features, whose segments the lane's windows shape, are returned as
 // they are. Segments equal to one of `traced` (an editor's earlier result), or a stretch of one
 // (a seed inserted on it split it), are kept as they are: a re-traced segment traced again
-// would drift, and an edit touches one or two segments.
+// would drift, and an edit touches one or two segments. A re-traced segment stays off the
+// other segments' vertices, so a simple feature stays simple.
 FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature,
                            const RetraceOptions& options = {},
                            std::span<const std::vector<VertexId>> traced = {});

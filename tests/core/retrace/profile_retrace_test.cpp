@@ -9,7 +9,9 @@
 #include <random>
 #include <unordered_map>
 
+#include "core/fields/mesh_fields.h"
 #include "core/mesh/errors.h"
+#include "core/sample/scan_part_generator.h"
 #include "core/wrap/live_path.h"
 
 namespace meshwire::core {
@@ -169,6 +171,28 @@ TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
   FeaturePath lane = feature;
   lane.method = WrapMethod::Livelane;
   EXPECT_EQ(retraceFeature(mesh, lane, {.mode = RetraceMode::On}), lane);
+}
+
+// A loop on a noisy scan through three features: each segment re-traced on its own would run
+// into a neighbouring segment near their shared seed; re-traced as a feature it stays simple.
+TEST(ProfileRetrace, FeatureStaysSimple) {
+  const ScanPart part = generateScanPart({200, 1, 0.10});
+  const Mesh mesh(part.sample.geometry);
+  MeshFields fields(mesh, FieldOptions{});
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {part.info[0].seeds[0], part.info[2].seeds[0], part.info[4].seeds[0]};
+  options.closed = true;
+  const TraceResult first = traceFeature(mesh, fields.update().weight, options);
+  ASSERT_TRUE(first.found);
+  ASSERT_TRUE(first.repeatedVertices.empty());
+  FeaturePath alone = first.feature;
+  for (auto& segment : alone.segments) segment = retraceSegment(mesh, segment);
+  ASSERT_FALSE(alone.repeatedVertices().empty());  // the case this test is about
+  const FeaturePath retraced = retraceFeature(mesh, first.feature);
+  EXPECT_TRUE(retraced.repeatedVertices().empty());
+  EXPECT_NE(retraced.segments, first.feature.segments);
+  EXPECT_EQ(retraced.seeds, first.feature.seeds);
 }
 
 TEST(ProfileRetrace, ModeNames) {
