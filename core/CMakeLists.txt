@@ -8,7 +8,7 @@ meshwire_library(meshwire_core_wrap DIR wrap DEPS meshwire_core_fields)
 meshwire_library(meshwire_core_smooth DIR smooth DEPS meshwire_core_mesh)
 meshwire_library(meshwire_core_region DIR region DEPS meshwire_core_mesh)
 meshwire_library(meshwire_core_refine DIR refine DEPS meshwire_core_fields)
-# The second pass of scissors and livewire on noisy scans: a profile fit across the path.
+# The second pass of the wrapping methods on noisy scans: a profile fit across the path.
 meshwire_library(meshwire_core_retrace DIR retrace DEPS meshwire_core_wrap)
 meshwire_library(meshwire_core_measure DIR measure DEPS meshwire_core_fields meshwire_core_sample)
 meshwire_library(meshwire_core_feature DIR feature DEPS meshwire_core_wrap meshwire_core_smooth

@@ -31,7 +31,7 @@ struct FeatureRequest {
   RefineOptions refine{.mode = RefineMode::None};
   CostOptions cost;
   DensityInterpolation interpolation = DensityInterpolation::Smooth;
-  // The second pass on noisy scans (core/retrace): every scissors and livewire segment traced
+  // The second pass on noisy scans (core/retrace): every run between two user seeds traced
   // again along the crease its profile fit finds, before refinement and smoothing.
   RetraceOptions retrace;
 };

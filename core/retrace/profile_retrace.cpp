@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <unordered_map>
 
@@ -88,21 +89,79 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
   return path;
 }
 
+namespace {
+
+// Splits the re-traced run `path` at the vertices nearest to the run's inner (automatic) seeds,
+// in order and strictly inside; nullopt where the seeds do not fall in order on it.
+std::optional<std::vector<std::vector<VertexId>>> splitAtSeeds(const Mesh& mesh,
+                                                               const std::vector<VertexId>& path,
+                                                               std::span<const Seed> innerSeeds) {
+  std::vector<size_t> cuts;
+  size_t from = 1;
+  for (const Seed& seed : innerSeeds) {
+    size_t best = 0;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (size_t i = from; i + 1 < path.size(); ++i) {
+      const double d = (mesh.point(path[i]) - mesh.point(seed.vertex)).squaredNorm();
+      if (d < bestDistance) bestDistance = d, best = i;
+    }
+    if (best == 0) return std::nullopt;
+    cuts.push_back(best);
+    from = best + 1;
+  }
+  std::vector<std::vector<VertexId>> pieces;
+  size_t start = 0;
+  cuts.push_back(path.size() - 1);
+  for (size_t cut : cuts) {
+    pieces.emplace_back(path.begin() + static_cast<std::ptrdiff_t>(start),
+                        path.begin() + static_cast<std::ptrdiff_t>(cut) + 1);
+    start = cut;
+  }
+  return pieces;
+}
+
+}  // namespace
+
 FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature, const RetraceOptions& options,
                            std::span<const std::vector<VertexId>> traced) {
-  if (feature.method == WrapMethod::Livelane || !retraceApplies(mesh, options.mode)) return feature;
+  if (!retraceApplies(mesh, options.mode)) return feature;
+  const size_t n = feature.segments.size();
+  // Segment k runs from seed k to seed k + 1 (closed: the last one back to seed 0).
+  if (n == 0 || feature.seeds.size() != n + (feature.closed ? 0 : 1)) return feature;
   const auto tracedBefore = [&](const std::vector<VertexId>& segment) {
     return std::any_of(traced.begin(), traced.end(), [&](const std::vector<VertexId>& t) {
       return std::search(t.begin(), t.end(), segment.begin(), segment.end()) != t.end();
     });
   };
-  for (size_t i = 0; i < feature.segments.size(); ++i) {
-    std::vector<VertexId>& segment = feature.segments[i];
-    if (tracedBefore(segment)) continue;
+  // A run: the segments between two user seeds (one segment for scissors and livewire; for
+  // livelane the lane's automatic seeds lie inside it and are placed on the new run again).
+  for (size_t first = 0; first < n;) {
+    size_t last = first;
+    while (last + 1 < n && feature.seeds[last + 1].kind == SeedKind::Automatic) ++last;
+    const auto runBegin = feature.segments.begin() + static_cast<std::ptrdiff_t>(first);
+    const auto runEnd = feature.segments.begin() + static_cast<std::ptrdiff_t>(last) + 1;
+    const size_t next = last + 1;
+    if (std::all_of(runBegin, runEnd, tracedBefore)) {
+      first = next;
+      continue;
+    }
+    std::vector<VertexId> run;
+    for (auto it = runBegin; it != runEnd; ++it)
+      run.insert(run.end(), it->begin() + (run.empty() ? 0 : 1), it->end());
     std::unordered_set<VertexId> avoid;
-    for (size_t j = 0; j < feature.segments.size(); ++j)
-      if (j != i) avoid.insert(feature.segments[j].begin(), feature.segments[j].end());
-    segment = retraceSegment(mesh, segment, options, avoid);
+    for (size_t j = 0; j < n; ++j)
+      if (j < first || j > last)
+        avoid.insert(feature.segments[j].begin(), feature.segments[j].end());
+    const std::vector<VertexId> retraced = retraceSegment(mesh, run, options, avoid);
+    if (retraced != run) {
+      const std::span<const Seed> inner(feature.seeds.data() + first + 1, last - first);
+      if (const auto pieces = splitAtSeeds(mesh, retraced, inner)) {
+        for (size_t k = 0; k < pieces->size(); ++k) feature.segments[first + k] = (*pieces)[k];
+        for (size_t k = 0; k < inner.size(); ++k)
+          feature.seeds[first + 1 + k].vertex = (*pieces)[k].back();
+      }
+    }
+    first = next;
   }
   return feature;
 }

@@ -1,5 +1,5 @@
-// The second pass of scissors and livewire on noisy scans (beyond paper 3.4.2): each segment
-// traced again inside its band, following the crease its profile fit found.
+// The second pass of the wrapping methods on noisy scans (beyond paper 3.4.2): each run of a
+// feature traced again inside its band, following the crease its profile fit found.
 #pragma once
 
 #include <span>
@@ -40,12 +40,14 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
                                      const RetraceOptions& options = {},
                                      const std::unordered_set<VertexId>& avoid = {});
 
-// Every segment of a scissors or livewire feature re-traced (seeds and their points kept), when
-// retraceApplies; livelane features, whose segments the lane's windows shape, are returned as
-// they are. Segments equal to one of `traced` (an editor's earlier result), or a stretch of one
-// (a seed inserted on it split it), are kept as they are: a re-traced segment traced again
-// would drift, and an edit touches one or two segments. A re-traced segment stays off the
-// other segments' vertices, so a simple feature stays simple.
+// Every run of the feature re-traced, when retraceApplies: a run is the segments between two
+// user seeds (every segment for scissors and livewire). User seeds and their points are kept;
+// livelane's automatic seeds inside a run move to the re-traced run's vertices nearest to them,
+// in order (where they do not fall in order the run keeps its segments). Runs whose segments
+// all equal, or are stretches of, one of `traced` (an editor's earlier result: an inserted seed
+// splits a segment) are kept as they are: a re-traced run traced again would drift, and an
+// edit touches one or two segments. A re-traced run stays off the other segments' vertices,
+// so a simple feature stays simple.
 FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature,
                            const RetraceOptions& options = {},
                            std::span<const std::vector<VertexId>> traced = {});

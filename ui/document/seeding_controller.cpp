@@ -83,7 +83,11 @@ core::LivePath* SeedingController::editorFor(int index) {
 }
 
 void SeedingController::store(int index, bool quietly, bool retrace) {
-  if (retrace && core::retraceApplies(session_.mesh(), tools_.retrace)) {
+  // Livelane re-traces a finished feature only: while it is traced the lane's automatic seeds
+  // are still being placed from the live path.
+  const core::FeaturePath& edited = editor_->feature();
+  if (retrace && (edited.finished || edited.method != core::WrapMethod::Livelane) &&
+      core::retraceApplies(session_.mesh(), tools_.retrace)) {
     core::RetraceOptions options;
     options.mode = core::RetraceMode::On;  // the gate was read just above
     // Only the segments this edit made: the stored ones were re-traced when they were made.

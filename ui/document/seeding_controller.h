@@ -32,7 +32,7 @@ struct ToolSettings {
   // `trace --refine` (default feature); the live segment stays the edge path.
   core::RefineMode refine = core::RefineMode::Feature;
   // The second pass on noisy scans, as `trace --retrace` (default auto): every committed
-  // scissors and livewire segment is traced again along its fitted crease when stored.
+  // segment is traced again along its fitted crease when stored (livelane: when finished).
   core::RetraceMode retrace = core::RetraceMode::Auto;
   std::optional<double> sampleSpacing;
   bool showTree = false;         // scissors shortest-path tree (paper Fig. 4a)

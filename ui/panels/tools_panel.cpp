@@ -59,8 +59,8 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
   for (auto m : {core::RetraceMode::Auto, core::RetraceMode::On, core::RetraceMode::Off})
     retrace_->addItem(QString::fromStdString(core::toString(m)), static_cast<int>(m));
   retrace_->setToolTip(
-      tr("Committed scissors and livewire segments traced again along the crease a profile "
-         "fit across them finds (--retrace); auto: on meshes with height noise"));
+      tr("Committed lines traced again along the crease a profile fit across them finds "
+         "(--retrace; livelane when finished); auto: on meshes with height noise"));
   form->addRow(tr("Second pass"), retrace_);
   tree_ = new QCheckBox(tr("scissors shortest-path tree"));
   trajectory_ = new QCheckBox(tr("snapping trajectory"));
@@ -125,7 +125,6 @@ void ToolsPanel::updateEnabled() {
   keepSign_->setEnabled(snap_->isChecked() && method != core::WrapMethod::Livelane);
   windowEdges_->setEnabled(method == core::WrapMethod::Livelane);
   tree_->setEnabled(method == core::WrapMethod::Scissors);
-  retrace_->setEnabled(method != core::WrapMethod::Livelane);
 }
 
 void ToolsPanel::emitChanged() {

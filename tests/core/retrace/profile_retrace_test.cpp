@@ -158,7 +158,7 @@ TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
   EXPECT_EQ(retraced.seeds, feature.seeds);
   EXPECT_EQ(retraced.segments.front(), retraceSegment(mesh, path));
   EXPECT_NE(retraced.segments.front(), path);
-  // A segment an earlier call made stays; off keeps everything; livelane is its lane's.
+  // A segment an earlier call made stays; off keeps everything.
   EXPECT_EQ(retraceFeature(mesh, feature, {}, feature.segments), feature);
   FeaturePath split = feature;  // a seed inserted on the path: both halves were traced
   const size_t half = path.size() / 2;
@@ -168,9 +168,40 @@ TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
   EXPECT_EQ(retraceFeature(mesh, split, {}, feature.segments), split);
   EXPECT_NE(retraceFeature(mesh, split), split);
   EXPECT_EQ(retraceFeature(mesh, feature, {.mode = RetraceMode::Off}), feature);
-  FeaturePath lane = feature;
+}
+
+// Livelane: the segments between two user seeds are re-traced as one run, and the lane's
+// automatic seeds inside it move onto the new run, in order, nearest to where they were.
+TEST(ProfileRetrace, LivelaneRunsKeepTheirAutomaticSeedsInOrder) {
+  const Mesh mesh = heightField(valley, 0.1);
+  const std::vector<VertexId> path = pathAlong(mesh, 0.8);
+  const size_t a = path.size() / 3, b = (2 * path.size()) / 3;
+  FeaturePath lane;
   lane.method = WrapMethod::Livelane;
-  EXPECT_EQ(retraceFeature(mesh, lane, {.mode = RetraceMode::On}), lane);
+  lane.seeds = {Seed{path.front()}, Seed{path[a], SeedKind::Automatic},
+                Seed{path[b], SeedKind::Automatic}, Seed{path.back()}};
+  lane.segments = {std::vector<VertexId>(path.begin(), path.begin() + a + 1),
+                   std::vector<VertexId>(path.begin() + a, path.begin() + b + 1),
+                   std::vector<VertexId>(path.begin() + b, path.end())};
+  lane.finished = true;
+  const FeaturePath retraced = retraceFeature(mesh, lane);
+  // The run is the whole path traced again, cut at the two automatic seeds.
+  EXPECT_EQ(retraced.path(), retraceSegment(mesh, path));
+  ASSERT_EQ(retraced.seeds.size(), 4u);
+  EXPECT_EQ(retraced.seeds.front(), lane.seeds.front());
+  EXPECT_EQ(retraced.seeds.back(), lane.seeds.back());
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(retraced.segments[k].front(), retraced.seeds[k].vertex);
+    EXPECT_EQ(retraced.segments[k].back(), retraced.seeds[k + 1].vertex);
+    EXPECT_GE(retraced.segments[k].size(), 2u);
+  }
+  for (size_t k : {1, 2}) {
+    EXPECT_EQ(retraced.seeds[k].kind, SeedKind::Automatic);
+    // The crease runs 0.8 L from the first path: the moved seed is about that far away.
+    const double moved =
+        (mesh.point(retraced.seeds[k].vertex) - mesh.point(lane.seeds[k].vertex)).norm();
+    EXPECT_LT(moved / mesh.meanEdgeLength(), 2.0) << k;
+  }
 }
 
 // A loop on a noisy scan through three features: each segment re-traced on its own would run
