@@ -4,7 +4,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <optional>
 #include <unordered_set>
 
 namespace meshwire::core {
@@ -15,6 +17,9 @@ constexpr int kMinWindowVertices = 12;
 constexpr double kStationSpacing = 0.4;  // in L
 constexpr double kNormalEdges = 2.4;     // the frame's normal: path normals over +- this
 constexpr int kTangentStations = 2;      // the tangent: the chord over +- this many stations
+// The shared asymmetry reads every this many stations' windows (1.6 L apart, each 16 L long:
+// it needs the whole path, not every station).
+constexpr int kAsymmetryStride = 4;
 
 // Points every `spacing` of arc length along the polyline, and its last point; the arc
 // position of every polyline vertex in `vertexArc`.
@@ -55,18 +60,24 @@ struct BandVertex {
   double x, y, h;  // across, along (arc position), along the normal; in L
 };
 
-struct StationFit {
-  bool fitted = false;
-  double shift = 0.0;  // c, in L
-  double kinkF = 0.0;
+// One station's window, its residual at every kink offset c on the grid as a quadratic in the
+// shared asymmetry s: rss(c, s) = a - 2 b s + q s^2, the five-term model fitted to h - s u|u|
+// (the normal equations do not depend on s, so one pass over the window serves every s).
+struct StationResiduals {
+  std::vector<Eigen::Vector3d> byShift;  // (a, b, q) per c, from -maxShift up
+  double smoothRss = 0.0;                // the profile without a kink: 1, x, x^2, y
+  int vertices = 0;
+  double at(size_t shift, double s) const {
+    const Eigen::Vector3d& r = byShift[shift];
+    return std::max(0.0, r(0) - 2.0 * r(1) * s + r(2) * s * s);
+  }
 };
 
-// The fit of one station's window: the best offset c on the grid, refined by a parabola.
-StationFit fitStation(std::span<const BandVertex* const> window, double along, double maxShift) {
-  StationFit out;
+std::optional<StationResiduals> stationResiduals(std::span<const BandVertex* const> window,
+                                                 double along, double maxShift) {
   const int n = static_cast<int>(window.size());
-  if (n < kMinWindowVertices) return out;
-  using Row = Eigen::Matrix<double, 5, 1>;
+  if (n < kMinWindowVertices) return std::nullopt;
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
   // The smooth part (1, x, x^2, y) is the same for every c: accumulate it once.
   Eigen::Matrix4d smooth = Eigen::Matrix4d::Zero();
   Eigen::Vector4d smoothRhs = Eigen::Vector4d::Zero();
@@ -77,40 +88,96 @@ StationFit fitStation(std::span<const BandVertex* const> window, double along, d
     smoothRhs += r * b->h;
     hh += b->h * b->h;
   }
-  const Eigen::LDLT<Eigen::Matrix4d> smoothSolve(smooth);
-  const double rssSmooth = std::max(0.0, hh - smoothRhs.dot(smoothSolve.solve(smoothRhs)));
+  StationResiduals out;
+  out.vertices = n;
+  out.smoothRss = std::max(0.0, hh - smoothRhs.dot(smooth.ldlt().solve(smoothRhs)));
   const int steps = static_cast<int>(std::round(maxShift / kShiftStep));
-  std::vector<double> rss(2 * steps + 1);
   for (int i = -steps; i <= steps; ++i) {
     const double c = i * kShiftStep;
     Eigen::Matrix<double, 5, 5> normal = Eigen::Matrix<double, 5, 5>::Zero();
     normal.topLeftCorner<4, 4>() = smooth;
-    Row rhs;
+    Vec5 rhs, rhsAsym = Vec5::Zero();  // against h and against u|u|
     rhs.head<4>() = smoothRhs;
     rhs(4) = 0.0;
+    double hAsym = 0.0, asymAsym = 0.0;
     for (const BandVertex* b : window) {
-      const double k = std::abs(b->x - c);
+      const double u = b->x - c, k = std::abs(u), asym = u * k;
       const Eigen::Vector4d r(1.0, b->x, b->x * b->x, b->y - along);
       normal.block<4, 1>(0, 4) += r * k;
       normal(4, 4) += k * k;
       rhs(4) += k * b->h;
+      rhsAsym.head<4>() += r * asym;
+      rhsAsym(4) += k * asym;
+      hAsym += b->h * asym;
+      asymAsym += asym * asym;
     }
     normal.block<1, 4>(4, 0) = normal.block<4, 1>(0, 4).transpose();
-    const Row beta = normal.ldlt().solve(rhs);
-    rss[i + steps] = std::max(0.0, hh - beta.dot(rhs));
+    const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> solve(normal);
+    const Vec5 beta = solve.solve(rhs), betaAsym = solve.solve(rhsAsym);
+    out.byShift.emplace_back(hh - beta.dot(rhs), hAsym - rhsAsym.dot(beta),
+                             asymAsym - rhsAsym.dot(betaAsym));
   }
+  for (const Eigen::Vector3d& r : out.byShift)
+    if (!r.allFinite()) return std::nullopt;  // a window on one line across, say
+  return out;
+}
+
+// The asymmetry s shared by the path: the minimiser of J(s), the sum over stations of each
+// station's best residual at s (on a grid of kAsymmetryStep), and the evidence for it against
+// s = 0, a likelihood-ratio statistic (J(0) - J(s)) / sigma^2 divided by how many stations see
+// each vertex (their windows overlap), so that it reads as one degree of freedom.
+constexpr double kAsymmetryMax = 0.1, kAsymmetryStep = 0.001;  // 1 / L
+struct SharedAsymmetry {
+  double value = 0.0, evidence = 0.0;
+};
+SharedAsymmetry sharedAsymmetry(const std::vector<std::optional<StationResiduals>>& stations,
+                                double stationsPerVertex) {
+  const int steps = static_cast<int>(std::round(kAsymmetryMax / kAsymmetryStep));
+  std::vector<double> total(2 * steps + 1, 0.0);
+  double degreesOfFreedom = 0.0;
+  for (const auto& station : stations) {
+    if (!station) continue;
+    degreesOfFreedom += station->vertices - 6;
+    for (int i = -steps; i <= steps; ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t c = 0; c < station->byShift.size(); ++c)
+        best = std::min(best, station->at(c, i * kAsymmetryStep));
+      total[i + steps] += best;
+    }
+  }
+  SharedAsymmetry out;
+  const int best = static_cast<int>(std::min_element(total.begin(), total.end()) - total.begin());
+  if (degreesOfFreedom <= 0.0 || !(total[best] > 0.0)) return out;
+  out.value = (best - steps) * kAsymmetryStep;
+  out.evidence =
+      (total[steps] - total[best]) / (total[best] / degreesOfFreedom) / stationsPerVertex;
+  return out;
+}
+
+struct StationFit {
+  bool fitted = false;
+  double shift = 0.0;  // c, in L
+  double kinkF = 0.0;
+};
+
+// The station's best offset c on the grid at asymmetry s, refined by a parabola.
+StationFit bestShift(const StationResiduals& station, double s, double maxShift) {
+  StationFit out;
+  std::vector<double> rss(station.byShift.size());
+  for (size_t c = 0; c < rss.size(); ++c) rss[c] = station.at(c, s);
+  const int steps = static_cast<int>(rss.size() / 2);
   const int best = static_cast<int>(std::min_element(rss.begin(), rss.end()) - rss.begin());
   double shift = (best - steps) * kShiftStep;
   if (best > 0 && best + 1 < static_cast<int>(rss.size())) {
     const double curvature = rss[best - 1] - 2.0 * rss[best] + rss[best + 1];
     if (curvature > 0.0) shift += kShiftStep * 0.5 * (rss[best - 1] - rss[best + 1]) / curvature;
   }
-  const double residualVariance = rss[best] / std::max(1, n - 5);
-  const double kinkF = residualVariance > 0.0 ? (rssSmooth - rss[best]) / residualVariance : 0.0;
-  // A window that cannot be fitted (its vertices on one line across, say) counts as unfitted.
+  const double residualVariance = rss[best] / std::max(1, station.vertices - 5);
+  const double kinkF =
+      residualVariance > 0.0 ? (station.smoothRss - rss[best]) / residualVariance : 0.0;
   if (!std::isfinite(shift) || !std::isfinite(kinkF)) return out;
   out.fitted = true;
-  out.shift = shift;
+  out.shift = std::clamp(shift, -maxShift, maxShift);
   out.kinkF = kinkF;
   return out;
 }
@@ -202,21 +269,37 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
                 offset.dot(normal[best]) / L};
   }
 
-  // Every station's fit over the band vertices in its window.
+  // Every station's residuals over the band vertices in its window, and over a window about
+  // as wide as the band for the shared asymmetry.
   std::vector<const BandVertex*> byAlong(frame.size());
   std::iota(byAlong.begin(), byAlong.end(), frame.data());
   std::sort(byAlong.begin(), byAlong.end(),
             [](const BandVertex* a, const BandVertex* b) { return a->y < b->y; });
-  std::vector<double> shift(K, 0.0), kinkF;
-  std::vector<const BandVertex*> window;
+  std::vector<std::optional<StationResiduals>> narrow(K), wide(K);
+  std::vector<const BandVertex*> inNarrow, inWide;
   size_t lo = 0;
   for (int k = 0; k < K; ++k) {
     const double along = arc[k] / L;
     while (lo < byAlong.size() && byAlong[lo]->y < along - options.alongEdges) ++lo;
-    window.clear();
-    for (size_t i = lo; i < byAlong.size() && byAlong[i]->y <= along + options.alongEdges; ++i)
-      if (std::abs(byAlong[i]->x) <= options.acrossEdges) window.push_back(byAlong[i]);
-    const StationFit fit = fitStation(window, along, options.maxShiftEdges);
+    inNarrow.clear();
+    inWide.clear();
+    for (size_t i = lo; i < byAlong.size() && byAlong[i]->y <= along + options.alongEdges; ++i) {
+      if (std::abs(byAlong[i]->x) <= options.asymmetryAcrossEdges) inWide.push_back(byAlong[i]);
+      if (std::abs(byAlong[i]->x) <= options.acrossEdges) inNarrow.push_back(byAlong[i]);
+    }
+    narrow[k] = stationResiduals(inNarrow, along, options.maxShiftEdges);
+    if (narrow[k] && k % kAsymmetryStride == 0)
+      wide[k] = stationResiduals(inWide, along, options.maxShiftEdges);
+  }
+  const SharedAsymmetry asymmetry =
+      sharedAsymmetry(wide, 2.0 * options.alongEdges / (kStationSpacing * kAsymmetryStride));
+  out.asymmetryEvidence = asymmetry.evidence;
+  if (asymmetry.evidence >= options.minAsymmetryEvidence) out.asymmetry = asymmetry.value;
+
+  std::vector<double> shift(K, 0.0), kinkF;
+  for (int k = 0; k < K; ++k) {
+    if (!narrow[k]) continue;
+    const StationFit fit = bestShift(*narrow[k], out.asymmetry, options.maxShiftEdges);
     if (!fit.fitted) continue;
     ++out.fitted;
     shift[k] = fit.shift;
@@ -227,6 +310,8 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
     out.medianKinkF = kinkF[kinkF.size() / 2];
   }
   const std::vector<double> smoothShift = movingAverage(shift, stationsPer(options.smoothEdges));
+  out.crease.resize(K);
+  for (int k = 0; k < K; ++k) out.crease[k] = reference[k] + smoothShift[k] * L * across[k];
 
   out.distance.resize(out.band.size());
   for (size_t b = 0; b < out.band.size(); ++b) {

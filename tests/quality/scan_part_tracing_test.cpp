@@ -340,14 +340,15 @@ SeedFigures defaultFiguresOn(uint32_t seed, double noise) {
 
 class ScanPartSeeds : public ::testing::TestWithParam<double> {};
 
-// Seeds 2-4 beside seed 1, the targets per noise level, with the re-trace. Measured
-// (worst line over the four seeds): 0.285 / 0.288 / 0.289 / 0.355 L at 0 / 5 / 10 / 15% noise
-// (0.338 / 0.439 L at 10 / 15% without it), the weak wall at most 0.278 / 0.261 / 0.323 /
-// 0.397 L, the largest max 1.12 / 1.00 / 1.09 L up to 10%. Draws 5-8, never tuned on: 0.271 -
-// 0.315 L at 10% (docs/scan-accuracy.md).
+// Seeds 2-8 beside seed 1, the targets per noise level, with the re-trace. Measured
+// (worst line over the eight seeds): 0.285 / 0.282 / 0.287 / 0.354 L at 0 / 5 / 10 / 15% noise
+// (0.338 / 0.439 L at 10 / 15% without the re-trace, 0.315 / 0.355 L with a symmetric profile
+// fit), the weak wall at most 0.288 / 0.269 / 0.329 / 0.441 L, the largest max 1.12 / 1.06 /
+// 1.09 L up to 10%. Draws 9-16, never tuned on: 0.341 / 0.282 / 0.321 / 0.365 L (noise 0 is
+// the first pass alone; docs/scan-accuracy.md).
 TEST_P(ScanPartSeeds, DefaultHoldsOnOtherDraws) {
   const double noise = GetParam();
-  for (uint32_t seed = 2; seed <= 4; ++seed) {
+  for (uint32_t seed = 2; seed <= 8; ++seed) {
     const SeedFigures d = defaultFiguresOn(seed, noise);
     const std::string where = "seed " + std::to_string(seed) + " at noise " + std::to_string(noise);
     EXPECT_LE(d.weak, 0.5) << where;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <unordered_map>
 
@@ -85,6 +86,23 @@ double meanOffCrease(const Mesh& mesh, const std::vector<VertexId>& path) {
   return sum / static_cast<double>(path.size()) / mesh.meanEdgeLength();
 }
 
+// A crease between a flat floor (y < kCreaseY) and a wall rising at 0.7 whose slope fades to
+// 0 over 6 cells (scan-part's close pair): the flanks' curvatures differ, 0 and -0.7 / 6.
+double floorAndWall(double, double y) {
+  const double d = std::clamp(y - kCreaseY, 0.0, 6.0);
+  return 0.7 * (d - d * d / 12.0);
+}
+
+// The fitted crease's mean distance to y = kCreaseY over the stations away from the ends, in L.
+double meanCreaseError(const Mesh& mesh, const CreaseProfile& profile) {
+  double sum = 0.0;
+  int count = 0;
+  for (const Vec3& p : profile.crease)
+    if (p.x() > 20 && p.x() < 70) sum += std::abs(p.y() - kCreaseY), ++count;
+  EXPECT_GT(count, 100);
+  return sum / std::max(1, count) / mesh.meanEdgeLength();
+}
+
 TEST(CreaseProfileFit, FindsAnExactCreaseBesideThePath) {
   const Mesh mesh = heightField(valley, 0.0);
   const double L = mesh.meanEdgeLength();
@@ -93,7 +111,9 @@ TEST(CreaseProfileFit, FindsAnExactCreaseBesideThePath) {
   const CreaseProfile profile = fitCreaseProfile(mesh, path);
   ASSERT_EQ(profile.band.size(), profile.distance.size());
   EXPECT_EQ(profile.fitted, profile.stations);
-  EXPECT_GT(profile.medianKinkF, 100.0);  // an exact kink: the smooth profile leaves a lot
+  EXPECT_GT(profile.medianKinkF, 100.0);       // an exact kink: the smooth profile leaves a lot
+  EXPECT_NEAR(profile.asymmetry, 0.0, 0.003);  // a symmetric valley
+  EXPECT_LT(meanCreaseError(mesh, profile), 0.03);
   // Every band vertex within a cell of the crease, away from the ends: its distance to the
   // fitted crease is its distance to y = kCreaseY. (Farther out the frame's tilt shows: the
   // distance is read in the plane of the path's flank, 0.2 steep, not in the xy plane.)
@@ -110,6 +130,40 @@ TEST(CreaseProfileFit, FindsAnExactCreaseBesideThePath) {
   ASSERT_GT(checked, 80);
   // Without the fit (the crease taken where the path runs) the error would be 0.7 L.
   EXPECT_LT(meanError / checked, 0.05);
+}
+
+TEST(CreaseProfileFit, SharesTheFlanksAsymmetryAlongThePath) {
+  const Mesh mesh = heightField(floorAndWall, 0.0);
+  const double L = mesh.meanEdgeLength();
+  const std::vector<VertexId> path = pathAlong(mesh, 0.5 * L);
+  const CreaseProfile shared = fitCreaseProfile(mesh, path);
+  ASSERT_EQ(shared.crease.size(), static_cast<size_t>(shared.stations));
+  // The wall's -0.7 / 12 d^2 is half symmetric (q x^2) and half odd (s u|u|): |s| = 0.7 / 24
+  // per cell^2, in L: times L.
+  EXPECT_NEAR(std::abs(shared.asymmetry), 0.7 / 24.0 * L, 0.01);
+  EXPECT_GT(shared.asymmetryEvidence, 100.0);
+  ProfileFitOptions symmetricOnly;
+  symmetricOnly.minAsymmetryEvidence = std::numeric_limits<double>::infinity();
+  const CreaseProfile symmetric = fitCreaseProfile(mesh, path, symmetricOnly);
+  EXPECT_EQ(symmetric.asymmetry, 0.0);
+  // Left out, the asymmetry shifts the kink by about 1.5 s / k (k = 0.35): 0.14 L.
+  const double withError = meanCreaseError(mesh, shared);
+  const double withoutError = meanCreaseError(mesh, symmetric);
+  EXPECT_GT(withoutError, 0.1);
+  // Shared, the error is what s read on the band's width (where the wall levels out beyond 6
+  // cells) leaves: 0.044 L measured.
+  EXPECT_LT(withError, 0.06);
+
+  // Under 10% noise the asymmetry is still read, and the crease found as well.
+  const Mesh noisy = heightField(floorAndWall, 0.1 * L);
+  const std::vector<VertexId> noisyPath = pathAlong(noisy, 0.5 * L);
+  const CreaseProfile noisyFit = fitCreaseProfile(noisy, noisyPath);
+  EXPECT_GT(noisyFit.asymmetryEvidence, 4.0);
+  EXPECT_NEAR(std::abs(noisyFit.asymmetry), 0.7 / 24.0 * L, 0.01);
+  const double noisyError = meanCreaseError(noisy, noisyFit);
+  EXPECT_LT(noisyError, 0.08);
+  EXPECT_LT(noisyError,
+            0.5 * meanCreaseError(noisy, fitCreaseProfile(noisy, noisyPath, symmetricOnly)));
 }
 
 TEST(ProfileRetrace, FollowsTheCreaseUnderNoise) {
