@@ -17,9 +17,9 @@ constexpr int kMinWindowVertices = 12;
 constexpr double kStationSpacing = 0.4;  // in L
 constexpr double kNormalEdges = 2.4;     // the frame's normal: path normals over +- this
 constexpr int kTangentStations = 2;      // the tangent: the chord over +- this many stations
-// The shared asymmetry reads every this many stations' windows (1.6 L apart, each 16 L long:
+// The shared asymmetry reads every this many stations' windows (6.4 L apart, each 16 L long:
 // it needs the whole path, not every station).
-constexpr int kAsymmetryStride = 4;
+constexpr int kAsymmetryStride = 16;
 
 // Points every `spacing` of arc length along the polyline, and its last point; the arc
 // position of every polyline vertex in `vertexArc`.
@@ -73,8 +73,9 @@ struct StationResiduals {
   }
 };
 
+// Without `asymmetric` only a is read (b = q = 0), at half the work: the path's s is 0.
 std::optional<StationResiduals> stationResiduals(std::span<const BandVertex* const> window,
-                                                 double along, double maxShift) {
+                                                 double along, double maxShift, bool asymmetric) {
   const int n = static_cast<int>(window.size());
   if (n < kMinWindowVertices) return std::nullopt;
   using Vec5 = Eigen::Matrix<double, 5, 1>;
@@ -106,6 +107,7 @@ std::optional<StationResiduals> stationResiduals(std::span<const BandVertex* con
       normal.block<4, 1>(0, 4) += r * k;
       normal(4, 4) += k * k;
       rhs(4) += k * b->h;
+      if (!asymmetric) continue;
       rhsAsym.head<4>() += r * asym;
       rhsAsym(4) += k * asym;
       hAsym += b->h * asym;
@@ -113,7 +115,12 @@ std::optional<StationResiduals> stationResiduals(std::span<const BandVertex* con
     }
     normal.block<1, 4>(4, 0) = normal.block<4, 1>(0, 4).transpose();
     const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> solve(normal);
-    const Vec5 beta = solve.solve(rhs), betaAsym = solve.solve(rhsAsym);
+    const Vec5 beta = solve.solve(rhs);
+    if (!asymmetric) {
+      out.byShift.emplace_back(hh - beta.dot(rhs), 0.0, 0.0);
+      continue;
+    }
+    const Vec5 betaAsym = solve.solve(rhsAsym);
     out.byShift.emplace_back(hh - beta.dot(rhs), hAsym - rhsAsym.dot(beta),
                              asymAsym - rhsAsym.dot(betaAsym));
   }
@@ -275,26 +282,36 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
   std::iota(byAlong.begin(), byAlong.end(), frame.data());
   std::sort(byAlong.begin(), byAlong.end(),
             [](const BandVertex* a, const BandVertex* b) { return a->y < b->y; });
-  std::vector<std::optional<StationResiduals>> narrow(K), wide(K);
-  std::vector<const BandVertex*> inNarrow, inWide;
-  size_t lo = 0;
-  for (int k = 0; k < K; ++k) {
+  // The windows of station k: within acrossEdges (the kink's) and asymmetryAcrossEdges.
+  std::vector<std::pair<size_t, size_t>> alongRange(K);
+  for (int k = 0, lo = 0, hi = 0; k < K; ++k) {
     const double along = arc[k] / L;
-    while (lo < byAlong.size() && byAlong[lo]->y < along - options.alongEdges) ++lo;
-    inNarrow.clear();
-    inWide.clear();
-    for (size_t i = lo; i < byAlong.size() && byAlong[i]->y <= along + options.alongEdges; ++i) {
-      if (std::abs(byAlong[i]->x) <= options.asymmetryAcrossEdges) inWide.push_back(byAlong[i]);
-      if (std::abs(byAlong[i]->x) <= options.acrossEdges) inNarrow.push_back(byAlong[i]);
-    }
-    narrow[k] = stationResiduals(inNarrow, along, options.maxShiftEdges);
-    if (narrow[k] && k % kAsymmetryStride == 0)
-      wide[k] = stationResiduals(inWide, along, options.maxShiftEdges);
+    while (lo < static_cast<int>(byAlong.size()) && byAlong[lo]->y < along - options.alongEdges)
+      ++lo;
+    hi = std::max(hi, lo);
+    while (hi < static_cast<int>(byAlong.size()) && byAlong[hi]->y <= along + options.alongEdges)
+      ++hi;
+    alongRange[k] = {lo, hi};
   }
+  std::vector<const BandVertex*> window;
+  const auto windowOf = [&](int k, double halfWidth) -> const std::vector<const BandVertex*>& {
+    window.clear();
+    for (size_t i = alongRange[k].first; i < alongRange[k].second; ++i)
+      if (std::abs(byAlong[i]->x) <= halfWidth) window.push_back(byAlong[i]);
+    return window;
+  };
+  std::vector<std::optional<StationResiduals>> wide(K);
+  for (int k = 0; k < K; k += kAsymmetryStride)
+    wide[k] = stationResiduals(windowOf(k, options.asymmetryAcrossEdges), arc[k] / L,
+                               options.maxShiftEdges, true);
   const SharedAsymmetry asymmetry =
       sharedAsymmetry(wide, 2.0 * options.alongEdges / (kStationSpacing * kAsymmetryStride));
   out.asymmetryEvidence = asymmetry.evidence;
   if (asymmetry.evidence >= options.minAsymmetryEvidence) out.asymmetry = asymmetry.value;
+  std::vector<std::optional<StationResiduals>> narrow(K);
+  for (int k = 0; k < K; ++k)
+    narrow[k] = stationResiduals(windowOf(k, options.acrossEdges), arc[k] / L,
+                                 options.maxShiftEdges, out.asymmetry != 0.0);
 
   std::vector<double> shift(K, 0.0), kinkF;
   for (int k = 0; k < K; ++k) {
