@@ -313,8 +313,24 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
     narrow[k] = stationResiduals(windowOf(k, options.acrossEdges), arc[k] / L,
                                  options.maxShiftEdges, out.asymmetry != 0.0);
 
+  // How far the reference turns within each station's window (signed, so a noisy reference's
+  // wiggles cancel): where it bends by more than maxWindowTurnDegrees the window no longer
+  // sees one straight stretch of crease (a tight bend, a corner: on a circular valley of
+  // radius 5 L the fit lands off the crease) and the station keeps the first path's offset.
+  std::vector<double> turned(K, 0.0);
+  for (int k = 1; k < K; ++k)
+    turned[k] = turned[k - 1] + std::atan2(tangent[k - 1].cross(tangent[k]).dot(normal[k]),
+                                           tangent[k - 1].dot(tangent[k]));
+  const int windowStations = stationsPer(options.alongEdges);
+  const double maxTurn = options.maxWindowTurnDegrees * std::acos(-1.0) / 180.0;
   std::vector<double> shift(K, 0.0), kinkF;
   for (int k = 0; k < K; ++k) {
+    const double turn =
+        turned[std::min(K - 1, k + windowStations)] - turned[std::max(0, k - windowStations)];
+    if (std::abs(turn) > maxTurn) {
+      shift[k] = (stations[k] - reference[k]).dot(across[k]) / L;
+      continue;
+    }
     if (!narrow[k]) continue;
     const StationFit fit = bestShift(*narrow[k], out.asymmetry, options.maxShiftEdges);
     if (!fit.fitted) continue;

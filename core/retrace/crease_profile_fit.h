@@ -22,6 +22,8 @@ struct ProfileFitOptions {
   // 3.84 at the 95% level); below it the profile is taken as symmetric. Infinity: never.
   double minAsymmetryEvidence = 4.0;
   double asymmetryAcrossEdges = 6.0;  // its window's half-width across (the band's, about)
+  // A station whose window the path turns through by more than this keeps the first path.
+  double maxWindowTurnDegrees = 60.0;
 };
 
 // The crease found beside one path: the band of vertices around it with each one's distance

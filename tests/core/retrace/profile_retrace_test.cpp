@@ -183,6 +183,62 @@ TEST(ProfileRetrace, FollowsTheCreaseUnderNoise) {
     EXPECT_GE(noisy.findEdge(after[i], after[i + 1]), 0) << "not an edge path at " << i;
 }
 
+// A valley round a circle of radius 4 cells (3.4 L), traced three-quarters round by scissors
+// through three seeds on the default weights; its mean distance to the circle, in L, over
+// the path resampled at L / 10.
+struct TightBend {
+  Mesh mesh;
+  FeaturePath first;
+  static constexpr double kX = 45.0, kY = 20.0, kRadius = 4.0;
+  explicit TightBend(uint32_t seed)
+      : mesh(heightField(
+            [](double x, double y) {
+              return 0.25 * std::abs(std::hypot(x - kX, y - kY) - kRadius);
+            },
+            0.05 * 1.14, seed)) {
+    MeshFields fields(mesh, FieldOptions{});
+    const std::vector<float> weights = fields.update().weight;
+    TraceOptions options;
+    options.method = WrapMethod::Scissors;
+    const auto onCircle = [&](double angle) {
+      return nearest(mesh, kX + kRadius * std::cos(angle), kY + kRadius * std::sin(angle));
+    };
+    options.seeds = {onCircle(-2.3), onCircle(0.0), onCircle(2.3)};
+    first = traceFeature(mesh, weights, options).feature;
+  }
+  double offCircle(const std::vector<VertexId>& path) const {
+    double sum = 0.0;
+    int count = 0;
+    for (size_t i = 0; i + 1 < path.size(); ++i)
+      for (int s = 0; s < 10; ++s) {
+        const Vec3 p =
+            mesh.point(path[i]) + (mesh.point(path[i + 1]) - mesh.point(path[i])) * (s / 10.0);
+        sum += std::abs(std::hypot(p.x() - kX, p.y() - kY) - kRadius);
+        ++count;
+      }
+    return sum / std::max(1, count) / mesh.meanEdgeLength();
+  }
+};
+
+TEST(ProfileRetrace, KeepsTheFirstPathRoundATightBend) {
+  // The fit's windows are 16 L long: round a bend of radius 3.4 L they see most of a circle,
+  // not a straight crease. Unguarded, the re-trace lands 0.09 L farther off than the first
+  // path (0.264 against 0.174 L); with the stations turning more than 60 degrees keeping the
+  // first path's offsets, it is the first path.
+  RetraceOptions guarded, unguarded;
+  guarded.mode = unguarded.mode = RetraceMode::On;
+  unguarded.fit.maxWindowTurnDegrees = std::numeric_limits<double>::infinity();
+  double first = 0.0, withGuard = 0.0, without = 0.0;
+  for (uint32_t seed : {7u, 8u, 9u}) {
+    const TightBend bend(seed);
+    first += bend.offCircle(bend.first.path()) / 3.0;
+    withGuard += bend.offCircle(retraceFeature(bend.mesh, bend.first, guarded).path()) / 3.0;
+    without += bend.offCircle(retraceFeature(bend.mesh, bend.first, unguarded).path()) / 3.0;
+  }
+  EXPECT_GT(without, first + 0.04);
+  EXPECT_LT(withGuard, first + 0.01);
+}
+
 TEST(ProfileRetrace, KeepsAPathWithNoCreaseBesideIt) {
   // A smooth dome with noise: nothing kinks, so the first path stays exactly.
   const auto dome = [](double x, double y) {
