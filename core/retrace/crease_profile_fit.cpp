@@ -276,6 +276,22 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
                 offset.dot(normal[best]) / L};
   }
 
+  // How far the reference turns within each station's window (signed, so a noisy reference's
+  // wiggles cancel): where it bends by more than maxWindowTurnDegrees the window no longer
+  // sees one straight stretch of crease (a tight bend, a corner: on a circular valley of
+  // radius 5 L the fit lands off the crease), so the station is not fitted, does not inform
+  // the shared asymmetry, and keeps the first path's offset.
+  std::vector<double> turned(K, 0.0);
+  for (int k = 1; k < K; ++k)
+    turned[k] = turned[k - 1] + std::atan2(tangent[k - 1].cross(tangent[k]).dot(normal[k]),
+                                           tangent[k - 1].dot(tangent[k]));
+  const int windowStations = stationsPer(options.alongEdges);
+  const double maxTurn = options.maxWindowTurnDegrees * std::acos(-1.0) / 180.0;
+  std::vector<bool> tooCurved(K);
+  for (int k = 0; k < K; ++k)
+    tooCurved[k] = std::abs(turned[std::min(K - 1, k + windowStations)] -
+                            turned[std::max(0, k - windowStations)]) > maxTurn;
+
   // Every station's residuals over the band vertices in its window, and over a window about
   // as wide as the band for the shared asymmetry.
   std::vector<const BandVertex*> byAlong(frame.size());
@@ -302,32 +318,22 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
   };
   std::vector<std::optional<StationResiduals>> wide(K);
   for (int k = 0; k < K; k += kAsymmetryStride)
-    wide[k] = stationResiduals(windowOf(k, options.asymmetryAcrossEdges), arc[k] / L,
-                               options.maxShiftEdges, true);
+    if (!tooCurved[k])
+      wide[k] = stationResiduals(windowOf(k, options.asymmetryAcrossEdges), arc[k] / L,
+                                 options.maxShiftEdges, true);
   const SharedAsymmetry asymmetry =
       sharedAsymmetry(wide, 2.0 * options.alongEdges / (kStationSpacing * kAsymmetryStride));
   out.asymmetryEvidence = asymmetry.evidence;
   if (asymmetry.evidence >= options.minAsymmetryEvidence) out.asymmetry = asymmetry.value;
   std::vector<std::optional<StationResiduals>> narrow(K);
   for (int k = 0; k < K; ++k)
-    narrow[k] = stationResiduals(windowOf(k, options.acrossEdges), arc[k] / L,
-                                 options.maxShiftEdges, out.asymmetry != 0.0);
+    if (!tooCurved[k])
+      narrow[k] = stationResiduals(windowOf(k, options.acrossEdges), arc[k] / L,
+                                   options.maxShiftEdges, out.asymmetry != 0.0);
 
-  // How far the reference turns within each station's window (signed, so a noisy reference's
-  // wiggles cancel): where it bends by more than maxWindowTurnDegrees the window no longer
-  // sees one straight stretch of crease (a tight bend, a corner: on a circular valley of
-  // radius 5 L the fit lands off the crease) and the station keeps the first path's offset.
-  std::vector<double> turned(K, 0.0);
-  for (int k = 1; k < K; ++k)
-    turned[k] = turned[k - 1] + std::atan2(tangent[k - 1].cross(tangent[k]).dot(normal[k]),
-                                           tangent[k - 1].dot(tangent[k]));
-  const int windowStations = stationsPer(options.alongEdges);
-  const double maxTurn = options.maxWindowTurnDegrees * std::acos(-1.0) / 180.0;
   std::vector<double> shift(K, 0.0), kinkF;
   for (int k = 0; k < K; ++k) {
-    const double turn =
-        turned[std::min(K - 1, k + windowStations)] - turned[std::max(0, k - windowStations)];
-    if (std::abs(turn) > maxTurn) {
+    if (tooCurved[k]) {
       shift[k] = (stations[k] - reference[k]).dot(across[k]) / L;
       continue;
     }
