@@ -242,8 +242,9 @@ void registerTrace(CLI::App& app, CommandRunner& runner) {
       ->capture_default_str();
   command
       ->add_option("--retrace", args->retrace,
-                   "auto|on|off: on noisy scans trace every segment again along the crease "
-                   "a profile fit across it finds (auto: where the mesh reads noise)")
+                   "auto|on|off: trace every segment again along the crease a profile fit "
+                   "across it finds (auto: where the mesh reads noise, and on a noise-free "
+                   "mesh where a run crosses triangles rather than mesh-edge creases)")
       ->capture_default_str();
   command->add_option("--cursor", args->cursor,
                       "livelane: V0,V1,...: first seed, then cursor vertices");

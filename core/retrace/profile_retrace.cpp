@@ -10,6 +10,7 @@
 
 #include "core/fields/noise_scale.h"
 #include "core/mesh/errors.h"
+#include "core/retrace/mesh_edge_crease.h"
 
 namespace meshwire::core {
 
@@ -32,9 +33,21 @@ RetraceMode parseRetraceMode(const std::string& name) {
   throw InvalidArgument("unknown retrace mode '" + name + "' (auto, on, off)");
 }
 
+RetraceScope retraceScope(const Mesh& mesh, RetraceMode mode) {
+  if (mode == RetraceMode::Off || mesh.triangleCount() == 0) return RetraceScope::None;
+  if (mode == RetraceMode::On) return RetraceScope::EveryRun;
+  return smoothingPasses(estimateNoise(mesh)) > 0 ? RetraceScope::EveryRun
+                                                  : RetraceScope::RunsAcrossTriangles;
+}
+
 bool retraceApplies(const Mesh& mesh, RetraceMode mode) {
-  if (mode != RetraceMode::Auto) return mode == RetraceMode::On;
-  return mesh.triangleCount() > 0 && smoothingPasses(estimateNoise(mesh)) > 0;
+  return retraceScope(mesh, mode) != RetraceScope::None;
+}
+
+bool runCrossesTriangles(const Mesh& mesh, std::span<const VertexId> run,
+                         const RetraceOptions& options) {
+  return pathLength(mesh, run) >= options.minCleanRunEdges * mesh.meanEdgeLength() &&
+         bendCarryingEdgeShare(mesh, run) < options.maxCleanBendCarryingShare;
 }
 
 std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId> segment,
@@ -124,7 +137,8 @@ std::optional<std::vector<std::vector<VertexId>>> splitAtSeeds(const Mesh& mesh,
 
 FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature, const RetraceOptions& options,
                            std::span<const std::vector<VertexId>> traced) {
-  if (!retraceApplies(mesh, options.mode)) return feature;
+  const RetraceScope scope = retraceScope(mesh, options.mode);
+  if (scope == RetraceScope::None) return feature;
   const size_t n = feature.segments.size();
   // Segment k runs from seed k to seed k + 1 (closed: the last one back to seed 0).
   if (n == 0 || feature.seeds.size() != n + (feature.closed ? 0 : 1)) return feature;
@@ -148,6 +162,10 @@ FeaturePath retraceFeature(const Mesh& mesh, FeaturePath feature, const RetraceO
     std::vector<VertexId> run;
     for (auto it = runBegin; it != runEnd; ++it)
       run.insert(run.end(), it->begin() + (run.empty() ? 0 : 1), it->end());
+    if (scope == RetraceScope::RunsAcrossTriangles && !runCrossesTriangles(mesh, run, options)) {
+      first = next;
+      continue;
+    }
     std::unordered_set<VertexId> avoid;
     for (size_t j = 0; j < n; ++j)
       if (j < first || j > last)

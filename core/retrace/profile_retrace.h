@@ -12,9 +12,11 @@
 
 namespace meshwire::core {
 
-// `auto` (the default): on where the mesh reads height noise (estimateNoise at 1% of L or
-// more, the gate of the noise-scaled costs), so clean CAD meshes and subdivided scans keep
-// their paths bit for bit; `on` and `off` force it.
+// `auto` (the default): every run where the mesh reads height noise (estimateNoise at 1% of
+// L or more, the gate of the noise-scaled costs); on a noise-free mesh, the runs whose first
+// path crosses triangles (RetraceOptions' clean-mesh gate), so the creases of CAD meshes, which
+// are mesh edges the first path follows exactly, keep their paths bit for bit. `on` and `off`
+// force it.
 enum class RetraceMode { Auto, On, Off };
 std::string toString(RetraceMode mode);                 // "auto", "on", "off"
 RetraceMode parseRetraceMode(const std::string& name);  // throws InvalidArgument
@@ -25,10 +27,22 @@ struct RetraceOptions {
   // A segment whose profile kinks less than this (median F of its stations) keeps its first
   // path: there is no crease beside it to follow (a painted line, a smooth patch).
   double minKinkF = 4.0;
+  // On a noise-free mesh (auto), a run is re-traced only where it is at least this long (two
+  // fit windows' half-lengths: shorter, its stations' windows are mostly past its ends) and
+  // fewer than this share of its edges carry their triangles' bend (bendCarryingEdgeShare:
+  // about 1 on a CAD crease, at most 0.30 on scan-part's creases at noise 0).
+  double minCleanRunEdges = 16.0;
+  double maxCleanBendCarryingShare = 0.4;
 };
 
-// Whether `mode` re-traces on this mesh (reads the noise for Auto: about 4096 one-rings).
-bool retraceApplies(const Mesh& mesh, RetraceMode mode);
+// Which runs `mode` re-traces on this mesh (reads the noise for Auto: about 4096 one-rings).
+enum class RetraceScope { None, EveryRun, RunsAcrossTriangles };
+RetraceScope retraceScope(const Mesh& mesh, RetraceMode mode);
+bool retraceApplies(const Mesh& mesh, RetraceMode mode);  // retraceScope is not None
+
+// Whether a run on a noise-free mesh is re-traced by auto (the clean-mesh gate above).
+bool runCrossesTriangles(const Mesh& mesh, std::span<const VertexId> run,
+                         const RetraceOptions& options = {});
 
 // The path from segment.front() to segment.back() minimising the integral of
 // (d / L)^2 + 0.01 over the band, d the distance to the fitted crease (the oracle of the
@@ -40,7 +54,7 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
                                      const RetraceOptions& options = {},
                                      const std::unordered_set<VertexId>& avoid = {});
 
-// Every run of the feature re-traced, when retraceApplies: a run is the segments between two
+// Every run of the feature re-traced within retraceScope: a run is the segments between two
 // user seeds (every segment for scissors and livewire). User seeds and their points are kept;
 // livelane's automatic seeds inside a run move to the re-traced run's vertices nearest to them,
 // in order (where they do not fall in order the run keeps its segments). Runs whose segments

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/fields/mesh_fields.h"
+#include "core/retrace/profile_retrace.h"
 #include "tests/document/document_test_util.h"
 
 namespace meshwire {
@@ -24,13 +25,18 @@ class DocumentEdits : public ::testing::Test {
     seeds_ = {n / 6, n / 3, n / 2, (2 * n) / 3};
   }
 
-  // Core's answer: a fresh editor loaded with `before`, then `edit` applied to it.
+  // Core's answer: a fresh editor loaded with `before`, then `edit` applied to it, then on a
+  // finished feature the second pass (auto) on the segments the edit routed again (not for a
+  // drag's moves: the release re-traces).
   template <class Edit>
-  FeaturePath coreAnswer(const FeaturePath& before, Edit edit) {
+  FeaturePath coreAnswer(const FeaturePath& before, Edit edit, bool secondPass = true) {
     core::LivePath editor(molar_.mesh, document_.fields().weight);
     editor.load(before);
     EXPECT_TRUE(edit(editor));
-    return editor.feature();
+    if (!secondPass || !editor.feature().finished) return editor.feature();
+    return core::retraceFeature(
+        molar_.mesh, editor.feature(), {},
+        before.finished ? before.segments : std::vector<std::vector<VertexId>>{});
   }
 
   // The edit's result equals core's, undo gives `before` back and redo the result again.
@@ -75,7 +81,8 @@ TEST_F(DocumentEdits, CloseWithTwoSeedsIsCoresLoop) {
   ASSERT_TRUE(editor.commit());
   ASSERT_TRUE(editor.closeLoop());
   const ui::Feature loop = document_.features().back();  // a copy: undo replaces the list
-  EXPECT_EQ(loop.segments, editor.segments());
+  // Closing finishes the feature: the whole loop gets the second pass, as trace gives it.
+  EXPECT_EQ(loop.segments, core::retraceFeature(molar_.mesh, editor.feature()).segments);
   EXPECT_TRUE(loop.closed);
   EXPECT_TRUE(loop.repeatedVertices().empty());
   // Undo reopens the loop (the state before C), redo closes it again.
@@ -103,7 +110,8 @@ TEST_F(DocumentEdits, DragIsMovesWithOneUndoStep) {
   ASSERT_TRUE(document_.dragSeedTo(a));
   // Each move re-routes at once (core's drag routes): the feature already follows the mouse.
   EXPECT_EQ(document_.features()[0].core(),
-            coreAnswer(before, [&](core::LivePath& e) { return e.dragSeed(1, a); }));
+            coreAnswer(
+                before, [&](core::LivePath& e) { return e.dragSeed(1, a); }, false));
   ASSERT_TRUE(document_.dragSeedTo(b));
   document_.endSeedDrag();
   // The release routes exactly as a move there would.

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mesh/errors.h"
+#include "core/retrace/profile_retrace.h"
 #include "tests/document/document_test_util.h"
 #include "ui/session/session_file.h"
 
@@ -238,7 +239,9 @@ TEST_F(SurfacePointEdits, MoveDragAndInsertTakeTheNewPoint) {
   editor.load(before);
   ASSERT_TRUE(editor.moveSeed(1, to, moved));
   ASSERT_TRUE(document_.moveSeed(0, 1, to, moved)) << document_.lastError();
-  EXPECT_EQ(feature().core(), editor.feature());
+  // The moved segments get the second pass (auto), the others were re-traced at the finish.
+  ASSERT_TRUE(before.finished);
+  EXPECT_EQ(feature().core(), core::retraceFeature(mesh, editor.feature(), {}, before.segments));
   EXPECT_EQ(feature().seeds[1].point->position, moved.position);
   expectCurveThroughSeeds("moved");
   const core::FeaturePath afterMove = feature().core();

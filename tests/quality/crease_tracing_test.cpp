@@ -1,15 +1,16 @@
 // Crease tracing quality on real CAD meshes from Debian's CGAL data (issue protocol): for the
 // twelve longest crease chains, scissors between the second and second-to-last chain vertex
 // with the default parameters; the share of path length on crease edges (dihedral > 30 deg).
-#include "core/fields/mesh_fields.h"
-#include "core/mesh/off_reader.h"
-#include "core/wrap/live_path.h"
-#include "tests/quality/crease_ground_truth.h"
-#include "tests/support/test_meshes.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
+
+#include "core/fields/mesh_fields.h"
+#include "core/mesh/off_reader.h"
+#include "core/retrace/profile_retrace.h"
+#include "core/wrap/live_path.h"
+#include "tests/quality/crease_ground_truth.h"
+#include "tests/support/test_meshes.h"
 
 namespace meshwire::core {
 namespace {
@@ -106,16 +107,47 @@ INSTANTIATE_TEST_SUITE_P(Cgal, HeldOutCadMesh,
                                            HeldOut{"mech-holes-shark.off", 0.250}));
 
 INSTANTIATE_TEST_SUITE_P(Cgal, UnseenCadMesh,
-                         ::testing::Values("anchor.off", "joint.off", "part.off", "couplingdown.off",
-                                           "turbine.off", "spool.off", "rotor.off", "cheese.off"));
+                         ::testing::Values("anchor.off", "joint.off", "part.off",
+                                           "couplingdown.off", "turbine.off", "spool.off",
+                                           "rotor.off", "cheese.off"));
+
+// Every CAD mesh of this file: the chosen-on, unseen and held-out rows of README's table.
+constexpr const char* kCadMeshes[] = {"fandisk.off",     "anchor.off",          "joint.off",
+                                      "part.off",        "couplingdown.off",    "turbine.off",
+                                      "spool.off",       "rotor.off",           "cheese.off",
+                                      "rotor_small.off", "ALSTOM_TEST4.off",    "fandisk_large.off",
+                                      "b9_mesh.off",     "mech-holes-shark.off"};
+
+// The second pass of `trace` (--retrace auto) on these noise-free CAD meshes: their creases are
+// chains of mesh edges the first path follows exactly, so every chain's path is kept bit for
+// bit (forced on, it moved paths off them: fandisk 0.883, anchor 0.521, b9_mesh 0.670).
+TEST(CreaseTracing, SecondPassKeepsEveryCadPath) {
+  int chains = 0;
+  for (const char* name : kCadMeshes) {
+    const Mesh mesh = loadCgal(name);
+    if (mesh.vertexCount() == 0) GTEST_SKIP() << "libcgal-demo is not installed";
+    ASSERT_EQ(retraceScope(mesh, RetraceMode::Auto), RetraceScope::RunsAcrossTriangles) << name;
+    const std::vector<float> weights = weightsFor(mesh, CostMode::Default);
+    const auto crease = test::creaseEdges(mesh, 30.0);
+    const auto all = test::creaseChains(mesh, crease);
+    for (size_t c = 0; c < all.size() && c < 12; ++c) {
+      if (all[c].size() < 4) continue;
+      TraceOptions options;
+      options.method = WrapMethod::Scissors;
+      options.seeds = {all[c][1], all[c][all[c].size() - 2]};
+      const TraceResult first = traceFeature(mesh, weights, options);
+      ASSERT_TRUE(first.found) << name;
+      EXPECT_EQ(retraceFeature(mesh, first.feature), first.feature) << name << " chain " << c;
+      ++chains;
+    }
+  }
+  EXPECT_GT(chains, 100);
+}
 
 // Every cost variant on every CAD mesh above, as README and docs/scan-accuracy.md report them
 // (run with --gtest_also_run_disabled_tests; prints markdown rows).
 TEST(CreaseTracing, DISABLED_VariantTable) {
-  const char* meshes[] = {"fandisk.off",     "anchor.off",       "joint.off",         "part.off",
-                          "couplingdown.off", "turbine.off",      "spool.off",         "rotor.off",
-                          "cheese.off",      "rotor_small.off",  "ALSTOM_TEST4.off",  "fandisk_large.off",
-                          "b9_mesh.off",     "mech-holes-shark.off"};
+  const auto& meshes = kCadMeshes;
   std::printf("| variant |");
   for (const char* name : meshes) std::printf(" %s |", name);
   std::printf("\n");

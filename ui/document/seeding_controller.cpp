@@ -82,18 +82,20 @@ core::LivePath* SeedingController::editorFor(int index) {
   return editor_.get();
 }
 
-void SeedingController::store(int index, bool quietly, bool retrace) {
-  // Livelane re-traces a finished feature only: while it is traced the lane's automatic seeds
-  // are still being placed from the live path.
+void SeedingController::store(int index, bool quietly, bool retrace,
+                              const core::FeaturePath* before) {
+  // While a feature is drawn its committed segments are the first pass (livelane's automatic
+  // seeds are still being placed from the live path); finishing it re-traces every run, as
+  // `trace` does on the whole feature, so the GUI's feature equals the CLI's.
   const core::FeaturePath& edited = editor_->feature();
-  if (retrace && (edited.finished || edited.method != core::WrapMethod::Livelane) &&
-      core::retraceApplies(session_.mesh(), tools_.retrace)) {
+  if (retrace && edited.finished && tools_.retrace != core::RetraceMode::Off) {
+    const core::FeaturePath& done = before ? *before : features_.at(index).core();
     core::RetraceOptions options;
-    options.mode = core::RetraceMode::On;  // the gate was read just above
-    // Only the segments this edit made: the stored ones were re-traced when they were made.
-    core::FeaturePath retraced = core::retraceFeature(session_.mesh(), editor_->feature(), options,
-                                                      features_.at(index).core().segments);
-    if (!(retraced == editor_->feature())) editor_->load(std::move(retraced));
+    options.mode = tools_.retrace;
+    const std::vector<std::vector<VertexId>> none;
+    core::FeaturePath retraced = core::retraceFeature(session_.mesh(), edited, options,
+                                                      done.finished ? done.segments : none);
+    if (!(retraced == edited)) editor_->load(std::move(retraced));
   }
   if (quietly)
     features_.replacePathQuietly(index, editor_->feature());
@@ -351,6 +353,7 @@ bool SeedingController::beginDrag(int feature, int seed) {
   if (!session_.fieldsReady()) return fail("the fields are still being computed");
   features_.checkpoint();
   drag_ = std::pair{feature, seed};
+  dragStart_ = features_.at(feature).core();
   return true;
 }
 
@@ -384,7 +387,7 @@ void SeedingController::endDrag(bool cancel) {
   const core::FeaturePath dragged = editor->feature();
   const core::Seed& at = dragged.seeds[static_cast<size_t>(seed)];
   // Stored even when the routes equal the drag's: the moves were stored without re-tracing.
-  if (editor->moveSeed(seed, at.vertex, at.point)) store(feature, true);
+  if (editor->moveSeed(seed, at.vertex, at.point)) store(feature, true, true, &dragStart_);
 }
 
 const core::ShortestPathTree* SeedingController::fullTree(VertexId root) {

@@ -31,8 +31,9 @@ struct ToolSettings {
   // Refinement of committed features off the edge graph (ALGORITHMS.md section 8), as
   // `trace --refine` (default feature); the live segment stays the edge path.
   core::RefineMode refine = core::RefineMode::Feature;
-  // The second pass on noisy scans, as `trace --retrace` (default auto): every committed
-  // segment is traced again along its fitted crease when stored (livelane: when finished).
+  // The second pass, as `trace --retrace` (default auto): a feature is traced again along its
+  // fitted crease when it is finished or closed, the whole feature as trace does it; an edit
+  // of a finished feature re-traces the segments it routes again.
   core::RetraceMode retrace = core::RetraceMode::Auto;
   std::optional<double> sampleSpacing;
   bool showTree = false;         // scissors shortest-path tree (paper Fig. 4a)
@@ -121,11 +122,14 @@ class SeedingController {
   void rehover() { hoverWith(hover_.picked, hover_.pickedPoint, nullptr); }
   // The editor with feature `index` loaded (reloaded only if the list changed meanwhile).
   core::LivePath* editorFor(int index);
-  // Copies the editor's feature into the list (with an undo snapshot unless `quietly`),
-  // re-traced along its fitted crease first when `retrace` and the tools ask for it (a drag's
-  // moves skip it: the release stores the re-traced feature). The editor then holds the stored
-  // feature, so later edits (insert a seed on the drawn path) see the segments drawn.
-  void store(int index, bool quietly = false, bool retrace = true);
+  // Copies the editor's feature into the list (with an undo snapshot unless `quietly`). A
+  // finished feature is re-traced along its fitted crease first when `retrace` and the tools
+  // ask for it: all of it when this store finishes it, else the segments not in `before` (the
+  // state whose segments were re-traced: the stored one, or the one a drag started from; a
+  // drag's moves skip it and the release stores the re-traced feature). The editor then holds
+  // the stored feature, so later edits (insert a seed on the drawn path) see the segments drawn.
+  void store(int index, bool quietly = false, bool retrace = true,
+             const core::FeaturePath* before = nullptr);
 
   const MeshSession& session_;
   FeatureList& features_;
@@ -135,6 +139,7 @@ class SeedingController {
   uint64_t loadedRevision_ = 0;  // the list revision it was loaded or stored at
   Hover hover_;
   std::optional<std::pair<int, int>> drag_;
+  core::FeaturePath dragStart_;  // the dragged feature as it was before the drag
   std::vector<VertexId> repeats_;
   std::string error_;
 };

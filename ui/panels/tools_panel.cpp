@@ -59,8 +59,9 @@ ToolsPanel::ToolsPanel(QWidget* parent) : QWidget(parent) {
   for (auto m : {core::RetraceMode::Auto, core::RetraceMode::On, core::RetraceMode::Off})
     retrace_->addItem(QString::fromStdString(core::toString(m)), static_cast<int>(m));
   retrace_->setToolTip(
-      tr("Committed lines traced again along the crease a profile fit across them finds "
-         "(--retrace; livelane when finished); auto: on meshes with height noise"));
+      tr("Finished lines traced again along the crease a profile fit across them finds "
+         "(--retrace); auto: on meshes with height noise, and on noise-free meshes where "
+         "the line crosses triangles rather than following a crease of mesh edges"));
   form->addRow(tr("Second pass"), retrace_);
   tree_ = new QCheckBox(tr("scissors shortest-path tree"));
   trajectory_ = new QCheckBox(tr("snapping trajectory"));

@@ -12,6 +12,7 @@
 
 #include "core/fields/mesh_fields.h"
 #include "core/mesh/errors.h"
+#include "core/retrace/mesh_edge_crease.h"
 #include "core/sample/scan_part_generator.h"
 #include "core/wrap/live_path.h"
 
@@ -22,11 +23,12 @@ constexpr int kCols = 90, kRows = 40;  // unit cells, the crease along y = kCrea
 constexpr double kCreaseY = 20.0;
 
 // A jittered grid (a quarter cell, random diagonals) with heights height(x, y) plus Gaussian
-// noise of `noise` cells: the crease runs across the triangles, as on a scan.
+// noise of `noise` cells: the crease runs across the triangles, as on a scan. Without the
+// jitter a crease along a grid row is a chain of mesh edges, as on a CAD part.
 Mesh heightField(const std::function<double(double, double)>& height, double noise,
-                 uint32_t seed = 7) {
+                 uint32_t seed = 7, double jitterCells = 0.25) {
   std::mt19937 random(seed);
-  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  std::uniform_real_distribution<double> jitter(-jitterCells, jitterCells);
   std::normal_distribution<double> gauss(0.0, 1.0);
   MeshGeometry g;
   for (int j = 0; j <= kRows; ++j)
@@ -169,8 +171,10 @@ TEST(CreaseProfileFit, SharesTheFlanksAsymmetryAlongThePath) {
 TEST(ProfileRetrace, FollowsTheCreaseUnderNoise) {
   const Mesh clean = heightField(valley, 0.0);
   const Mesh noisy = heightField(valley, 0.1 * clean.meanEdgeLength());
-  EXPECT_FALSE(retraceApplies(clean, RetraceMode::Auto));
-  EXPECT_TRUE(retraceApplies(noisy, RetraceMode::Auto));
+  EXPECT_EQ(retraceScope(clean, RetraceMode::Auto), RetraceScope::RunsAcrossTriangles);
+  EXPECT_EQ(retraceScope(noisy, RetraceMode::Auto), RetraceScope::EveryRun);
+  EXPECT_EQ(retraceScope(noisy, RetraceMode::Off), RetraceScope::None);
+  EXPECT_EQ(retraceScope(clean, RetraceMode::On), RetraceScope::EveryRun);
   const std::vector<VertexId> path = pathAlong(noisy, 0.8 * noisy.meanEdgeLength());
   const double before = meanOffCrease(noisy, path);
   const std::vector<VertexId> after = retraceSegment(noisy, path);
@@ -181,6 +185,47 @@ TEST(ProfileRetrace, FollowsTheCreaseUnderNoise) {
   EXPECT_EQ(after.back(), path.back());
   for (size_t i = 0; i + 1 < after.size(); ++i)
     EXPECT_GE(noisy.findEdge(after[i], after[i + 1]), 0) << "not an edge path at " << i;
+}
+
+FeaturePath scissorsFeature(const std::vector<VertexId>& path) {
+  FeaturePath feature;
+  feature.method = WrapMethod::Scissors;
+  feature.seeds = {Seed{path.front()}, Seed{path.back()}};
+  feature.segments = {path};
+  feature.finished = true;
+  return feature;
+}
+
+// Without noise, auto re-traces a run only where its crease crosses the triangles: a crease on
+// mesh edges (an unjittered grid row) keeps its exact first path bit for bit, one across the
+// jittered triangles is followed, and a run shorter than 16 L is kept.
+TEST(ProfileRetrace, CleanMeshesRetraceOnlyRunsAcrossTriangles) {
+  const Mesh onEdges = heightField(valley, 0.0, 7, 0.0);
+  MeshFields fields(onEdges, FieldOptions{});
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {nearest(onEdges, 10, kCreaseY), nearest(onEdges, 80, kCreaseY)};
+  const TraceResult exact = traceFeature(onEdges, fields.update().weight, options);
+  ASSERT_TRUE(exact.found);
+  EXPECT_LT(meanOffCrease(onEdges, exact.vertexPath), 1e-12);  // the grid row itself
+  // Every edge of the row carries the whole bend: its triangles' other edges are flat.
+  EXPECT_EQ(bendCarryingEdgeShare(onEdges, exact.vertexPath), 1.0);
+  EXPECT_FALSE(runCrossesTriangles(onEdges, exact.vertexPath));
+  EXPECT_EQ(retraceFeature(onEdges, exact.feature), exact.feature);
+
+  const Mesh across = heightField(valley, 0.0);
+  const std::vector<VertexId> off = pathAlong(across, 0.8);
+  EXPECT_LT(bendCarryingEdgeShare(across, off), 0.4);
+  EXPECT_TRUE(runCrossesTriangles(across, off));
+  const FeaturePath retraced = retraceFeature(across, scissorsFeature(off));
+  EXPECT_EQ(retraced.path(), retraceSegment(across, off));
+  EXPECT_GT(meanOffCrease(across, off), 0.6);
+  EXPECT_LT(meanOffCrease(across, retraced.path()), 0.35);
+
+  const std::vector<VertexId> shortRun(off.begin(), off.begin() + 12);
+  ASSERT_LT(pathLength(across, shortRun), 16.0 * across.meanEdgeLength());
+  const FeaturePath shortFeature = scissorsFeature(shortRun);
+  EXPECT_EQ(retraceFeature(across, shortFeature), shortFeature);
 }
 
 // A valley round a circle of radius 4 cells (3.4 L), traced three-quarters round by scissors
@@ -259,11 +304,7 @@ TEST(ProfileRetrace, KeepsAPathWithNoCreaseBesideIt) {
 TEST(ProfileRetrace, FeatureKeepsSeedsAndWhatWasTraced) {
   const Mesh mesh = heightField(valley, 0.1);
   const std::vector<VertexId> path = pathAlong(mesh, 0.8);
-  FeaturePath feature;
-  feature.method = WrapMethod::Scissors;
-  feature.seeds = {Seed{path.front()}, Seed{path.back()}};
-  feature.segments = {path};
-  feature.finished = true;
+  const FeaturePath feature = scissorsFeature(path);
   const FeaturePath retraced = retraceFeature(mesh, feature);
   EXPECT_EQ(retraced.seeds, feature.seeds);
   EXPECT_EQ(retraced.segments.front(), retraceSegment(mesh, path));
