@@ -175,11 +175,11 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
     const char* name;
     Deviation refined, onSurface;  // at most, without noise
   };
-  // Measured 0.129/0.391 and 0.075/0.385 (central), 0.194/0.673 and 0.118/0.615 (lips), 0.117/
+  // Measured 0.129/0.391 and 0.075/0.385 (central), 0.190/0.673 and 0.114/0.615 (lips), 0.117/
   // 0.414 and 0.084/0.373 (buccal), 0.141/0.395 and 0.091/0.392 (lingual), 0.135/0.358 and
   // 0.096/0.334 (distobuccal); the bounds allow 0.005 L on a mean and 0.01 L on a max.
   const Bound bounds[] = {{"central", {0.134, 0.401}, {0.080, 0.395}},
-                          {"lips", {0.199, 0.683}, {0.123, 0.625}},
+                          {"lips", {0.195, 0.683}, {0.119, 0.625}},
                           {"buccal", {0.122, 0.424}, {0.089, 0.383}},
                           {"lingual", {0.146, 0.405}, {0.096, 0.402}},
                           {"distobuccal", {0.140, 0.368}, {0.100, 0.344}}};

@@ -85,7 +85,8 @@ std::vector<VertexId> scissors(const Mesh& mesh, std::span<const float> weights,
 }
 
 // What `trace` gives with the default --retrace auto: the scissors path, then (on a mesh that
-// reads noise) the path traced again along the crease its profile fit finds.
+// reads noise, or without noise where it crosses triangles) the path traced again along the
+// crease its profile fit finds.
 std::vector<VertexId> traced(const Mesh& mesh, std::span<const float> weights,
                              const std::array<int, 2>& seeds) {
   return retraceFeature(mesh, scissorsFeature(mesh, weights, seeds)).path();
@@ -341,11 +342,11 @@ SeedFigures defaultFiguresOn(uint32_t seed, double noise) {
 class ScanPartSeeds : public ::testing::TestWithParam<double> {};
 
 // Seeds 2-8 beside seed 1, the targets per noise level, with the re-trace. Measured
-// (worst line over the eight seeds): 0.285 / 0.282 / 0.287 / 0.354 L at 0 / 5 / 10 / 15% noise
-// (0.338 / 0.439 L at 10 / 15% without the re-trace, 0.315 / 0.355 L with a symmetric profile
-// fit), the weak wall at most 0.288 / 0.269 / 0.329 / 0.441 L, the largest max 1.12 / 1.06 /
-// 1.09 L up to 10%. Draws 9-16, never tuned on: 0.341 / 0.282 / 0.321 / 0.365 L (noise 0 is
-// the first pass alone; docs/scan-accuracy.md).
+// (worst line over the eight seeds): 0.266 / 0.282 / 0.287 / 0.354 L at 0 / 5 / 10 / 15% noise
+// (0.285 / 0.338 / 0.439 L at 0 / 10 / 15% without the re-trace, 0.315 / 0.355 L at 10 / 15%
+// with a symmetric profile fit), the weak wall at most 0.280 / 0.269 / 0.329 / 0.441 L, the
+// largest max 1.04 / 1.06 / 1.09 L up to 10%. Draws 9-16, never tuned on: 0.303 / 0.282 /
+// 0.321 / 0.365 L (docs/scan-accuracy.md).
 TEST_P(ScanPartSeeds, DefaultHoldsOnOtherDraws) {
   const double noise = GetParam();
   for (uint32_t seed = 2; seed <= 8; ++seed) {
