@@ -298,15 +298,17 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
   std::iota(byAlong.begin(), byAlong.end(), frame.data());
   std::sort(byAlong.begin(), byAlong.end(),
             [](const BandVertex* a, const BandVertex* b) { return a->y < b->y; });
-  // The windows of station k: within acrossEdges (the kink's) and asymmetryAcrossEdges.
+  // The windows of station k: within acrossEdges (the kink's) and asymmetryAcrossEdges, and
+  // along at most pastEndEdges past the path's ends (see the option).
   std::vector<std::pair<size_t, size_t>> alongRange(K);
+  const double pathEnd = arc[K - 1] / L;
   for (int k = 0, lo = 0, hi = 0; k < K; ++k) {
     const double along = arc[k] / L;
-    while (lo < static_cast<int>(byAlong.size()) && byAlong[lo]->y < along - options.alongEdges)
-      ++lo;
+    const double from = std::max(-options.pastEndEdges, along - options.alongEdges);
+    const double to = std::min(pathEnd + options.pastEndEdges, along + options.alongEdges);
+    while (lo < static_cast<int>(byAlong.size()) && byAlong[lo]->y < from) ++lo;
     hi = std::max(hi, lo);
-    while (hi < static_cast<int>(byAlong.size()) && byAlong[hi]->y <= along + options.alongEdges)
-      ++hi;
+    while (hi < static_cast<int>(byAlong.size()) && byAlong[hi]->y <= to) ++hi;
     alongRange[k] = {lo, hi};
   }
   std::vector<const BandVertex*> window;

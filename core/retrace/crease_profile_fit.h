@@ -24,6 +24,12 @@ struct ProfileFitOptions {
   double asymmetryAcrossEdges = 6.0;  // its window's half-width across (the band's, about)
   // A station whose window the path turns through by more than this keeps the first path.
   double maxWindowTurnDegrees = 60.0;
+  // How far past the path's ends the end stations' windows reach. A band vertex past an end
+  // is read in the end station's frame, a straight extrapolation that a curved crease leaves
+  // by y^2 / 2R (0.6 L at 6 L past the end of a crease of radius 30 L), or the crease ends
+  // there (a feature's end seed): on scan-part the end tenth's fitted crease lay up to 0.5 L
+  // off with the band's full 6 rings past the ends.
+  double pastEndEdges = 1.0;
 };
 
 // The crease found beside one path: the band of vertices around it with each one's distance

@@ -342,10 +342,10 @@ SeedFigures defaultFiguresOn(uint32_t seed, double noise) {
 class ScanPartSeeds : public ::testing::TestWithParam<double> {};
 
 // Seeds 2-8 beside seed 1, the targets per noise level, with the re-trace. Measured
-// (worst line over the eight seeds): 0.266 / 0.282 / 0.287 / 0.354 L at 0 / 5 / 10 / 15% noise
+// (worst line over the eight seeds): 0.266 / 0.282 / 0.291 / 0.375 L at 0 / 5 / 10 / 15% noise
 // (0.285 / 0.338 / 0.439 L at 0 / 10 / 15% without the re-trace, 0.315 / 0.355 L at 10 / 15%
-// with a symmetric profile fit), the weak wall at most 0.280 / 0.269 / 0.329 / 0.441 L, the
-// largest max 1.04 / 1.06 / 1.09 L up to 10%. Draws 9-16, never tuned on: 0.303 / 0.282 /
+// with a symmetric profile fit), the weak wall at most 0.280 / 0.273 / 0.332 / 0.442 L, the
+// largest max 1.04 / 0.94 / 1.09 L up to 10%. Draws 9-16, never tuned on: 0.294 / 0.282 /
 // 0.321 / 0.365 L (docs/scan-accuracy.md).
 TEST_P(ScanPartSeeds, DefaultHoldsOnOtherDraws) {
   const double noise = GetParam();
