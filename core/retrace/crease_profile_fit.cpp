@@ -9,6 +9,8 @@
 #include <optional>
 #include <unordered_set>
 
+#include "core/wrap/feature_path.h"
+
 namespace meshwire::core {
 namespace {
 
@@ -194,8 +196,11 @@ StationFit bestShift(const StationResiduals& station, double s, double maxShift)
 CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
                                const ProfileFitOptions& options) {
   CreaseProfile out;
-  if (path.size() < 2) return out;
   const double L = mesh.meanEdgeLength();
+  // A mesh without a length scale (every vertex at one point), or a path whose length
+  // overflows, has no crease to fit.
+  if (path.size() < 2 || !(L > 0.0) || !std::isfinite(L) || !std::isfinite(pathLength(mesh, path)))
+    return out;
   const double spacing = kStationSpacing * L;
   const auto stationsPer = [&](double edges) {
     return std::max(0, static_cast<int>(std::round(edges * L / spacing)));
@@ -213,7 +218,8 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
   std::vector<double> arc(K, 0.0);
   for (int k = 1; k < K; ++k) arc[k] = arc[k - 1] + (reference[k] - reference[k - 1]).norm();
   auto stationOfArc = [&](double a) {
-    return std::clamp(static_cast<int>(std::round(a / spacing)), 0, K - 1);
+    const double at = std::round(a / spacing);
+    return std::isfinite(at) ? static_cast<int>(std::clamp(at, 0.0, K - 1.0)) : 0;
   };
   std::vector<Vec3> normalSum(K, Vec3::Zero());
   for (size_t i = 0; i < path.size(); ++i)

@@ -46,7 +46,9 @@ bool retraceApplies(const Mesh& mesh, RetraceMode mode) {
 
 bool runCrossesTriangles(const Mesh& mesh, std::span<const VertexId> run,
                          const RetraceOptions& options) {
-  return pathLength(mesh, run) >= options.minCleanRunEdges * mesh.meanEdgeLength() &&
+  const double L = mesh.meanEdgeLength();
+  if (!(L > 0.0) || !std::isfinite(L)) return false;
+  return pathLength(mesh, run) >= options.minCleanRunEdges * L &&
          bendCarryingEdgeShare(mesh, run) < options.maxCleanBendCarryingShare;
 }
 
@@ -56,7 +58,7 @@ std::vector<VertexId> retraceSegment(const Mesh& mesh, std::span<const VertexId>
   std::vector<VertexId> original(segment.begin(), segment.end());
   if (segment.size() < 3 || segment.front() == segment.back()) return original;
   const CreaseProfile profile = fitCreaseProfile(mesh, segment, options.fit);
-  if (profile.medianKinkF < options.minKinkF) return original;
+  if (profile.band.empty() || profile.medianKinkF < options.minKinkF) return original;
 
   const double L = mesh.meanEdgeLength();
   std::unordered_map<VertexId, int> local;
