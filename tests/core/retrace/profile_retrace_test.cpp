@@ -377,6 +377,28 @@ TEST(ProfileRetrace, FeatureStaysSimple) {
   EXPECT_EQ(retraced.seeds, first.feature.seeds);
 }
 
+// A mesh without a length scale (every vertex at one point; the fuzzer's case): no fit, the
+// feature comes back as it was, whatever the mode.
+TEST(ProfileRetrace, MeshWithoutALengthScaleKeepsThePath) {
+  MeshGeometry g;
+  for (int i = 0; i < 9; ++i) g.points.emplace_back(0.0, 0.0, 0.0);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int a = 3 * j + i;
+      g.triangles.push_back({a, a + 1, a + 4});
+      g.triangles.push_back({a, a + 4, a + 3});
+    }
+  const Mesh mesh(std::move(g));
+  ASSERT_EQ(mesh.meanEdgeLength(), 0.0);
+  const std::vector<VertexId> path = {0, 1, 2, 5, 8};
+  EXPECT_EQ(fitCreaseProfile(mesh, path).band.size(), 0u);
+  EXPECT_FALSE(runCrossesTriangles(mesh, path));
+  EXPECT_EQ(retraceSegment(mesh, path), path);
+  const FeaturePath feature = scissorsFeature(path);
+  for (RetraceMode mode : {RetraceMode::Auto, RetraceMode::On})
+    EXPECT_EQ(retraceFeature(mesh, feature, {.mode = mode}), feature);
+}
+
 TEST(ProfileRetrace, ModeNames) {
   for (RetraceMode mode : {RetraceMode::Auto, RetraceMode::On, RetraceMode::Off})
     EXPECT_EQ(parseRetraceMode(toString(mode)), mode);
