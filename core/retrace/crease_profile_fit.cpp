@@ -9,6 +9,7 @@
 #include <optional>
 #include <unordered_set>
 
+#include "core/mesh/parallel_for.h"
 #include "core/wrap/feature_path.h"
 
 namespace meshwire::core {
@@ -22,6 +23,8 @@ constexpr int kTangentStations = 2;      // the tangent: the chord over +- this 
 // The shared asymmetry reads every this many stations' windows (6.4 L apart, each 16 L long:
 // it needs the whole path, not every station).
 constexpr int kAsymmetryStride = 16;
+// Stations per chunk of the parallel fit: a path shorter than two chunks (26 L) runs on one core.
+constexpr int kStationsPerChunk = 32;
 
 // Points every `spacing` of arc length along the polyline, and its last point; the arc
 // position of every polyline vertex in `vertexArc`.
@@ -317,27 +320,35 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
     while (hi < static_cast<int>(byAlong.size()) && byAlong[hi]->y <= to) ++hi;
     alongRange[k] = {lo, hi};
   }
-  std::vector<const BandVertex*> window;
-  const auto windowOf = [&](int k, double halfWidth) -> const std::vector<const BandVertex*>& {
-    window.clear();
-    for (size_t i = alongRange[k].first; i < alongRange[k].second; ++i)
-      if (std::abs(byAlong[i]->x) <= halfWidth) window.push_back(byAlong[i]);
-    return window;
+  // Every `stride`-th station's residuals over its window `halfWidth` across. The windows are
+  // independent, so they are split over the cores: the same numbers as one after another, in
+  // half the time on two (a 2,500-vertex path on the 2.4M bunny: about 0.5 s alone).
+  const auto residualsOf = [&](int stride, double halfWidth, bool asymmetric) {
+    std::vector<std::optional<StationResiduals>> residuals(K);
+    const int count = (K + stride - 1) / stride;
+    parallelFor(
+        count,
+        [&](int begin, int end) {
+          std::vector<const BandVertex*> window;
+          for (int i = begin; i < end; ++i) {
+            const int k = i * stride;
+            if (tooCurved[k]) continue;
+            window.clear();
+            for (size_t j = alongRange[k].first; j < alongRange[k].second; ++j)
+              if (std::abs(byAlong[j]->x) <= halfWidth) window.push_back(byAlong[j]);
+            residuals[k] = stationResiduals(window, arc[k] / L, options.maxShiftEdges, asymmetric);
+          }
+        },
+        kStationsPerChunk);
+    return residuals;
   };
-  std::vector<std::optional<StationResiduals>> wide(K);
-  for (int k = 0; k < K; k += kAsymmetryStride)
-    if (!tooCurved[k])
-      wide[k] = stationResiduals(windowOf(k, options.asymmetryAcrossEdges), arc[k] / L,
-                                 options.maxShiftEdges, true);
   const SharedAsymmetry asymmetry =
-      sharedAsymmetry(wide, 2.0 * options.alongEdges / (kStationSpacing * kAsymmetryStride));
+      sharedAsymmetry(residualsOf(kAsymmetryStride, options.asymmetryAcrossEdges, true),
+                      2.0 * options.alongEdges / (kStationSpacing * kAsymmetryStride));
   out.asymmetryEvidence = asymmetry.evidence;
   if (asymmetry.evidence >= options.minAsymmetryEvidence) out.asymmetry = asymmetry.value;
-  std::vector<std::optional<StationResiduals>> narrow(K);
-  for (int k = 0; k < K; ++k)
-    if (!tooCurved[k])
-      narrow[k] = stationResiduals(windowOf(k, options.acrossEdges), arc[k] / L,
-                                   options.maxShiftEdges, out.asymmetry != 0.0);
+  const std::vector<std::optional<StationResiduals>> narrow =
+      residualsOf(1, options.acrossEdges, out.asymmetry != 0.0);
 
   std::vector<double> shift(K, 0.0), kinkF;
   for (int k = 0; k < K; ++k) {

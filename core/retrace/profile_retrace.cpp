@@ -40,10 +40,6 @@ RetraceScope retraceScope(const Mesh& mesh, RetraceMode mode) {
                                                   : RetraceScope::RunsAcrossTriangles;
 }
 
-bool retraceApplies(const Mesh& mesh, RetraceMode mode) {
-  return retraceScope(mesh, mode) != RetraceScope::None;
-}
-
 bool runCrossesTriangles(const Mesh& mesh, std::span<const VertexId> run,
                          const RetraceOptions& options) {
   const double L = mesh.meanEdgeLength();

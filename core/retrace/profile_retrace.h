@@ -38,7 +38,6 @@ struct RetraceOptions {
 // Which runs `mode` re-traces on this mesh (reads the noise for Auto: about 4096 one-rings).
 enum class RetraceScope { None, EveryRun, RunsAcrossTriangles };
 RetraceScope retraceScope(const Mesh& mesh, RetraceMode mode);
-bool retraceApplies(const Mesh& mesh, RetraceMode mode);  // retraceScope is not None
 
 // Whether a run on a noise-free mesh is re-traced by auto (the clean-mesh gate above).
 bool runCrossesTriangles(const Mesh& mesh, std::span<const VertexId> run,

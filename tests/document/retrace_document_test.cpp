@@ -30,7 +30,7 @@ class RetraceInDocument : public ::testing::Test {
 };
 
 TEST_F(RetraceInDocument, CommittedFeatureIsTheCliRetrace) {
-  ASSERT_TRUE(core::retraceApplies(mesh(), core::RetraceMode::Auto));
+  ASSERT_EQ(core::retraceScope(mesh(), core::RetraceMode::Auto), core::RetraceScope::EveryRun);
   const std::vector<VertexId> seeds = seedsOf(0);  // the convex ridge along an S-curve
   ASSERT_TRUE(test::traceInDocument(document_, WrapMethod::Scissors, false, false, seeds))
       << document_.lastError();
