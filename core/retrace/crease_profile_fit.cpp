@@ -321,8 +321,8 @@ CreaseProfile fitCreaseProfile(const Mesh& mesh, std::span<const VertexId> path,
     alongRange[k] = {lo, hi};
   }
   // Every `stride`-th station's residuals over its window `halfWidth` across. The windows are
-  // independent, so they are split over the cores: the same numbers as one after another, in
-  // half the time on two (a 2,500-vertex path on the 2.4M bunny: about 0.5 s alone).
+  // independent, so they are split over the cores, with the same numbers as one after another
+  // (a 2,478-vertex path on the 2.4M bunny: the fit 497 ms on one core, 330 ms on two).
   const auto residualsOf = [&](int stride, double halfWidth, bool asymmetric) {
     std::vector<std::optional<StationResiduals>> residuals(K);
     const int count = (K + stride - 1) / stride;
