@@ -30,12 +30,16 @@ std::optional<EdgeFaces> edgeFaces(const Mesh& mesh, VertexId a, VertexId b) {
   return out;
 }
 
-// The angle between the normals of the edge's two faces; 0 on a boundary or non-manifold edge.
+// The angle between the normals of an edge's two faces.
+double normalAngle(const Mesh& mesh, const EdgeFaces& faces) {
+  const double c = mesh.faceNormal(faces.face[0]).dot(mesh.faceNormal(faces.face[1]));
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+// The dihedral angle of edge (a, b); 0 on a boundary or non-manifold edge.
 double dihedral(const Mesh& mesh, VertexId a, VertexId b) {
   const auto faces = edgeFaces(mesh, a, b);
-  if (!faces) return 0.0;
-  const double c = mesh.faceNormal(faces->face[0]).dot(mesh.faceNormal(faces->face[1]));
-  return std::acos(std::clamp(c, -1.0, 1.0));
+  return faces ? normalAngle(mesh, *faces) : 0.0;
 }
 
 }  // namespace
@@ -47,8 +51,7 @@ double bendCarryingEdgeShare(const Mesh& mesh, std::span<const VertexId> path) {
     const auto faces = edgeFaces(mesh, a, b);
     if (!faces) continue;
     ++interior;
-    const double bend = std::acos(std::clamp(
-        mesh.faceNormal(faces->face[0]).dot(mesh.faceNormal(faces->face[1])), -1.0, 1.0));
+    const double bend = normalAngle(mesh, *faces);
     double others = 0.0;
     for (VertexId c : faces->opposite)
       others = std::max({others, dihedral(mesh, a, c), dihedral(mesh, b, c)});
