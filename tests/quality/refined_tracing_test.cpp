@@ -8,9 +8,11 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <random>
 
 #include "core/feature/feature_tracer.h"
+#include "core/refine/cost_density.h"
 #include "core/refine/surface_snap.h"
 #include "core/region/curve_cut.h"
 #include "core/region/region_cut.h"
@@ -84,12 +86,33 @@ SurfaceTruth surfaceTruth(const Mesh& mesh, const Polyline& line, bool closed, d
   return truth;
 }
 
+// The integral of rho along a polyline lying on the surface, in the units of RefinedCurve::cost:
+// resampled at L / 20, rho read at each piece's midpoint (its closest surface point). One rule
+// for any curve, so a refined curve and the projected analytic line are costed alike.
+double costAlongSurfaceLine(const CostDensity& density, const TriangleClosestPoint& surface,
+                            const std::vector<Vec3>& line, double L) {
+  const std::vector<Vec3> samples = test::resampleByArcLength(line, L / 20.0);
+  DensityPatch patch;
+  double cost = 0.0;
+  for (size_t i = 0; i + 1 < samples.size(); ++i) {
+    const Vec3 piece = samples[i + 1] - samples[i];
+    const double length = piece.norm();
+    if (length <= 0.0) continue;
+    const ClosestPointResult at = surface.query(0.5 * (samples[i] + samples[i + 1]));
+    density.fill(at.triangle, patch);
+    cost += density.rho(patch, at.barycentric, piece / length) * length / L;
+  }
+  return cost;
+}
+
 struct FissureScore {
   std::string name;
   Deviation raw, refined;  // against the analytic line
   Deviation floor;         // the analytic line's distance to the mesh surface
   Deviation onSurface;     // the refined curve against the line projected onto the mesh
-  bool snappedCostOk = true;
+  // Under rho, by costAlongSurfaceLine: the refined curve and the analytic line projected onto
+  // the mesh (the curve the accuracy targets ask for).
+  double refinedCost = 0.0, truthCost = 0.0;
 };
 
 struct MolarScore {
@@ -111,6 +134,9 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
   MeshFields fields(mesh);
   const FieldSet& set = fields.update();
   const double L = mesh.meanEdgeLength();
+  const std::unique_ptr<CostDensity> density =
+      makeCostDensity(mesh, set, CostOptions{}, interpolation);
+  const TriangleClosestPoint surface(mesh);
   MolarScore score;
   for (size_t f = 0; f < sample.features.size(); ++f) {
     const Polyline& line = sample.features[f];
@@ -125,7 +151,6 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     std::vector<SurfacePoint> pointSeeds;
     if (placement == SeedPlacement::SurfacePoint) {
       // The analytic points the vertex seeds were taken nearest to, projected on the mesh.
-      const TriangleClosestPoint surface(mesh);
       const std::vector<Vec3> at =
           closed ? std::vector<Vec3>{line.front(), line[line.size() / 3], line[2 * line.size() / 3]}
                  : std::vector<Vec3>{line.front(), line.back()};
@@ -143,12 +168,18 @@ MolarScore scoreMolar(double noise, DensityInterpolation interpolation, RefineOp
     const Deviation refined = deviation(traced.refined->positions(), line, closed, L);
     const SurfaceTruth truth = surfaceTruth(mesh, line, closed, L);
     const Deviation onSurface = deviation(traced.refined->positions(), truth.projected, false, L);
+    const double refinedCost =
+        costAlongSurfaceLine(*density, surface, traced.refined->positions(), L);
+    const double truthCost = costAlongSurfaceLine(*density, surface, truth.projected, L);
     std::printf(
         "noise %.2f %-12s edge path mean %.3f max %.3f | refined mean %.3f max %.3f (%.2f ms) | "
         "line to mesh mean %.3f max %.3f | refined to the projected line mean %.3f max %.3f\n",
         noise, sample.featureNames[f].c_str(), raw.mean, raw.max, refined.mean, refined.max,
         traced.refineMs, truth.floor.mean, truth.floor.max, onSurface.mean, onSurface.max);
-    score.fissures.push_back({sample.featureNames[f], raw, refined, truth.floor, onSurface});
+    std::printf("  under rho: refined curve %.3f, the analytic line on the mesh %.3f (%+.1f%%)\n",
+                refinedCost, truthCost, 100.0 * (truthCost / refinedCost - 1.0));
+    score.fissures.push_back(
+        {sample.featureNames[f], raw, refined, truth.floor, onSurface, refinedCost, truthCost});
     // Per fissure: the refined curve lies no farther from the line than the edge path.
     score.neverFarther = score.neverFarther && refined.mean <= raw.mean && refined.max <= raw.max;
     score.raw.mean = std::max(score.raw.mean, raw.mean);
@@ -212,6 +243,11 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
 
 // Seeds at the surface points of the fissures' analytic ends (as a click on the fissure places
 // them) instead of at the nearest vertices, which lie up to about half an edge off the line.
+// With the ends shared, the refined curve and the analytic line projected onto the mesh join
+// the same points, so their integrals of rho compare: the refined curve must cost no more than
+// that line on every fissure (else the solver stopped short of rho's minimiser). Measured, the
+// line costs 3.7-10.9% more (the lips most; over the lip corners, where the refined curve cuts
+// inward, 1.5-2.6x): the distance left to the line is where rho's minimiser lies.
 TEST(RefinedTracing, MolarFissuresSeedsAtSurfacePoints) {
   for (double noise : {0.0, 0.05, 0.10}) {
     const MolarScore s =
@@ -221,6 +257,9 @@ TEST(RefinedTracing, MolarFissuresSeedsAtSurfacePoints) {
         "%.3f max %.3f\n",
         noise, s.raw.mean, s.raw.max, s.refined.mean, s.refined.max);
     EXPECT_TRUE(s.costNeverAbove);
+    EXPECT_EQ(s.fissures.size(), 5u);
+    for (const FissureScore& f : s.fissures)
+      EXPECT_LT(f.refinedCost, f.truthCost) << f.name << " noise " << noise;
   }
 }
 
