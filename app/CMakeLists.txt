@@ -17,7 +17,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(meshwire-cli-full ${cli_sources} huge_page_malloc.cpp)
 target_link_libraries(meshwire-cli-full PRIVATE meshwire_cli_common meshwire_vtkfilters
   CLI11::CLI11 nlohmann_json::nlohmann_json)
-# The Boost Graph Library is a benchmark-only anchor of `bench` (issue 6); its Dijkstra is
+# The Boost Graph Library is a benchmark-only anchor of `bench`; its Dijkstra is
 # header-only.
 find_package(Boost REQUIRED)
 target_link_libraries(meshwire-cli-full PRIVATE Boost::headers)

@@ -1,4 +1,4 @@
-// The anchors `meshwire-cli bench` times beside each core stage (issue 6): VTK's curvatures,
+// The anchors `meshwire-cli bench` times beside each core stage: VTK's curvatures,
 // VTK's and the Boost Graph Library's Dijkstra, and cell picking with and without a locator.
 #pragma once
 

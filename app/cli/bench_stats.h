@@ -1,4 +1,4 @@
-// Statistics and process measurements for `meshwire-cli bench` (issue 6): medians of repeated
+// Statistics and process measurements for `meshwire-cli bench`: medians of repeated
 // timings, the process's resident memory (VmRSS, VmHWM) and the peak memory of a child command.
 #pragma once
 

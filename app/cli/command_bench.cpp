@@ -1,5 +1,5 @@
 // `meshwire-cli bench MESH`: times every stage of the pipeline (paper 3.2-3.4: fields, wrapping,
-// snapping, picking) against its VTK/Boost anchor in the same process (issues 2, 3, 5, 6).
+// snapping, picking) against its VTK/Boost anchor in the same process (docs/benchmarks.md).
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>

@@ -1,5 +1,5 @@
-// Open-to-first-hover benchmark of the desktop app (issue 13): open a mesh file, wait for its
-// fields, place a seed and hover a second vertex, and time until that hover returns a path.
+// Open-to-first-hover benchmark of the desktop app: open a mesh file, wait for its fields,
+// place a seed and hover a second vertex, and time until that hover returns a path.
 #pragma once
 
 #include <QString>

@@ -1,4 +1,4 @@
-// Bad input through the CLI (issue 7): for every format, each malformed file is generated here
+// Bad input through the CLI: for every format, each malformed file is generated here
 // and must give exit code 3, nothing on stdout, and a stderr message naming the file and the
 // line or element (or, for whole-file problems, what is wrong with the file).
 #include <gtest/gtest.h>

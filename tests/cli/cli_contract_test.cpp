@@ -1,4 +1,4 @@
-// The meshwire-cli contract of ARCHITECTURE.md (issue 7): exactly one JSON object with
+// The meshwire-cli contract of ARCHITECTURE.md: exactly one JSON object with
 // "schema": 1 on stdout on success, the documented fields, and exit codes 2 (usage), 4 (no
 // path) and 5 (output not writable, existing files intact) with nothing on stdout.
 #include <gtest/gtest.h>

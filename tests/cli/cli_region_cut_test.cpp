@@ -1,4 +1,4 @@
-// `trace --closed --region-out` on a jittered plane (issue 11 item 4): refined, the region is cut
+// `trace --closed --region-out` on a jittered plane: refined, the region is cut
 // along the refined closed curve (area and boundary analytic); `--refine none` keeps the edge loop.
 #include <gtest/gtest.h>
 #include <vtkCellData.h>

@@ -1,5 +1,5 @@
 // Runs meshwire-cli as a child process (fork + exec) and captures its stdout, stderr, exit
-// code and peak resident memory, for the CLI contract tests of issue 7.
+// code and peak resident memory, for the CLI contract tests.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Crease tracing quality on real CAD meshes from Debian's CGAL data (issue protocol): for the
+// Crease tracing quality on real CAD meshes from Debian's CGAL data: for the
 // twelve longest crease chains, scissors between the second and second-to-last chain vertex
 // with the default parameters; the share of path length on crease edges (dihedral > 30 deg).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Fissure and crease tracing against the generators' analytic ground truth (issue protocol):
+// Fissure and crease tracing against the generators' analytic ground truth:
 // two seeds per fissure (its ends), livewire and livelane with a wandering cursor + snapping,
 // and the smoothed curve; a length-only path as the anchor that strays.
 #include <gtest/gtest.h>

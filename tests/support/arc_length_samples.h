@@ -1,5 +1,5 @@
 // A polyline resampled by arc length, so a distance averaged over its samples is the distance
-// along the whole curve (the accuracy protocol of issues 11 and 12), not at its corners only.
+// along the whole curve (how the accuracy tests score a curve), not at its corners only.
 #pragma once
 
 #include <vector>

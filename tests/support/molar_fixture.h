@@ -1,5 +1,5 @@
 // The molar test fixture shared by the fissure and refinement quality tests: the generated
-// molar (resolution 120) with optional height noise, and its fissures' seeds (issue protocol).
+// molar (resolution 120) with optional height noise, and its fissures' seeds.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Difficult but valid meshes (issue 7): holes, non-manifold edges and vertices, zero-area and
+// Difficult but valid meshes: holes, non-manifold edges and vertices, zero-area and
 // duplicate faces, isolated vertices, inconsistent orientation, several components, a single
 // triangle, a million-vertex grid. Each must give finite fields for every curvature kind and
 // blur, and working snapping (all strategies), tracing (all methods) and smoothing.

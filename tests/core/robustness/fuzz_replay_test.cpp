@@ -1,8 +1,7 @@
 // Replays the fuzzers' seeds and every input that once broke them (tests/data/fuzz-regressions)
-// through the same checks the libFuzzer targets run (issue 7), in the ordinary test build.
+// through the same checks the libFuzzer targets run, in the ordinary test build.
 #define MESHWIRE_FUZZ_REPLAY
 #include <gtest/gtest.h>
-
 
 #include "tests/fuzz/fuzz_mesh_decoder.cpp"
 #include "tests/fuzz/mesh_algorithms_fuzzer.cpp"
