@@ -247,7 +247,7 @@ TEST(RefinedTracing, MolarFissuresTwoSeedsEach) {
 // the same points, so their integrals of rho compare: the refined curve must cost no more than
 // that line on every fissure (else the solver stopped short of rho's minimiser). Measured, the
 // line costs 3.7-10.9% more (the lips most; over the lip corners, where the refined curve cuts
-// inward, 1.5-2.6x): the distance left to the line is where rho's minimiser lies.
+// inward, 1.1-2.6x): the distance left to the line is where rho's minimiser lies.
 TEST(RefinedTracing, MolarFissuresSeedsAtSurfacePoints) {
   for (double noise : {0.0, 0.05, 0.10}) {
     const MolarScore s =
