@@ -30,16 +30,21 @@ std::optional<EdgeFaces> edgeFaces(const Mesh& mesh, VertexId a, VertexId b) {
   return out;
 }
 
-// The angle between the normals of an edge's two faces.
-double normalAngle(const Mesh& mesh, const EdgeFaces& faces) {
-  const double c = mesh.faceNormal(faces.face[0]).dot(mesh.faceNormal(faces.face[1]));
-  return std::acos(std::clamp(c, -1.0, 1.0));
+// The angle between the normals of an edge's two faces, read as edgeDihedralTerm reads them
+// (approximate_curvature): 0 beside a degenerate face, which has no direction, and up to sign
+// on a component that cannot be oriented, whose flipped faces are not a bend.
+double normalAngle(const Mesh& mesh, const EdgeFaces& faces, VertexId a) {
+  const Vec3 n0 = mesh.faceNormal(faces.face[0]), n1 = mesh.faceNormal(faces.face[1]);
+  if (n0.isZero() || n1.isZero()) return 0.0;
+  const double c = n0.dot(n1);
+  const bool orientable = mesh.isComponentOrientable(mesh.componentOf(a));
+  return std::acos(std::clamp(orientable ? c : std::abs(c), -1.0, 1.0));
 }
 
 // The dihedral angle of edge (a, b); 0 on a boundary or non-manifold edge.
 double dihedral(const Mesh& mesh, VertexId a, VertexId b) {
   const auto faces = edgeFaces(mesh, a, b);
-  return faces ? normalAngle(mesh, *faces) : 0.0;
+  return faces ? normalAngle(mesh, *faces, a) : 0.0;
 }
 
 }  // namespace
@@ -51,7 +56,7 @@ double bendCarryingEdgeShare(const Mesh& mesh, std::span<const VertexId> path) {
     const auto faces = edgeFaces(mesh, a, b);
     if (!faces) continue;
     ++interior;
-    const double bend = normalAngle(mesh, *faces);
+    const double bend = normalAngle(mesh, *faces, a);
     double others = 0.0;
     for (VertexId c : faces->opposite)
       others = std::max({others, dihedral(mesh, a, c), dihedral(mesh, b, c)});

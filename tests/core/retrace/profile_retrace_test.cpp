@@ -265,6 +265,33 @@ struct TightBend {
   }
 };
 
+// A zero-area triangle beside a crease of mesh edges has no normal, so it is no bend: the
+// crease edges beside it still carry their triangles' bend (read as edgeDihedralTerm reads a
+// degenerate face), and auto keeps the exact path.
+TEST(ProfileRetrace, DegenerateFaceBesideAnEdgeCreaseIsNoBend) {
+  const Mesh grid = heightField(valley, 0.0, 7, 0.0);
+  MeshFields fields(grid, FieldOptions{});
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {nearest(grid, 10, kCreaseY), nearest(grid, 80, kCreaseY)};
+  const TraceResult exact = traceFeature(grid, fields.update().weight, options);
+  ASSERT_TRUE(exact.found);
+  // The vertex one row above the crease at x = 40 moved onto its neighbour at x = 41: the
+  // triangle between them and the crease row has zero area, every other face stays in its
+  // flank's plane.
+  MeshGeometry g;
+  for (VertexId v = 0; v < grid.vertexCount(); ++v) g.points.push_back(grid.point(v));
+  for (int f = 0; f < grid.triangleCount(); ++f) g.triangles.push_back(grid.triangle(f));
+  g.points[nearest(grid, 40, kCreaseY + 1)] = grid.point(nearest(grid, 41, kCreaseY + 1));
+  const Mesh collapsed(std::move(g));
+  int degenerate = 0;
+  for (int f = 0; f < collapsed.triangleCount(); ++f)
+    degenerate += collapsed.faceNormal(f).isZero() ? 1 : 0;
+  ASSERT_GE(degenerate, 1);
+  EXPECT_EQ(bendCarryingEdgeShare(collapsed, exact.vertexPath), 1.0);
+  EXPECT_FALSE(runCrossesTriangles(collapsed, exact.vertexPath));
+}
+
 TEST(ProfileRetrace, KeepsTheFirstPathRoundATightBend) {
   // The fit's windows are 16 L long: round a bend of radius 3.4 L they see most of a circle,
   // not a straight crease. Unguarded, the re-trace lands 0.09 L farther off than the first
