@@ -82,6 +82,15 @@ std::vector<VertexId> pathAlong(const Mesh& mesh, double offset) {
   return traceFeature(mesh, weights, options).vertexPath;
 }
 
+// Scissors on the default fields from x = 10 to x = 80 along the crease row y = kCreaseY.
+TraceResult traceAlongCreaseRow(const Mesh& mesh) {
+  MeshFields fields(mesh, FieldOptions{});
+  TraceOptions options;
+  options.method = WrapMethod::Scissors;
+  options.seeds = {nearest(mesh, 10, kCreaseY), nearest(mesh, 80, kCreaseY)};
+  return traceFeature(mesh, fields.update().weight, options);
+}
+
 double meanOffCrease(const Mesh& mesh, const std::vector<VertexId>& path) {
   double sum = 0.0;
   for (VertexId v : path) sum += std::abs(mesh.point(v).y() - kCreaseY);
@@ -201,11 +210,7 @@ FeaturePath scissorsFeature(const std::vector<VertexId>& path) {
 // jittered triangles is followed, and a run shorter than 16 L is kept.
 TEST(ProfileRetrace, CleanMeshesRetraceOnlyRunsAcrossTriangles) {
   const Mesh onEdges = heightField(valley, 0.0, 7, 0.0);
-  MeshFields fields(onEdges, FieldOptions{});
-  TraceOptions options;
-  options.method = WrapMethod::Scissors;
-  options.seeds = {nearest(onEdges, 10, kCreaseY), nearest(onEdges, 80, kCreaseY)};
-  const TraceResult exact = traceFeature(onEdges, fields.update().weight, options);
+  const TraceResult exact = traceAlongCreaseRow(onEdges);
   ASSERT_TRUE(exact.found);
   EXPECT_LT(meanOffCrease(onEdges, exact.vertexPath), 1e-12);  // the grid row itself
   // Every edge of the row carries the whole bend: its triangles' other edges are flat.
@@ -270,11 +275,7 @@ struct TightBend {
 // degenerate face), and auto keeps the exact path.
 TEST(ProfileRetrace, DegenerateFaceBesideAnEdgeCreaseIsNoBend) {
   const Mesh grid = heightField(valley, 0.0, 7, 0.0);
-  MeshFields fields(grid, FieldOptions{});
-  TraceOptions options;
-  options.method = WrapMethod::Scissors;
-  options.seeds = {nearest(grid, 10, kCreaseY), nearest(grid, 80, kCreaseY)};
-  const TraceResult exact = traceFeature(grid, fields.update().weight, options);
+  const TraceResult exact = traceAlongCreaseRow(grid);
   ASSERT_TRUE(exact.found);
   // The vertex one row above the crease at x = 40 moved onto its neighbour at x = 41: the
   // triangle between them and the crease row has zero area, every other face stays in its
